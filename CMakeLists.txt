@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.20)
+project(fuzzygait VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(FUZZYGAIT_WERROR "Treat warnings as errors (CI turns this on)" OFF)
+option(FUZZYGAIT_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(FUZZYGAIT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FUZZYGAIT_BUILD_BENCH "Build the Google Benchmark benchmarks" ON)
+
+include(cmake/warnings.cmake)
+
+# Where the team's shared data lives (motion capture, reference tables); tests read it, never copy it.
+set(FUZZYGAIT_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared data folder beside the checkout")
+
+# One library per layer (DESIGN.md); a layer joins the build when its folder has a CMakeLists.txt.
+set(FUZZYGAIT_LAYERS fuzzy body world gait motion learn)
+foreach(layer IN LISTS FUZZYGAIT_LAYERS)
+  if(EXISTS "${CMAKE_SOURCE_DIR}/src/${layer}/CMakeLists.txt")
+    add_subdirectory(src/${layer})
+  endif()
+endforeach()
+
+add_subdirectory(apps/cli)
+if(EXISTS "${CMAKE_SOURCE_DIR}/apps/viewer/CMakeLists.txt")
+  add_subdirectory(apps/viewer)
+endif()
+
+if(FUZZYGAIT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(FUZZYGAIT_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

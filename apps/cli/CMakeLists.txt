@@ -1,0 +1,12 @@
+find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+# Every command lives in its own cmd_*.cpp; main.cpp lists them.
+file(GLOB cli_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+add_executable(fuzzygait ${cli_sources})
+target_include_directories(fuzzygait PRIVATE ${CLI11_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+foreach(layer IN LISTS FUZZYGAIT_LAYERS)
+  if(TARGET fuzzygait_${layer})
+    target_link_libraries(fuzzygait PRIVATE fuzzygait_${layer})
+  endif()
+endforeach()
+fuzzygait_target_defaults(fuzzygait)
+install(TARGETS fuzzygait RUNTIME DESTINATION bin)

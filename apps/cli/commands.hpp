@@ -1,0 +1,9 @@
+#pragma once
+// Each command family registers its subcommands on the application; see main.cpp for the list.
+#include <CLI/CLI.hpp>
+
+namespace fuzzygait::cli {
+
+void add_fuzzy_commands(CLI::App& app);
+
+}  // namespace fuzzygait::cli
