@@ -1,0 +1,20 @@
+#pragma once
+// The sagittal rig's measurements (DESIGN.md, body). The foot is a rigid sole line: the ankle sits
+// ankle_height_m above it; the heel point is heel_back_m behind the ankle's foot on the sole, the ball
+// ball_forward_m ahead of it; the toes are a second segment of toe_m from the ball.
+namespace fuzzygait::body {
+
+struct SegmentLengths {
+  double thigh_m = 0.4288;          // hip joint centre to knee
+  double shank_m = 0.4305;          // knee to ankle
+  double ankle_height_m = 0.0683;   // ankle above the sole line
+  double heel_back_m = 0.0665;      // heel point behind the ankle, along the sole
+  double ball_forward_m = 0.1330;   // ball of the foot ahead of the ankle, along the sole
+  double toe_m = 0.0665;            // ball to toe tip
+
+  // Hip joint height when standing straight with the foot flat: the leg length L of the gait literature.
+  double leg_length_m() const { return thigh_m + shank_m + ankle_height_m; }
+  double foot_length_m() const { return heel_back_m + ball_forward_m + toe_m; }
+};
+
+}  // namespace fuzzygait::body
