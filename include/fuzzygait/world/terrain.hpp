@@ -1,0 +1,73 @@
+#pragma once
+// The terrain as an immutable piecewise-linear profile y = h(x), built once from a SceneDescription.
+// Queries are exact, allocation-free (except vertices_between, which makes a polyline for terrain.csv)
+// and O(log n) in the number of features.
+#include <span>
+#include <vector>
+
+#include "fuzzygait/diagnostics.hpp"
+#include "fuzzygait/math/vec2.hpp"
+#include "fuzzygait/world/scene.hpp"
+
+namespace fuzzygait::world {
+
+enum class FeatureType { kFlat, kSlope, kTread };
+
+// One linear piece of ground: a flat, a slope, or one tread of a flight of stairs. A riser is the jump
+// between a tread and its neighbour at a shared x. The lead-in (before x = 0) starts at -infinity and the
+// run-out (after the last segment) ends at +infinity.
+struct Feature {
+  FeatureType type = FeatureType::kFlat;
+  double x_begin = 0.0;
+  double x_end = 0.0;
+  double y_begin = 0.0;   // height at x_begin (for the lead-in: its constant height)
+  double y_end = 0.0;     // height at x_end
+  int segment_index = -1; // index into SceneDescription::segments; -1 for the lead-in and the run-out
+  int step_index = -1;    // stairs: 0 for the first tread after the first riser; -1 otherwise
+};
+
+inline constexpr double kLeadInM = 5.0;  // level ground written out before x = 0
+
+class Terrain {
+ public:
+  // Level ground everywhere (an empty scene).
+  Terrain();
+  // Checks every segment (check_segment) and the scene's size; every problem reported, the message
+  // naming the segment: "segments[2].run: expected a tread depth > 0 m, got 0".
+  static Result<Terrain> build(const SceneDescription& scene);
+
+  // Height of the ground under x. At a riser's x: the higher tread.
+  double height_at(double x) const;
+  // Inclination of the ground under x, radians, + uphill: 0 on treads and flats.
+  double surface_angle_at(double x) const;
+  // The piece of ground under x (at a riser's x: the higher tread).
+  const Feature& feature_at(double x) const;
+  // Index of feature_at(x) in features().
+  std::size_t feature_index_at(double x) const;
+
+  // Vertical depth of p below the surface: h(p.x) - p.y, > 0 when the point is in the ground. A point just
+  // behind a riser's top and below the upper tread is inside.
+  double depth_below_surface(Vec2 p) const { return height_at(p.x) - p.y; }
+  // Euclidean distance from p to the nearest point of the profile (risers included), negative when p is in
+  // the ground: the exact signed distance to the polyline.
+  double signed_distance(Vec2 p) const;
+
+  // The profile over [x0, x1] as a polyline in order of increasing x: starts at (x0, h(x0)), ends at
+  // (x1, h(x1)), a riser as two vertices with the same x. Requires x0 <= x1, both finite.
+  std::vector<Vec2> vertices_between(double x0, double x1) const;
+
+  // Every vertex from the start of the lead-in (-kLeadInM, 0) to the end of the last segment.
+  std::span<const Vec2> vertices() const { return vertices_; }
+  std::span<const Feature> features() const { return features_; }
+  // Where the last segment ends (0 for an empty scene): after it the ground is level forever.
+  double scene_end_x() const { return features_.back().x_begin; }
+
+ private:
+  explicit Terrain(std::vector<Feature> features);
+  double distance_to_profile(Vec2 p, double within) const;
+
+  std::vector<Feature> features_;  // contiguous, sorted by x; front() is the lead-in, back() the run-out
+  std::vector<Vec2> vertices_;
+};
+
+}  // namespace fuzzygait::world
