@@ -1,0 +1,76 @@
+#include "fuzzygait/body/kinematics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fuzzygait::body {
+namespace {
+
+Vec2 sole_forward(double phi) { return {std::cos(phi), std::sin(phi)}; }
+Vec2 sole_normal(double phi) { return {-std::sin(phi), std::cos(phi)}; }
+
+// The angle opposite side c in a triangle with sides a, b, c; the cosine is clamped so that rounding at
+// a straight or folded leg never yields NaN.
+double law_of_cosines(double a, double b, double c) {
+  const double cosine = (a * a + b * b - c * c) / (2.0 * a * b);
+  return std::acos(std::clamp(cosine, -1.0, 1.0));
+}
+
+}  // namespace
+
+LegPoints leg_points(const SegmentLengths& s, Vec2 hip, double trunk_pitch_rad, const LegAngles& a) {
+  const double t_thigh = thigh_angle(trunk_pitch_rad, a);
+  const double t_shank = t_thigh - a.knee;
+  const double phi = t_shank + a.ankle;
+  LegPoints p;
+  p.hip = hip;
+  p.knee = hip + direction_at(t_thigh) * s.thigh_m;
+  p.ankle = p.knee + direction_at(t_shank) * s.shank_m;
+  const Vec2 d = sole_forward(phi);
+  const Vec2 sole_origin = p.ankle - sole_normal(phi) * s.ankle_height_m;
+  p.heel = sole_origin - d * s.heel_back_m;
+  p.ball = sole_origin + d * s.ball_forward_m;
+  p.toe = p.ball + sole_forward(phi + a.ball) * s.toe_m;
+  return p;
+}
+
+Vec2 ankle_from_heel(const SegmentLengths& s, Vec2 heel, double phi) {
+  return heel + sole_forward(phi) * s.heel_back_m + sole_normal(phi) * s.ankle_height_m;
+}
+
+Vec2 ankle_from_ball(const SegmentLengths& s, Vec2 ball, double phi) {
+  return ball - sole_forward(phi) * s.ball_forward_m + sole_normal(phi) * s.ankle_height_m;
+}
+
+LegIkSolution solve_leg_ik(const SegmentLengths& s, Vec2 hip, double trunk_pitch_rad, Vec2 ankle_target,
+                           double sole_pitch_rad, double ball_extension_rad) {
+  const Vec2 to_target = ankle_target - hip;
+  const double reach = to_target.length();
+  // A target on the hip has no direction: hang the thigh along the trunk axis (hip flexion 0).
+  const double t_target = reach > 0.0 ? angle_of_direction(to_target) : -trunk_pitch_rad;
+  const double longest = s.thigh_m + s.shank_m;
+  const double shortest = std::abs(s.thigh_m - s.shank_m);
+  LegIkSolution solution;
+  double t_thigh = t_target;
+  double knee = 0.0;
+  if (reach > longest) {
+    solution.reachable = false;
+  } else if (reach < shortest || reach <= 0.0) {
+    solution.reachable = reach >= shortest;  // equal thigh and shank fold exactly onto the hip
+    knee = kPi;
+    // Folded, the ankle lies on the thigh's line: ahead of the knee's side when the shank is the longer.
+    t_thigh = s.shank_m > s.thigh_m ? t_target + kPi : t_target;
+  } else {
+    // The knee lies forward of the hip-ankle line: the thigh turns forward of it by the hip's triangle angle.
+    t_thigh = t_target + law_of_cosines(s.thigh_m, reach, s.shank_m);
+    knee = kPi - law_of_cosines(s.thigh_m, s.shank_m, reach);
+  }
+  const double t_shank = t_thigh - knee;
+  solution.angles.hip = t_thigh + trunk_pitch_rad;
+  solution.angles.knee = knee;
+  solution.angles.ankle = sole_pitch_rad - t_shank;
+  solution.angles.ball = ball_extension_rad;
+  return solution;
+}
+
+}  // namespace fuzzygait::body

@@ -1,0 +1,3 @@
+fuzzygait_add_test(test_body
+  SOURCES anthropometry_test.cpp joint_limits_test.cpp kinematics_test.cpp inverse_kinematics_test.cpp
+  LIBS fuzzygait_body)
