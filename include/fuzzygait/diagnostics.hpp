@@ -18,9 +18,10 @@ struct Diagnostic {
   // "file:line:column: message", the form compilers use, so editors can jump to it.
   std::string to_string() const {
     std::string text = file.empty() ? std::string("<input>") : file;
-    if (line > 0) text += ":" + std::to_string(line);
-    if (line > 0 && column > 0) text += ":" + std::to_string(column);
-    return text + ": " + message;
+    // append() rather than ":" + ...: GCC 12 at -O3 warns falsely (-Wrestrict) on the latter.
+    if (line > 0) text.append(":").append(std::to_string(line));
+    if (line > 0 && column > 0) text.append(":").append(std::to_string(column));
+    return text.append(": ").append(message);
   }
 };
 
