@@ -1,0 +1,89 @@
+#include "fuzzygait/motion/body_json.hpp"
+
+#include <array>
+#include <nlohmann/json.hpp>
+#include <utility>
+
+#include "fuzzygait/io/atomic_file.hpp"
+#include "fuzzygait/motion/text_file.hpp"
+
+namespace fuzzygait::motion {
+namespace {
+
+using Member = double body::SegmentLengths::*;
+const std::array<std::pair<const char*, Member>, 6> kMembers = {{
+    {"thigh_m", &body::SegmentLengths::thigh_m},
+    {"shank_m", &body::SegmentLengths::shank_m},
+    {"ankle_height_m", &body::SegmentLengths::ankle_height_m},
+    {"heel_back_m", &body::SegmentLengths::heel_back_m},
+    {"ball_forward_m", &body::SegmentLengths::ball_forward_m},
+    {"toe_m", &body::SegmentLengths::toe_m},
+}};
+
+// nlohmann reports a byte offset; editors want line and column.
+Diagnostic at_byte(const std::string& file, std::string_view text, std::size_t byte, std::string message) {
+  std::size_t line = 1;
+  std::size_t column = 1;
+  for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return {file, line, column, std::move(message)};
+}
+
+}  // namespace
+
+std::string format_body_json(const body::SegmentLengths& body) {
+  nlohmann::ordered_json json;
+  for (const auto& [name, member] : kMembers) json[name] = body.*member;
+  json["leg_length_m"] = body.leg_length_m();
+  json["foot_length_m"] = body.foot_length_m();
+  return json.dump(2) + "\n";
+}
+
+std::string write_body_json(const std::filesystem::path& path, const body::SegmentLengths& body) {
+  return io::write_file_atomically(path, format_body_json(body));
+}
+
+Result<body::SegmentLengths> parse_body_json(std::string_view text, const std::string& file_name) {
+  nlohmann::json json;
+  try {
+    json = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    // e.byte is 1-based and points just past the offending character.
+    const std::size_t byte = e.byte > 0 ? e.byte - 1 : 0;
+    return Diagnostics{at_byte(file_name, text, byte, "expected valid JSON (" + std::string(e.what()) + ")")};
+  }
+  if (!json.is_object()) return Diagnostics{{file_name, 1, 1, "expected a JSON object of segment lengths"}};
+  Diagnostics errors;
+  body::SegmentLengths body;
+  for (const auto& [name, member] : kMembers) {
+    const auto it = json.find(name);
+    if (it == json.end()) {
+      errors.push_back({file_name, 0, 0, std::string("expected a key \"") + name + "\" (metres)"});
+    } else if (!it->is_number()) {
+      errors.push_back({file_name, 0, 0, std::string("expected \"") + name + "\" to be a number (metres)"});
+    } else {
+      const double value = it->get<double>();
+      if (!(value > 0.0 && value < 100.0)) {
+        errors.push_back({file_name, 0, 0, std::string("expected \"") + name +
+                                               "\" between 0 and 100 m, found " + it->dump()});
+      }
+      body.*member = value;
+    }
+  }
+  if (!errors.empty()) return errors;
+  return body;
+}
+
+Result<body::SegmentLengths> read_body_json(const std::filesystem::path& path) {
+  auto text = read_text_file(path);
+  if (!text) return text.errors();
+  return parse_body_json(*text, path.string());
+}
+
+}  // namespace fuzzygait::motion
