@@ -1,0 +1,10 @@
+# The artist's drawing layer: plots, filmstrips and video frames with cairo (PNG and SVG).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+set(render_depends)
+foreach(layer motion world body)
+  if(TARGET fuzzygait_${layer})
+    list(APPEND render_depends ${layer})
+  endif()
+endforeach()
+fuzzygait_add_layer(render DEPENDS ${render_depends} LIBS PkgConfig::CAIRO)

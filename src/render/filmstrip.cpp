@@ -1,0 +1,46 @@
+#include "fuzzygait/render/filmstrip.hpp"
+
+#include <cstdio>
+
+#include "fuzzygait/render/canvas.hpp"
+#include "text.hpp"
+#include "walk_scene.hpp"
+
+namespace fuzzygait::render {
+
+std::vector<std::size_t> filmstrip_frames(std::size_t frame_count, std::size_t poses) {
+  std::vector<std::size_t> frames;
+  if (frame_count == 0 || poses == 0) return frames;
+  if (poses == 1 || frame_count == 1) return {0};
+  const std::size_t count = std::min(poses, frame_count);
+  for (std::size_t i = 0; i < count; ++i) frames.push_back(i * (frame_count - 1) / (count - 1));
+  return frames;
+}
+
+std::string render_filmstrip(const motion::Clip& clip, std::span<const Vec2> terrain,
+                             const FilmstripSettings& settings, const std::filesystem::path& path) {
+  const auto format = image_format_for(path);
+  if (!format) return path.string() + ": expected a .png or .svg file name";
+  if (clip.frames.empty()) return "the walk has no frames to draw";
+  const int columns = std::max(1, settings.columns);
+  const int rows = std::max(1, settings.rows);
+  const auto frames = filmstrip_frames(clip.frames.size(), static_cast<std::size_t>(columns * rows));
+  constexpr int kGap = 4;
+  Canvas canvas(columns * (settings.cell_width_px + kGap) + kGap, rows * (settings.cell_height_px + kGap) + kGap,
+                *format);
+  canvas.clear({0.12, 0.12, 0.12});
+  cairo_t* cr = canvas.context();
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const double left = kGap + static_cast<double>(static_cast<int>(i) % columns * (settings.cell_width_px + kGap));
+    const double top = kGap + static_cast<double>(static_cast<int>(i) / columns * (settings.cell_height_px + kGap));
+    const SceneView view = follow_view(clip, frames[i], left, top, settings.cell_width_px, settings.cell_height_px, 0.38);
+    draw_walk_scene(cr, view, clip, frames[i], terrain);
+    char label[64];
+    std::snprintf(label, sizeof label, "%zu   %.2f s", i + 1, clip.frames[frames[i]].time_s);
+    cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
+    draw_text(cr, label, {left + 8, top + 14}, 12, Anchor::kLeft, true);
+  }
+  return canvas.save(path);
+}
+
+}  // namespace fuzzygait::render

@@ -1,0 +1,3 @@
+fuzzygait_add_test(test_render
+  SOURCES test_plot.cpp test_filmstrip.cpp test_stick_figure.cpp
+  LIBS fuzzygait_render)
