@@ -2,25 +2,11 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 #include <random>
 
 #include "fuzzygait/body/anthropometry.hpp"
-
-// Counts heap allocations so the test can prove the per-frame kinematics never allocate.
-namespace {
-std::atomic<long> g_allocations{0};
-}
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "support/allocation_counter.hpp"
 
 namespace fuzzygait::body {
 namespace {
@@ -112,14 +98,14 @@ TEST(Kinematics, AnkleFromHeelAndBallInvertTheFootChain) {
 
 TEST(Kinematics, LegPointsDoesNotAllocate) {
   const SegmentLengths s;
-  const long before = g_allocations.load();
+  const long before = testing::allocation_count();
   double sink = 0.0;
   for (int i = 0; i < 20000; ++i) {
     const double t = i * 1e-4;
     sink += leg_points(s, {t, 1.0}, 0.1, {t, t, -t, t}).toe.x;
     sink += solve_leg_ik(s, {t, 1.0}, 0.1, {t + 0.2, 0.2}, 0.0).angles.knee;
   }
-  EXPECT_EQ(g_allocations.load(), before);
+  EXPECT_EQ(testing::allocation_count(), before);
   EXPECT_TRUE(std::isfinite(sink));
 }
 

@@ -49,4 +49,10 @@ struct SegmentProblem {
 // Every problem with one segment (empty when valid). The JSON reader and the terrain builder share it.
 std::vector<SegmentProblem> check_segment(const SceneSegment& segment);
 
+// How many pieces of ground (lead-in, flats, slopes, treads, run-out) the terrain of a scene has; a scene
+// with more than kMaxTerrainFeatures is refused, so a small file cannot ask for gigabytes.
+long terrain_feature_count(const SceneDescription& scene);
+// Empty when the scene is small enough, else the message saying how large it is and what is allowed.
+std::string check_scene_size(const SceneDescription& scene);
+
 }  // namespace fuzzygait::world

@@ -22,6 +22,7 @@ struct Feature {
   double x_end = 0.0;
   double y_begin = 0.0;   // height at x_begin (for the lead-in: its constant height)
   double y_end = 0.0;     // height at x_end
+  double angle_rad = 0.0; // inclination, + uphill; 0 for flats and treads
   int segment_index = -1; // index into SceneDescription::segments; -1 for the lead-in and the run-out
   int step_index = -1;    // stairs: 0 for the first tread after the first riser; -1 otherwise
 };
@@ -64,9 +65,9 @@ class Terrain {
 
  private:
   explicit Terrain(std::vector<Feature> features);
-  double distance_to_profile(Vec2 p, double within) const;
 
   std::vector<Feature> features_;  // contiguous, sorted by x; front() is the lead-in, back() the run-out
+  std::vector<double> starts_;     // features_[i].x_begin, searched on every query
   std::vector<Vec2> vertices_;
 };
 

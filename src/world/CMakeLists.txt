@@ -1,0 +1,2 @@
+find_package(nlohmann_json 3 REQUIRED)
+fuzzygait_add_layer(world LIBS nlohmann_json::nlohmann_json)
