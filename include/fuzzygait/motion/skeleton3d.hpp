@@ -1,0 +1,56 @@
+#pragma once
+// The 3D humanoid skeleton a sagittal clip becomes, shared by the BVH and glTF writers: joint names,
+// rest offsets and per-frame local rotations. Coordinates: Y up, the walk along +Z, the character's left
+// at +X, metres. The sagittal angles become rotations about the lateral X axis (a positive X rotation
+// turns +Y toward +Z, so forward flexion of a leg segment is a negative X rotation):
+//   Hips       X = trunk_pitch          (the upper body leans with the trunk)
+//   *UpLeg     X = -hip                 (hip flexion relative to the trunk)
+//   *Leg       X = +knee                (so a re-imported knee equals motion.csv's knee)
+//   *Foot      X = -ankle               (dorsiflexion lifts the toes)
+//   *ToeBase   X = -ball
+// The upper body (Spine, Neck, Head, shoulders, arms) is sized from a stature estimate, leg length /
+// 0.53 (Winter's hip height ratio), and the arms swing opposite to the legs.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "fuzzygait/motion/clip.hpp"
+#include "fuzzygait/motion/math3d.hpp"
+
+namespace fuzzygait::motion {
+
+struct SkeletonJoint {
+  std::string name;
+  int parent = -1;           // index of an earlier joint; -1 for the root
+  Vec3 offset_m;             // from the parent joint in the parent's rest frame
+  bool has_end_site = false; // a leaf: BVH's "End Site", glTF's tip node
+  Vec3 end_site_m;
+};
+
+struct Skeleton3dSettings {
+  // Distance between the hip joint centres, in leg lengths: 0.17 L is about 0.09 of stature
+  // (Winter's tables put the hip joint centres about 0.09-0.10 H apart).
+  double hip_width_leg_lengths = 0.17;
+  double arm_swing_gain = 0.5;       // shoulder flexion per degree of the opposite thigh's inclination
+  double elbow_flexion_deg = 15.0;   // a relaxed arm
+};
+
+struct AnimatedSkeleton {
+  std::vector<SkeletonJoint> joints;  // parents before children; joints[0] is Hips
+  double fps = 60.0;
+  std::vector<Vec3> root_position_m;  // per frame: the Hips joint (between the hip joint centres)
+  std::vector<Quat> local_rotation;   // frame-major: [frame * joints.size() + joint]
+  std::vector<double> local_x_deg;    // the same rotations as X angles (every joint turns about X only)
+
+  std::size_t frame_count() const { return root_position_m.size(); }
+  const Quat& rotation(std::size_t frame, std::size_t joint) const { return local_rotation[frame * joints.size() + joint]; }
+  double x_deg(std::size_t frame, std::size_t joint) const { return local_x_deg[frame * joints.size() + joint]; }
+  int find(const std::string& name) const;  // -1 when absent
+};
+
+AnimatedSkeleton build_animated_skeleton(const Clip& clip, const Skeleton3dSettings& settings = {});
+
+// World positions of every joint at one frame (forward kinematics), for tests and bounds.
+std::vector<Vec3> joint_world_positions(const AnimatedSkeleton& skeleton, std::size_t frame);
+
+}  // namespace fuzzygait::motion

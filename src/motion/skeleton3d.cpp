@@ -1,0 +1,116 @@
+#include "fuzzygait/motion/skeleton3d.hpp"
+
+#include <array>
+
+namespace fuzzygait::motion {
+namespace {
+
+// Stature fractions (Winter 2009, Fig. 4.1, rounded): hip joint 0.53 H, shoulder 0.82 H, chin 0.87 H,
+// top of head 1.0 H, shoulder width 0.26 H, upper arm 0.186 H, forearm 0.146 H, hand 0.108 H.
+constexpr double kHipHeightRatio = 0.53;
+
+struct Builder {
+  std::vector<SkeletonJoint>& joints;
+  int add(const char* name, int parent, Vec3 offset) {
+    joints.push_back({name, parent, offset, false, {}});
+    return static_cast<int>(joints.size()) - 1;
+  }
+  void end(int joint, Vec3 tip) {
+    joints[static_cast<std::size_t>(joint)].has_end_site = true;
+    joints[static_cast<std::size_t>(joint)].end_site_m = tip;
+  }
+};
+
+struct Indices {
+  std::array<int, 2> up_leg{}, leg{}, foot{}, toe{}, arm{}, fore_arm{};
+};
+
+Indices build_joints(const body::SegmentLengths& b, const Skeleton3dSettings& s, std::vector<SkeletonJoint>& joints) {
+  const double height = b.leg_length_m() / kHipHeightRatio;
+  const double half_hip = 0.5 * s.hip_width_leg_lengths * b.leg_length_m();
+  Builder add{joints};
+  Indices ids;
+  const int hips = add.add("Hips", -1, {});
+  for (int side = 0; side < 2; ++side) {
+    const double lateral = side == kLeft ? 1.0 : -1.0;
+    const std::string prefix = side == kLeft ? "Left" : "Right";
+    ids.up_leg[side] = add.add((prefix + "UpLeg").c_str(), hips, {lateral * half_hip, 0.0, 0.0});
+    ids.leg[side] = add.add((prefix + "Leg").c_str(), ids.up_leg[side], {0.0, -b.thigh_m, 0.0});
+    ids.foot[side] = add.add((prefix + "Foot").c_str(), ids.leg[side], {0.0, -b.shank_m, 0.0});
+    ids.toe[side] = add.add((prefix + "ToeBase").c_str(), ids.foot[side], {0.0, -b.ankle_height_m, b.ball_forward_m});
+    add.end(ids.toe[side], {0.0, 0.0, b.toe_m});
+  }
+  const int spine = add.add("Spine", hips, {0.0, 0.10 * height, 0.0});
+  const int neck = add.add("Neck", spine, {0.0, 0.19 * height, 0.0});
+  const int head = add.add("Head", neck, {0.0, 0.05 * height, 0.0});
+  add.end(head, {0.0, 0.13 * height, 0.0});
+  for (int side = 0; side < 2; ++side) {
+    const double lateral = side == kLeft ? 1.0 : -1.0;
+    const std::string prefix = side == kLeft ? "Left" : "Right";
+    const int shoulder = add.add((prefix + "Shoulder").c_str(), spine, {lateral * 0.02 * height, 0.18 * height, 0.0});
+    ids.arm[side] = add.add((prefix + "Arm").c_str(), shoulder, {lateral * 0.11 * height, 0.0, 0.0});
+    ids.fore_arm[side] = add.add((prefix + "ForeArm").c_str(), ids.arm[side], {0.0, -0.186 * height, 0.0});
+    const int hand = add.add((prefix + "Hand").c_str(), ids.fore_arm[side], {0.0, -0.146 * height, 0.0});
+    add.end(hand, {0.0, -0.108 * height, 0.0});
+  }
+  return ids;
+}
+
+}  // namespace
+
+int AnimatedSkeleton::find(const std::string& name) const {
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    if (joints[j].name == name) return static_cast<int>(j);
+  }
+  return -1;
+}
+
+AnimatedSkeleton build_animated_skeleton(const Clip& clip, const Skeleton3dSettings& settings) {
+  AnimatedSkeleton out;
+  out.fps = clip.fps;
+  const Indices ids = build_joints(clip.body, settings, out.joints);
+  const std::size_t n = out.joints.size();
+  out.root_position_m.reserve(clip.frames.size());
+  out.local_x_deg.assign(clip.frames.size() * n, 0.0);
+  for (std::size_t f = 0; f < clip.frames.size(); ++f) {
+    const Frame& frame = clip.frames[f];
+    out.root_position_m.push_back({0.0, frame.root.y, frame.root.x});
+    double* x = &out.local_x_deg[f * n];
+    x[0] = frame.trunk_pitch_deg;
+    for (int side = 0; side < 2; ++side) {
+      const LegFrame& leg = frame.legs[side];
+      x[ids.up_leg[side]] = -leg.hip_deg;
+      x[ids.leg[side]] = leg.knee_deg;
+      x[ids.foot[side]] = -leg.ankle_deg;
+      x[ids.toe[side]] = -leg.ball_deg;
+      // The arm swings forward with the opposite thigh; relative to the trunk, like the legs.
+      const LegFrame& opposite = frame.legs[1 - side];
+      x[ids.arm[side]] = -settings.arm_swing_gain * (opposite.hip_deg - frame.trunk_pitch_deg);
+      x[ids.fore_arm[side]] = -settings.elbow_flexion_deg;
+    }
+  }
+  out.local_rotation.reserve(out.local_x_deg.size());
+  for (const double deg : out.local_x_deg) out.local_rotation.push_back(quat_about_axis(0, degrees_to_radians(deg)));
+  return out;
+}
+
+std::vector<Vec3> joint_world_positions(const AnimatedSkeleton& skeleton, std::size_t frame) {
+  const std::size_t n = skeleton.joints.size();
+  std::vector<Mat3> world_rotation(n);
+  std::vector<Vec3> position(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const SkeletonJoint& joint = skeleton.joints[j];
+    const Mat3 local = to_matrix(skeleton.rotation(frame, j));
+    if (joint.parent < 0) {
+      position[j] = skeleton.root_position_m[frame] + joint.offset_m;
+      world_rotation[j] = local;
+    } else {
+      const auto p = static_cast<std::size_t>(joint.parent);
+      position[j] = position[p] + world_rotation[p] * joint.offset_m;
+      world_rotation[j] = world_rotation[p] * local;
+    }
+  }
+  return position;
+}
+
+}  // namespace fuzzygait::motion
