@@ -1,0 +1,41 @@
+#pragma once
+// glTF 2.0 export of a walk (motion.glb): a skinned humanoid skeleton with the BVH's joint names, its
+// animation (one rotation per joint and frame, the hip translation), and one box per bone so the character
+// is visible when opened. Axes: Y up, the walk along +Z, the character's left on +X, metres (glTF's own
+// conventions: +Z is a model's front). Sagittal angles become rotations about X, so a joint's angle in the
+// file is exactly the clip's.
+#include <array>
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "fuzzygait/motion/clip.hpp"
+
+namespace fuzzygait::motion {
+
+// The joints in the order they are written (parents before children); the names of the BVH writer.
+inline constexpr std::size_t kHumanoidJointCount = 20;
+inline constexpr std::array<std::string_view, kHumanoidJointCount> kHumanoidJointNames{
+    "Hips",         "Spine",       "Neck",         "Head",      "LeftShoulder", "LeftArm",    "LeftForeArm",
+    "LeftHand",     "RightShoulder", "RightArm",   "RightForeArm", "RightHand", "LeftUpLeg",  "LeftLeg",
+    "LeftFoot",     "LeftToeBase", "RightUpLeg",   "RightLeg",  "RightFoot",    "RightToeBase"};
+
+struct GltfSettings {
+  bool meshes = true;  // a box per bone, skinned to it
+};
+
+// The arm swing both the glTF skeleton and the renderer's stick figure use (the clip has no arms): the
+// shoulder flexes opposite to the same side's hip, about half its excursion, the elbow a little more when
+// the arm is forward. Degrees.
+struct ArmSwing {
+  double shoulder_flexion_deg = 0.0;
+  double elbow_flexion_deg = 0.0;
+};
+ArmSwing arm_swing(double same_side_hip_deg);
+
+// The file's bytes: binary glTF (GLB). Empty when the clip has no frames.
+std::string format_glb(const Clip& clip, const GltfSettings& settings = {});
+// .glb: binary; .gltf: JSON with the buffer embedded as a data URI. Empty on success, else the reason.
+std::string write_gltf(const std::filesystem::path& path, const Clip& clip, const GltfSettings& settings = {});
+
+}  // namespace fuzzygait::motion
