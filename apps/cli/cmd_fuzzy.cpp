@@ -1,14 +1,158 @@
-// `fuzzygait fuzzy ...`: evaluate, format and check FLL controllers.
+// `fuzzygait fuzzy eval|format|check`: evaluate an FLL controller on a dataset or grid, print it in
+// canonical form, or list every problem in it.
 #include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
 
 #include "cli_errors.hpp"
 #include "commands.hpp"
+#include "fuzzygait/fuzzy/controller.hpp"
+#include "fuzzygait/fuzzy/fld.hpp"
+#include "fuzzygait/fuzzy/fll.hpp"
+#include "fuzzygait/io/atomic_file.hpp"
 
 namespace fuzzygait::cli {
+namespace {
+
+using namespace fuzzygait::fuzzy;
+
+std::string read_text_file(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw UsageError(path + ": no such file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw UsageError(path + ": cannot open for reading");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+Engine load_engine(const std::string& path) {
+  auto engine = read_fll(read_text_file(path), path);
+  if (!engine) throw InputError(engine.errors());
+  return std::move(engine).value();
+}
+
+void emit(const std::string& text, const std::string& output_path) {
+  if (output_path.empty()) {
+    std::cout << text;
+    return;
+  }
+  if (const auto problem = io::write_file_atomically(output_path, text); !problem.empty()) throw UsageError(problem);
+}
+
+// The rows to evaluate: a dataset's input columns (matched by name), or a full grid over the input ranges.
+std::vector<std::vector<double>> input_rows(const Engine& engine, const std::string& data_path, int grid) {
+  std::vector<std::vector<double>> rows;
+  if (!data_path.empty()) {
+    auto dataset = read_fld(read_text_file(data_path), data_path);
+    if (!dataset) throw InputError(dataset.errors());
+    std::vector<std::size_t> columns;
+    for (const auto& input : engine.inputs) {
+      std::size_t c = 0;
+      while (c < dataset->names.size() && dataset->names[c] != input.name) ++c;
+      if (c == dataset->names.size())
+        throw InputError(Diagnostics{{data_path, 1, 1, "expected a column for input variable `" + input.name + "`"}});
+      columns.push_back(c);
+    }
+    for (const auto& row : dataset->rows) {
+      std::vector<double> values;
+      for (const std::size_t c : columns) values.push_back(row[c]);
+      rows.push_back(std::move(values));
+    }
+    return rows;
+  }
+  double total = 1;
+  for (std::size_t i = 0; i < engine.inputs.size(); ++i) total *= grid;
+  if (total > 1e7) throw UsageError("--grid " + std::to_string(grid) + " makes more than 10 million rows");
+  for (const auto& input : engine.inputs)
+    if (!std::isfinite(input.minimum) || !std::isfinite(input.maximum))
+      throw UsageError("--grid needs finite ranges, but input `" + input.name + "` has an infinite one");
+  std::vector<std::size_t> at(engine.inputs.size(), 0);
+  for (std::size_t r = 0; r < static_cast<std::size_t>(total); ++r) {
+    std::vector<double> values;
+    for (std::size_t i = 0; i < engine.inputs.size(); ++i) {
+      const auto& input = engine.inputs[i];
+      const double step = grid > 1 ? (input.maximum - input.minimum) / (grid - 1) : 0.0;
+      values.push_back(input.minimum + static_cast<double>(at[i]) * step);
+    }
+    rows.push_back(std::move(values));
+    for (std::size_t i = engine.inputs.size(); i-- > 0;) {  // last input varies fastest
+      if (++at[i] < static_cast<std::size_t>(grid)) break;
+      at[i] = 0;
+    }
+  }
+  return rows;
+}
+
+struct EvalOptions {
+  std::string fll, data, output;
+  int grid = 0;
+  int decimals = 9;
+  bool exact = false;
+};
+
+void run_eval(const EvalOptions& options) {
+  if (options.data.empty() == (options.grid == 0)) throw UsageError("fuzzy eval: give exactly one of --data FILE or --grid N");
+  const Engine engine = load_engine(options.fll);
+  auto controller = Controller::build(engine, BuildOptions{options.exact});
+  if (!controller) throw InputError(controller.errors());
+  Dataset result;
+  for (const auto& input : engine.inputs) result.names.push_back(input.name);
+  for (const auto& output : engine.outputs) result.names.push_back(output.name);
+  auto workspace = controller->make_workspace();
+  // fuzzylite's lock-previous keeps the last finite value, so carry that between rows.
+  std::vector<double> previous(engine.outputs.size(), kNaN), outputs(engine.outputs.size());
+  for (const auto& inputs : input_rows(engine, options.data, options.grid)) {
+    outputs = previous;
+    controller->evaluate(inputs, outputs, workspace);
+    for (std::size_t o = 0; o < outputs.size(); ++o)
+      if (std::isfinite(outputs[o])) previous[o] = outputs[o];
+    std::vector<double> row = inputs;
+    row.insert(row.end(), outputs.begin(), outputs.end());
+    result.rows.push_back(std::move(row));
+  }
+  emit(write_fld(result, options.decimals), options.output);
+}
+
+void run_check(const std::string& path) {
+  auto engine = read_fll(read_text_file(path), path);
+  if (!engine) throw InputError(engine.errors());
+  std::cout << path << ": ok (" << engine->inputs.size() << " inputs, " << engine->outputs.size() << " outputs, "
+            << engine->rule_blocks.size() << " rule blocks)\n";
+}
+
+}  // namespace
 
 void add_fuzzy_commands(CLI::App& app) {
   auto* fuzzy = app.add_subcommand("fuzzy", "Fuzzy controllers: evaluate, format and check FLL files");
   fuzzy->require_subcommand(1);
+
+  auto eval_options = std::make_shared<EvalOptions>();
+  auto* eval = fuzzy->add_subcommand("eval", "Evaluate FILE.fll on a dataset (--data) or a grid (--grid); prints FLD");
+  eval->add_option("fll", eval_options->fll, "the controller (FLL)")->required();
+  eval->add_option("--data", eval_options->data, "an FLD dataset whose input columns are evaluated");
+  eval->add_option("--grid", eval_options->grid, "N values per input over its range, every combination")
+      ->check(CLI::Range(1, 1000000));
+  eval->add_option("--decimals", eval_options->decimals, "digits after the decimal point (default 9)")
+      ->check(CLI::Range(1, 17));
+  eval->add_flag("--exact", eval_options->exact, "closed forms instead of sampling where they exist");
+  eval->add_option("-o,--output", eval_options->output, "write to this file instead of standard output");
+  eval->callback([eval_options] { run_eval(*eval_options); });
+
+  auto format_path = std::make_shared<std::pair<std::string, std::string>>();
+  auto* format = fuzzy->add_subcommand("format", "Print FILE.fll in canonical FLL (full-precision numbers)");
+  format->add_option("fll", format_path->first, "the controller (FLL)")->required();
+  format->add_option("-o,--output", format_path->second, "write to this file instead of standard output");
+  format->callback([format_path] { emit(write_fll(load_engine(format_path->first)), format_path->second); });
+
+  auto check_path = std::make_shared<std::string>();
+  auto* check = fuzzy->add_subcommand("check", "List every problem in FILE.fll (exit 1 if any)");
+  check->add_option("fll", *check_path, "the controller (FLL)")->required();
+  check->callback([check_path] { run_check(*check_path); });
 }
 
 }  // namespace fuzzygait::cli

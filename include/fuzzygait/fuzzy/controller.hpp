@@ -1,0 +1,73 @@
+#pragma once
+// The compiled controller: built once from an Engine, then evaluated by index into caller-owned outputs
+// with no allocation, no exception, no string and no virtual call. Immutable, so one controller serves
+// many threads at once, each with its own Workspace.
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "fuzzygait/diagnostics.hpp"
+#include "fuzzygait/fuzzy/engine.hpp"
+
+namespace fuzzygait::fuzzy {
+
+namespace detail {
+struct ControllerData;
+}
+
+struct BuildOptions {
+  // Closed forms where they exist: the additive Mamdani centroid sum w_i A_i c_i / sum w_i A_i with the
+  // exact area A_i and centroid c_i of each output term over the output range (instead of sampling at
+  // the defuzzifier's resolution). Takagi-Sugeno and Tsukamoto outputs are always exact. Outputs with
+  // no closed form are sampled as fuzzylite does; has_exact_form() tells which.
+  bool exact = false;
+};
+
+// How an output is computed once the rules have fired.
+enum class OutputMethod : std::uint8_t {
+  Weighted,         // Takagi-Sugeno / Tsukamoto weighted average or sum: exact
+  Sampled,          // integral defuzzifier over the aggregated set sampled at the resolution (fuzzylite)
+  SampledAdditive,  // product implication + unbounded sum + centroid, sampled sums precomputed per term
+  ExactAdditive,    // the same, with exact areas and centroids
+};
+
+class Controller {
+ public:
+  // Caller-owned scratch memory, sized once by make_workspace(); one per thread.
+  class Workspace {
+   public:
+    Workspace() = default;
+
+   private:
+    friend class Controller;
+    std::vector<double> reals_;
+    std::vector<std::uint32_t> indices_;
+  };
+
+  static Result<Controller> build(const Engine& engine, BuildOptions options = {});
+
+  std::size_t input_count() const;
+  std::size_t output_count() const;
+  std::optional<std::size_t> input_index(std::string_view name) const;  // build time only: not for hot loops
+  std::optional<std::size_t> output_index(std::string_view name) const;
+  Workspace make_workspace() const;
+
+  // `inputs` has input_count() values; `outputs` has output_count() values and is in/out: it holds the
+  // previous values (used by lock-previous when no rule fires; NaN means none) and receives the new ones.
+  // Wrong sizes or a workspace from another controller: every output becomes NaN.
+  void evaluate(std::span<const double> inputs, std::span<double> outputs, Workspace& ws) const noexcept;
+
+  bool exact() const;  // every output in closed form
+  bool has_exact_form(std::size_t output) const;
+  OutputMethod output_method(std::size_t output) const;
+
+ private:
+  explicit Controller(std::shared_ptr<const detail::ControllerData> data);
+  std::shared_ptr<const detail::ControllerData> data_;
+};
+
+}  // namespace fuzzygait::fuzzy
