@@ -2,7 +2,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 set(render_depends)
-foreach(layer motion world body)
+foreach(layer motion world body fuzzy)
   if(TARGET fuzzygait_${layer})
     list(APPEND render_depends ${layer})
   endif()

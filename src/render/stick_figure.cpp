@@ -1,7 +1,8 @@
 #include "fuzzygait/render/stick_figure.hpp"
 
-#include <algorithm>
 #include <cmath>
+
+#include "fuzzygait/motion/gltf_writer.hpp"
 
 namespace fuzzygait::render {
 namespace {
@@ -19,15 +20,13 @@ Vec2 down_at(double degrees) {
 }
 
 StickArm arm(Vec2 shoulder, double trunk_pitch_deg, double same_side_hip_deg, double height_m) {
-  // The arm swings opposite to the leg of its side, about half the hip's excursion; the elbow bends more
-  // when the arm is forward.
-  const double shoulder_flexion_deg = -0.5 * (same_side_hip_deg - 5.0);
-  const double elbow_flexion_deg = 15.0 + 0.4 * std::max(0.0, shoulder_flexion_deg);
-  const double upper_arm_deg = shoulder_flexion_deg - trunk_pitch_deg;
+  // The same swing as motion.glb's arms.
+  const motion::ArmSwing swing = motion::arm_swing(same_side_hip_deg);
+  const double upper_arm_deg = swing.shoulder_flexion_deg - trunk_pitch_deg;
   StickArm result;
   result.shoulder = shoulder;
   result.elbow = shoulder + down_at(upper_arm_deg) * (0.186 * height_m);
-  result.hand = result.elbow + down_at(upper_arm_deg + elbow_flexion_deg) * (0.25 * height_m);
+  result.hand = result.elbow + down_at(upper_arm_deg + swing.elbow_flexion_deg) * (0.25 * height_m);
   return result;
 }
 

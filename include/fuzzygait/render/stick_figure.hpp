@@ -26,7 +26,7 @@ struct StickFigure {
 
 // Proportions after Winter (2009), Table 4.1 (fractions of body height H), with H = leg length / 0.53:
 // hip to shoulder 0.288 H, shoulder to head centre 0.12 H, head radius 0.065 H, upper arm 0.186 H,
-// forearm with hand 0.25 H. The arms swing opposite to the leg of their side.
+// forearm with hand 0.25 H. The arms swing as motion::arm_swing() says (as in motion.glb).
 StickFigure stick_figure(const motion::Frame& frame, const body::SegmentLengths& body);
 
 }  // namespace fuzzygait::render
