@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   CLI::App app{"fuzzygait: human walks driven by fuzzy controllers an animator can read"};
   app.require_subcommand(1);
   add_fuzzy_commands(app);
+  add_analyze_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -21,22 +21,30 @@ void merge_short_runs(std::vector<char>& flags, std::size_t min_frames) {
   }
 }
 
-// Contact of one foot point: low relative to the local ground and slow.
-std::vector<char> point_contact(const std::vector<Vec2>& path, double fps, const ContactDetection& s) {
-  const std::size_t n = path.size();
+// Contact of one foot point: low relative to the local ground (its lowest height nearby) and slow.
+std::vector<char> point_contact(std::span<const double> height, std::span<const double> speed, double fps,
+                                const ContactDetection& s) {
+  const std::size_t n = height.size();
   const auto window = static_cast<std::size_t>(std::lround(s.ground_window_s * fps));
   std::vector<char> flags(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t lo = i > window ? i - window : 0;
     const std::size_t hi = std::min(n - 1, i + window);
-    double ground = path[lo].y;
-    for (std::size_t j = lo; j <= hi; ++j) ground = std::min(ground, path[j].y);
-    const std::size_t a = i > 0 ? i - 1 : i;
-    const std::size_t b = i + 1 < n ? i + 1 : i;
-    const double speed = b > a ? std::abs(path[b].x - path[a].x) * fps / static_cast<double>(b - a) : 0.0;
-    flags[i] = static_cast<char>(path[i].y - ground <= s.height_above_ground_m && speed <= s.speed_m_per_s);
+    const double ground = *std::min_element(height.begin() + static_cast<std::ptrdiff_t>(lo),
+                                            height.begin() + static_cast<std::ptrdiff_t>(hi) + 1);
+    flags[i] = static_cast<char>(height[i] - ground <= s.height_above_ground_m && speed[i] <= s.speed_m_per_s);
   }
   return flags;
+}
+
+// Central-difference horizontal speed of a sagittal path.
+double horizontal_speed(const Clip& clip, int side, Vec2 LegFrame::*point, std::size_t i) {
+  const std::size_t n = clip.frames.size();
+  const std::size_t a = i > 0 ? i - 1 : i;
+  const std::size_t b = i + 1 < n ? i + 1 : i;
+  if (b == a) return 0.0;
+  const double dx = (clip.frames[b].legs[side].*point).x - (clip.frames[a].legs[side].*point).x;
+  return std::abs(dx) * clip.fps / static_cast<double>(b - a);
 }
 
 }  // namespace
@@ -66,21 +74,34 @@ std::vector<Stride> strides_of(const LegEvents& events, int side) {
   return strides;
 }
 
+std::vector<char> detect_foot_contact(std::span<const FootSample> samples, double fps,
+                                      const ContactDetection& settings) {
+  const std::size_t n = samples.size();
+  std::vector<double> ankle_h(n), ankle_v(n), ball_h(n), ball_v(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    ankle_h[i] = samples[i].ankle_height_m;
+    ankle_v[i] = samples[i].ankle_speed_m_per_s;
+    ball_h[i] = samples[i].ball_height_m;
+    ball_v[i] = samples[i].ball_speed_m_per_s;
+  }
+  const auto by_ankle = point_contact(ankle_h, ankle_v, fps, settings);
+  const auto by_ball = point_contact(ball_h, ball_v, fps, settings);
+  std::vector<char> contact(n);
+  for (std::size_t i = 0; i < n; ++i) contact[i] = static_cast<char>(by_ankle[i] || by_ball[i]);
+  merge_short_runs(contact, static_cast<std::size_t>(std::max(1L, std::lround(settings.min_run_s * fps))));
+  return contact;
+}
+
 void detect_contacts(Clip& clip, const ContactDetection& settings) {
   const std::size_t n = clip.frames.size();
-  if (n == 0) return;
-  const auto min_run = static_cast<std::size_t>(std::max(1L, std::lround(settings.min_run_s * clip.fps)));
   for (int side = 0; side < 2; ++side) {
-    std::vector<Vec2> ankle(n), ball(n);
+    std::vector<FootSample> samples(n);
     for (std::size_t i = 0; i < n; ++i) {
-      ankle[i] = clip.frames[i].legs[side].ankle;
-      ball[i] = clip.frames[i].legs[side].ball;
+      const LegFrame& leg = clip.frames[i].legs[side];
+      samples[i] = {leg.ankle.y, horizontal_speed(clip, side, &LegFrame::ankle, i), leg.ball.y,
+                    horizontal_speed(clip, side, &LegFrame::ball, i)};
     }
-    const auto by_ankle = point_contact(ankle, clip.fps, settings);
-    const auto by_ball = point_contact(ball, clip.fps, settings);
-    std::vector<char> contact(n);
-    for (std::size_t i = 0; i < n; ++i) contact[i] = static_cast<char>(by_ankle[i] || by_ball[i]);
-    merge_short_runs(contact, min_run);
+    const auto contact = detect_foot_contact(samples, clip.fps, settings);
     for (std::size_t i = 0; i < n; ++i) clip.frames[i].legs[side].contact = contact[i] != 0;
   }
 }

@@ -4,6 +4,7 @@
 // way from then on (gait_facts.md, "define and compute them the same way on reference and output").
 #include <array>
 #include <cstddef>
+#include <span>
 #include <vector>
 
 #include "fuzzygait/motion/clip.hpp"
@@ -40,6 +41,15 @@ struct ContactDetection {
   double ground_window_s = 0.3;         // short enough that a slope's rise does not lift the ground
   double min_run_s = 0.06;
 };
+
+// Per frame, the two points of one foot the detection looks at: heights (m, up) and horizontal speeds (m/s).
+struct FootSample {
+  double ankle_height_m = 0.0, ankle_speed_m_per_s = 0.0;
+  double ball_height_m = 0.0, ball_speed_m_per_s = 0.0;
+};
+
+// Contact flags of one foot over a clip (1 = supporting).
+std::vector<char> detect_foot_contact(std::span<const FootSample> samples, double fps, const ContactDetection& settings = {});
 
 // Sets every frame's contact flags from the leg point positions.
 void detect_contacts(Clip& clip, const ContactDetection& settings = {});
