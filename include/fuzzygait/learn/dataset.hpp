@@ -23,8 +23,8 @@ struct Dataset {
   void add_row(std::span<const double> x, double target);
 };
 
-// Reads FLD text with input_count inputs and one output (input_count + 1 columns). Every malformed
-// line is reported (file:line:column): a wrong number of columns, a value that is not a finite number.
+// Reads FLD text (fuzzy::read_fld) with input_count inputs and one output (input_count + 1 columns).
+// Every problem is reported with file:line: a wrong number of columns, a value that is not a finite number.
 Result<Dataset> read_fld(std::string_view text, std::string_view file_name, std::size_t input_count);
 Result<Dataset> read_fld_file(const std::filesystem::path& path, std::size_t input_count);
 // FLD text with every digit needed to read the same doubles back.
