@@ -53,7 +53,7 @@ LegIkSolution solve_leg_ik(const SegmentLengths& s, Vec2 hip, double trunk_pitch
   LegIkSolution solution;
   double t_thigh = t_target;
   double knee = 0.0;
-  if (reach > longest) {
+  if (!(reach <= longest)) {  // also a non-finite target: reported, never a hidden NaN pose
     solution.reachable = false;
   } else if (reach < shortest || reach <= 0.0) {
     solution.reachable = reach >= shortest;  // equal thigh and shank fold exactly onto the hip

@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
+#include <utility>
 
 #include "fuzzygait/body/anthropometry.hpp"
 #include "fuzzygait/body/kinematics.hpp"
@@ -116,6 +118,31 @@ TEST(InverseKinematics, KeepsAPlantedHeelFixedWhileThePelvisMoves) {
     EXPECT_NEAR(p.heel.x, heel.x, 1e-9);
     EXPECT_NEAR(p.heel.y, heel.y, 1e-9);
     EXPECT_NEAR(p.ball.y, 0.0, 1e-9);
+  }
+}
+
+TEST(InverseKinematics, ANonFiniteTargetIsFlaggedUnreachable) {
+  const SegmentLengths s;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(solve_leg_ik(s, {0.0, 1.0}, 0.0, {nan, 0.0}, 0.0).reachable);
+  EXPECT_FALSE(solve_leg_ik(s, {0.0, 1.0}, 0.0, {0.0, -std::numeric_limits<double>::infinity()}, 0.0).reachable);
+}
+
+TEST(InverseKinematics, OddProportionsRoundTripToo) {
+  // Long thighs on short shanks and the reverse (the gait matrix uses both).
+  for (const auto& [thigh, shank] : {std::pair{0.55, 0.35}, std::pair{0.33, 0.52}}) {
+    const auto s = build_segments_from_lengths(thigh, shank, 0.26);
+    ASSERT_TRUE(s.ok());
+    const Vec2 hip{0.0, 0.8};
+    for (double knee = 0.05; knee < 2.5; knee += 0.1) {
+      const LegAngles pose{0.3, knee, -0.1, 0.0};
+      const LegPoints p = leg_points(*s, hip, 0.0, pose);
+      const auto ik = solve_leg_ik(*s, hip, 0.0, p.ankle, sole_pitch(0.0, pose));
+      ASSERT_TRUE(ik.reachable) << knee;
+      EXPECT_NEAR(ik.angles.knee, knee, 1e-9);
+      EXPECT_NEAR(ik.angles.hip, 0.3, 1e-9);
+      EXPECT_NEAR(ik.angles.ankle, -0.1, 1e-9);
+    }
   }
 }
 
