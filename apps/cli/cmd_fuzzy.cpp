@@ -2,6 +2,7 @@
 // canonical form, or list every problem in it.
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -10,6 +11,7 @@
 
 #include "cli_errors.hpp"
 #include "commands.hpp"
+#include "fuzzygait/fuzzy/batch.hpp"
 #include "fuzzygait/fuzzy/controller.hpp"
 #include "fuzzygait/fuzzy/fld.hpp"
 #include "fuzzygait/fuzzy/fll.hpp"
@@ -44,26 +46,11 @@ void emit(const std::string& text, const std::string& output_path) {
   if (const auto problem = io::write_file_atomically(output_path, text); !problem.empty()) throw UsageError(problem);
 }
 
-// The rows to evaluate: a dataset's input columns (matched by name), or a full grid over the input ranges.
-std::vector<std::vector<double>> input_rows(const Engine& engine, const std::string& data_path, int grid) {
-  std::vector<std::vector<double>> rows;
+Dataset input_rows(const Engine& engine, const std::string& data_path, int grid) {
   if (!data_path.empty()) {
     auto dataset = read_fld(read_text_file(data_path), data_path);
     if (!dataset) throw InputError(dataset.errors());
-    std::vector<std::size_t> columns;
-    for (const auto& input : engine.inputs) {
-      std::size_t c = 0;
-      while (c < dataset->names.size() && dataset->names[c] != input.name) ++c;
-      if (c == dataset->names.size())
-        throw InputError(Diagnostics{{data_path, 1, 1, "expected a column for input variable `" + input.name + "`"}});
-      columns.push_back(c);
-    }
-    for (const auto& row : dataset->rows) {
-      std::vector<double> values;
-      for (const std::size_t c : columns) values.push_back(row[c]);
-      rows.push_back(std::move(values));
-    }
-    return rows;
+    return std::move(dataset).value();
   }
   double total = 1;
   for (std::size_t i = 0; i < engine.inputs.size(); ++i) total *= grid;
@@ -71,21 +58,7 @@ std::vector<std::vector<double>> input_rows(const Engine& engine, const std::str
   for (const auto& input : engine.inputs)
     if (!std::isfinite(input.minimum) || !std::isfinite(input.maximum))
       throw UsageError("--grid needs finite ranges, but input `" + input.name + "` has an infinite one");
-  std::vector<std::size_t> at(engine.inputs.size(), 0);
-  for (std::size_t r = 0; r < static_cast<std::size_t>(total); ++r) {
-    std::vector<double> values;
-    for (std::size_t i = 0; i < engine.inputs.size(); ++i) {
-      const auto& input = engine.inputs[i];
-      const double step = grid > 1 ? (input.maximum - input.minimum) / (grid - 1) : 0.0;
-      values.push_back(input.minimum + static_cast<double>(at[i]) * step);
-    }
-    rows.push_back(std::move(values));
-    for (std::size_t i = engine.inputs.size(); i-- > 0;) {  // last input varies fastest
-      if (++at[i] < static_cast<std::size_t>(grid)) break;
-      at[i] = 0;
-    }
-  }
-  return rows;
+  return grid_dataset(engine, grid);
 }
 
 struct EvalOptions {
@@ -100,22 +73,10 @@ void run_eval(const EvalOptions& options) {
   const Engine engine = load_engine(options.fll);
   auto controller = Controller::build(engine, BuildOptions{options.exact});
   if (!controller) throw InputError(controller.errors());
-  Dataset result;
-  for (const auto& input : engine.inputs) result.names.push_back(input.name);
-  for (const auto& output : engine.outputs) result.names.push_back(output.name);
-  auto workspace = controller->make_workspace();
-  // fuzzylite's lock-previous keeps the last finite value, so carry that between rows.
-  std::vector<double> previous(engine.outputs.size(), kNaN), outputs(engine.outputs.size());
-  for (const auto& inputs : input_rows(engine, options.data, options.grid)) {
-    outputs = previous;
-    controller->evaluate(inputs, outputs, workspace);
-    for (std::size_t o = 0; o < outputs.size(); ++o)
-      if (std::isfinite(outputs[o])) previous[o] = outputs[o];
-    std::vector<double> row = inputs;
-    row.insert(row.end(), outputs.begin(), outputs.end());
-    result.rows.push_back(std::move(row));
-  }
-  emit(write_fld(result, options.decimals), options.output);
+  const std::string data_name = options.data.empty() ? "<grid>" : options.data;
+  auto result = evaluate_dataset(engine, *controller, input_rows(engine, options.data, options.grid), data_name);
+  if (!result) throw InputError(result.errors());
+  emit(write_fld(*result, options.decimals), options.output);
 }
 
 void run_check(const std::string& path) {

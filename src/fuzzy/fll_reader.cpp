@@ -1,5 +1,6 @@
 // FLL reader: line based `key: value` pairs in sections (Engine, InputVariable, OutputVariable, RuleBlock).
 // Keeps reading after a problem so that one run reports all of them.
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <fstream>
@@ -58,8 +59,11 @@ class Reader {
       read_line(text_.substr(start, end - start), line_number);
       start = end + 1;
     }
-    Diagnostics semantic = check_engine(engine_, file_);
-    diagnostics_.insert(diagnostics_.end(), semantic.begin(), semantic.end());
+    // A line the reader already complained about is not reported again by the semantic checks.
+    std::vector<std::size_t> reported;
+    for (const auto& d : diagnostics_) reported.push_back(d.line);
+    for (auto& d : check_engine(engine_, file_))
+      if (std::find(reported.begin(), reported.end(), d.line) == reported.end()) diagnostics_.push_back(std::move(d));
     if (!diagnostics_.empty()) return diagnostics_;
     return std::move(engine_);
   }
@@ -396,6 +400,17 @@ class Reader {
       if (const auto threshold = read_number(words[next], line, "a threshold")) activation.threshold = *threshold;
       ++next;
     };
+    const std::size_t given = words.size() - 1;
+    // fuzzylite 6 refuses other counts: First/Last take none or both, Highest/Lowest exactly one.
+    const bool first_or_last = activation.type == ActivationType::First || activation.type == ActivationType::Last;
+    const bool ranked = activation.type == ActivationType::Highest || activation.type == ActivationType::Lowest;
+    if ((first_or_last && given != 0 && given != 2) || (ranked && given != 1)) {
+      error(line, value_column, std::string("expected `") + std::string(to_string(activation.type)) +
+                                    (ranked ? " NUMBER_OF_RULES`" : "` or `" + std::string(to_string(activation.type)) +
+                                                                        " NUMBER_OF_RULES THRESHOLD`") +
+                                    ", found `" + std::string(value) + "`");
+      return;
+    }
     switch (activation.type) {
       case ActivationType::First: case ActivationType::Last:
         take_count();

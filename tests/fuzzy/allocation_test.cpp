@@ -1,0 +1,63 @@
+// Evaluation allocates nothing: the global operator new is replaced by a counter for this binary.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "fuzzygait/fuzzy/batch.hpp"
+#include "fuzzygait/fuzzy/controller.hpp"
+#include "fuzzygait/fuzzy/fll.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}
+
+void* operator new(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace fuzzygait::fuzzy {
+namespace {
+
+class NoAllocation : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(NoAllocation, DuringEvaluation) {
+  const std::string path = std::string("/usr/share/doc/fuzzylite/examples/") + GetParam();
+  auto engine = read_fll_file(path);
+  ASSERT_TRUE(engine.ok()) << to_string(engine.errors());
+  for (const bool exact : {false, true}) {
+    auto controller = Controller::build(*engine, BuildOptions{exact});
+    ASSERT_TRUE(controller.ok()) << to_string(controller.errors());
+    const Dataset grid = grid_dataset(*engine, engine->inputs.size() > 1 ? 12 : 150);
+    auto ws = controller->make_workspace();
+    std::vector<double> outputs(controller->output_count(), kNaN);
+    const long before = g_allocations.load();
+    for (const auto& row : grid.rows) controller->evaluate(row, outputs, ws);
+    EXPECT_EQ(g_allocations.load() - before, 0) << path << (exact ? " (exact)" : "");
+  }
+}
+
+TEST(AllocationCounter, CountsAllocations) {
+  const long before = g_allocations.load();
+  auto* p = new std::vector<double>(100);
+  delete p;
+  EXPECT_GE(g_allocations.load() - before, 2) << "the counter must see allocations, or the tests above prove nothing";
+}
+
+// Sampled Mamdani, Takagi-Sugeno with Function terms, Linear terms, rules on outputs, Tsukamoto, Discrete.
+INSTANTIATE_TEST_SUITE_P(ShippedEngines, NoAllocation,
+                         ::testing::Values("mamdani/SimpleDimmer.fll", "mamdani/octave/investment_portfolio.fll",
+                                           "takagi-sugeno/approximation.fll", "mamdani/SimpleDimmerChained.fll",
+                                           "takagi-sugeno/octave/linear_tip_calculator.fll", "tsukamoto/tsukamoto.fll",
+                                           "mamdani/Laundry.fll", "hybrid/tipper.fll", "mamdani/AllTerms.fll"));
+
+}  // namespace
+}  // namespace fuzzygait::fuzzy
