@@ -23,8 +23,8 @@ void append_value(std::string& out, double value) {
 }  // namespace
 
 std::array<JointCurves, 2> leg_curves(const Clip& clip, const GaitEvents& events) {
-  return {mean_joint_curves(clip, kLeft, strides_of(events.legs[kLeft], kLeft)),
-          mean_joint_curves(clip, kRight, strides_of(events.legs[kRight], kRight))};
+  return {mean_joint_curves(clip, kLeft, steady_strides(strides_of(events.legs[kLeft], kLeft))),
+          mean_joint_curves(clip, kRight, steady_strides(strides_of(events.legs[kRight], kRight)))};
 }
 
 std::string format_curves_csv(const std::array<JointCurves, 2>& legs) {

@@ -6,9 +6,12 @@
 namespace fuzzygait::motion {
 namespace {
 
-// Flips runs of equal flags shorter than `min_frames` that lie between two runs of the other value.
+// Flips runs of equal flags shorter than `min_frames` that lie between two runs of the other value. A
+// flipped run merges with its neighbours, so the scan resumes at the merged run's start: a one-frame
+// swing right after a flickering contact is then part of a long swing, not flipped on its own.
 void merge_short_runs(std::vector<char>& flags, std::size_t min_frames) {
   std::size_t start = 0;
+  std::size_t previous_start = 0;
   while (start < flags.size()) {
     std::size_t end = start;
     while (end < flags.size() && flags[end] == flags[start]) ++end;
@@ -16,7 +19,10 @@ void merge_short_runs(std::vector<char>& flags, std::size_t min_frames) {
     if (inside && end - start < min_frames) {
       std::fill(flags.begin() + static_cast<std::ptrdiff_t>(start), flags.begin() + static_cast<std::ptrdiff_t>(end),
                 static_cast<char>(!flags[start]));
+      start = previous_start;
+      continue;
     }
+    previous_start = start;
     start = end;
   }
 }
@@ -90,6 +96,19 @@ std::vector<char> detect_foot_contact(std::span<const FootSample> samples, doubl
   for (std::size_t i = 0; i < n; ++i) contact[i] = static_cast<char>(by_ankle[i] || by_ball[i]);
   merge_short_runs(contact, static_cast<std::size_t>(std::max(1L, std::lround(settings.min_run_s * fps))));
   return contact;
+}
+
+std::vector<Stride> steady_strides(std::vector<Stride> strides) {
+  if (strides.empty()) return strides;
+  std::vector<std::size_t> lengths;
+  for (const Stride& s : strides) lengths.push_back(s.end_frame - s.begin_frame);
+  std::nth_element(lengths.begin(), lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2), lengths.end());
+  const auto typical = static_cast<double>(lengths[lengths.size() / 2]);
+  std::erase_if(strides, [typical](const Stride& s) {
+    const auto length = static_cast<double>(s.end_frame - s.begin_frame);
+    return length < typical * 2.0 / 3.0 || length > typical * 1.5;
+  });
+  return strides;
 }
 
 void detect_contacts(Clip& clip, const ContactDetection& settings) {

@@ -25,19 +25,18 @@ std::vector<Strike> merged_strikes(const GaitEvents& events) {
 }
 
 void measure_steps(const Clip& clip, const std::vector<Strike>& strikes, GaitMetrics& out) {
+  std::vector<double> step_times;
   for (std::size_t k = 1; k < strikes.size(); ++k) {
     if (strikes[k].side == strikes[k - 1].side) continue;
     const double ahead = clip.frames[strikes[k].frame].legs[strikes[k].side].heel.x;
     const double behind = clip.frames[strikes[k - 1].frame].legs[strikes[k - 1].side].heel.x;
     out.step_lengths_m.push_back(ahead - behind);
+    step_times.push_back(clip.frames[strikes[k].frame].time_s - clip.frames[strikes[k - 1].frame].time_s);
   }
   out.median_step_m = median(out.step_lengths_m);
-  if (strikes.size() >= 2) {
-    const double span_s = clip.frames[strikes.back().frame].time_s - clip.frames[strikes.front().frame].time_s;
-    out.cadence_steps_per_min = span_s > 0.0 ? 60.0 * static_cast<double>(strikes.size() - 1) / span_s : kNaN;
-  } else {
-    out.cadence_steps_per_min = kNaN;
-  }
+  // From the median step time, so that a capture's pauses and turns do not dilute it.
+  const double step_s = median(std::move(step_times));
+  out.cadence_steps_per_min = step_s > 0.0 ? 60.0 / step_s : kNaN;
 }
 
 // Range of root height over the stride after removing the straight line from its start to its end,
@@ -60,7 +59,7 @@ double detrended_range(const Clip& clip, const Stride& stride) {
 void measure_strides(const Clip& clip, const GaitEvents& events, GaitMetrics& out) {
   std::vector<double> excursions;
   for (int side = 0; side < 2; ++side) {
-    const auto strides = strides_of(events.legs[side], side);
+    const auto strides = steady_strides(strides_of(events.legs[side], side));
     out.stride_count[side] = static_cast<int>(strides.size());
     std::vector<double> stance, knee_peaks;
     for (const Stride& s : strides) {

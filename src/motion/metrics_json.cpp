@@ -47,8 +47,8 @@ WalkReport make_walk_report(const Clip& clip, const TerrainPolyline* terrain) {
   const GaitEvents events = events_from_contacts(clip);
   report.gait = measure_gait(clip, events);
   if (terrain != nullptr) report.checks = check_physics(clip, *terrain);
-  const auto left_strides = strides_of(events.legs[kLeft], kLeft);
-  const auto right_strides = strides_of(events.legs[kRight], kRight);
+  const auto left_strides = steady_strides(strides_of(events.legs[kLeft], kLeft));
+  const auto right_strides = steady_strides(strides_of(events.legs[kRight], kRight));
   const JointCurves left = mean_joint_curves(clip, kLeft, left_strides);
   const JointCurves right = mean_joint_curves(clip, kRight, right_strides);
   const JointCurves& reference = winter2009_stride();

@@ -2,6 +2,8 @@
 
 #include <array>
 
+#include "fuzzygait/motion/gltf_writer.hpp"
+
 namespace fuzzygait::motion {
 namespace {
 
@@ -83,10 +85,11 @@ AnimatedSkeleton build_animated_skeleton(const Clip& clip, const Skeleton3dSetti
       x[ids.leg[side]] = leg.knee_deg;
       x[ids.foot[side]] = -leg.ankle_deg;
       x[ids.toe[side]] = -leg.ball_deg;
-      // The arm swings forward with the opposite thigh; relative to the trunk, like the legs.
-      const LegFrame& opposite = frame.legs[1 - side];
-      x[ids.arm[side]] = -settings.arm_swing_gain * (opposite.hip_deg - frame.trunk_pitch_deg);
-      x[ids.fore_arm[side]] = -settings.elbow_flexion_deg;
+      // The same arm swing as motion.glb and the stick figure (gltf_writer.hpp); flexion is forward, so a
+      // negative X rotation, as for the hip.
+      const ArmSwing swing = arm_swing(leg.hip_deg);
+      x[ids.arm[side]] = -swing.shoulder_flexion_deg;
+      x[ids.fore_arm[side]] = -swing.elbow_flexion_deg;
     }
   }
   out.local_rotation.reserve(out.local_x_deg.size());

@@ -6,6 +6,7 @@
 
 #include "fuzzygait/motion/bvh_writer.hpp"
 #include "fuzzygait/motion/gait_metrics.hpp"
+#include "fuzzygait/motion/reference_curves.hpp"
 #include "motion/synthetic_walk.hpp"
 #include "support/paths.hpp"
 
@@ -57,23 +58,133 @@ TEST(CaptureExtraction, OurOwnBvhComesBackWithTheSameAngles) {
 struct CaptureFigures {
   const char* file;
   double unit_m;
+  bool level;
 };
 
+// README (../shared/mocap): medians per clip of stance 56-68 % of the stride, step 0.54-0.78 leg lengths,
+// swing knee peak 61-73 deg on the level. Our detector gives 57-62 %, 0.57-0.79 L and 62-68 deg.
 TEST(CaptureExtraction, SharedCapturesGiveTheReadmesFigures) {
-  for (const CaptureFigures c : {CaptureFigures{"cmu_02_01_walk.bvh", 0.056444}, CaptureFigures{"snu_walk_normal.bvh", 0.01},
-                                 CaptureFigures{"snu_walk_slow.bvh", 0.01}, CaptureFigures{"snu_walk_fast.bvh", 0.01},
-                                 CaptureFigures{"snu_slope_up_and_down.bvh", 0.01}, CaptureFigures{"snu_slope_10deg.bvh", 1.0}}) {
+  for (const CaptureFigures c :
+       {CaptureFigures{"cmu_02_01_walk.bvh", 0.056444, true}, CaptureFigures{"snu_walk_normal.bvh", 0.01, true},
+        CaptureFigures{"snu_walk_slow.bvh", 0.01, true}, CaptureFigures{"snu_walk_fast.bvh", 0.01, true},
+        CaptureFigures{"snu_slope_up_and_down.bvh", 0.01, false}, CaptureFigures{"snu_slope_10deg.bvh", 1.0, false}}) {
+    SCOPED_TRACE(c.file);
     const BvhClip bvh = read_capture(c.file);
     const auto extracted = extract_sagittal(bvh);
-    ASSERT_TRUE(extracted.ok()) << c.file << to_string(extracted.errors());
-    EXPECT_DOUBLE_EQ(extracted->unit_m, c.unit_m) << c.file;
+    ASSERT_TRUE(extracted.ok()) << to_string(extracted.errors());
+    EXPECT_DOUBLE_EQ(extracted->unit_m, c.unit_m);
     const Clip& clip = extracted->clip;
+    EXPECT_NEAR(clip.body.leg_length_m(), 0.88, 0.06);
     const GaitMetrics m = measure_gait(clip, events_from_contacts(clip));
-    std::printf("%s: leg %.3f strides %d/%d stance %.3f/%.3f knee peak %.1f/%.1f step %.3f cadence %.1f speed %.2f\n",
-                c.file, clip.body.leg_length_m(), m.stride_count[0], m.stride_count[1], m.stance_fraction[0],
-                m.stance_fraction[1], m.swing_knee_peak_deg[0], m.swing_knee_peak_deg[1], m.median_step_m,
-                m.cadence_steps_per_min, m.speed_m_per_s);
+    for (int side = 0; side < 2; ++side) {
+      EXPECT_GE(m.stride_count[side], 2);
+      EXPECT_GE(m.stance_fraction[side], 0.55);
+      EXPECT_LE(m.stance_fraction[side], c.level ? 0.68 : 0.70);
+      if (c.level) {
+        EXPECT_GE(m.swing_knee_peak_deg[side], 61.0);
+        EXPECT_LE(m.swing_knee_peak_deg[side], 73.0);
+      } else {
+        EXPECT_GE(m.swing_knee_peak_deg[side], 50.0);
+      }
+    }
+    const double step_leg_lengths = m.median_step_m / clip.body.leg_length_m();
+    EXPECT_GE(step_leg_lengths, c.level ? 0.54 : 0.4);
+    EXPECT_LE(step_leg_lengths, 0.82);
+    EXPECT_GT(m.cadence_steps_per_min, 80.0);
+    EXPECT_LT(m.cadence_steps_per_min, 130.0);
   }
+}
+
+TEST(CaptureExtraction, TheLevelKneeCurveLooksLikeWintersAndAStandingPoseReadsNearZero) {
+  const BvhClip bvh = read_capture("cmu_02_01_walk.bvh");
+  const auto extracted = extract_sagittal(bvh);
+  ASSERT_TRUE(extracted.ok());
+  const Clip& clip = extracted->clip;
+  const GaitEvents events = events_from_contacts(clip);
+  for (int side = 0; side < 2; ++side) {
+    const auto curves = mean_joint_curves(clip, side, steady_strides(strides_of(events.legs[side], side)));
+    const auto knee = compare_curves(curves.knee, winter2009_stride().knee);
+    EXPECT_GT(knee.r, 0.9) << side;
+    EXPECT_LT(knee.rmse_deg, 15.0) << side;
+  }
+  // The SNU actor stands still at the end of the clip.
+  const BvhClip snu = read_capture("snu_walk_normal.bvh");
+  const auto standing = extract_sagittal(snu);
+  ASSERT_TRUE(standing.ok());
+  const Frame& last = standing->clip.frames.back();
+  for (const LegFrame& leg : last.legs) {
+    EXPECT_LT(std::abs(leg.knee_deg), 15.0);
+    EXPECT_LT(std::abs(leg.hip_deg), 15.0);
+    EXPECT_LT(std::abs(leg.ankle_deg), 15.0);
+  }
+}
+
+TEST(CaptureExtraction, TheUnitIsGuessedFromTheLegLengthOrGiven) {
+  EXPECT_DOUBLE_EQ(guess_unit_m(0.9), 1.0);
+  EXPECT_DOUBLE_EQ(guess_unit_m(91.0), 0.01);
+  EXPECT_DOUBLE_EQ(guess_unit_m(15.3), 0.056444);
+  EXPECT_DOUBLE_EQ(guess_unit_m(880.0), 0.001);
+  EXPECT_DOUBLE_EQ(guess_unit_m(34.0), 0.0254);
+  const BvhClip bvh = read_capture("snu_slope_10deg.bvh");
+  CaptureSettings settings;
+  settings.unit_m = 0.5;
+  const auto extracted = extract_sagittal(bvh, settings);
+  ASSERT_TRUE(extracted.ok());
+  EXPECT_NEAR(extracted->clip.body.leg_length_m(), 0.5 * 0.91, 0.03);
+}
+
+// A Mixamo-style hierarchy: namespaced names, "LeftUpLeg" etc., and one joint renamed beyond the rules.
+std::string mixamo_like(const Clip& clip) {
+  std::string text = format_bvh(clip);
+  for (const char* name : {"Hips", "LeftUpLeg", "LeftLeg", "LeftFoot", "RightUpLeg", "RightLeg", "RightFoot",
+                           "RightToeBase", "Spine", "Neck", "Head"}) {
+    const std::string from = "JOINT " + std::string(name) + "\n";
+    const auto at = text.find(from);
+    if (at != std::string::npos) text.replace(at, from.size(), "JOINT mixamorig:" + std::string(name) + "\n");
+  }
+  text.replace(text.find("ROOT Hips"), 9, "ROOT mixamorig:Hips");
+  text.replace(text.find("JOINT LeftToeBase"), 17, "JOINT Zeh_L_custom");
+  return text;
+}
+
+TEST(CaptureExtraction, MixamoNamesMapByRuleAndAnOverrideMapsTheRest) {
+  const Clip clip = testing::make_synthetic_walk({});
+  const auto bvh = parse_bvh(mixamo_like(clip), "mixamo.bvh");
+  ASSERT_TRUE(bvh.ok()) << to_string(bvh.errors());
+  const auto unmapped = extract_sagittal(*bvh);
+  ASSERT_FALSE(unmapped.ok());
+  const std::string message = to_string(unmapped.errors());
+  EXPECT_NE(message.find("no joint found for the role 'left_ball' (map one with --map left_ball=JOINT)"),
+            std::string::npos) << message;
+  EXPECT_EQ(unmapped.errors().size(), 1u) << message;
+  CaptureSettings settings;
+  settings.mapping = {{"left_ball", "Zeh_L_custom"}};
+  const auto mapped = extract_sagittal(*bvh, settings);
+  ASSERT_TRUE(mapped.ok()) << to_string(mapped.errors());
+  EXPECT_NEAR(mapped->clip.frames[40].legs[kLeft].knee_deg, clip.frames[40].legs[kLeft].knee_deg, 0.01);
+  settings.mapping = {{"left_toe", "Zeh_L_custom"}, {"left_ball", "Nope"}};
+  const auto bad = extract_sagittal(*bvh, settings);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(to_string(bad.errors()).find("mapping: unknown role 'left_toe'"), std::string::npos);
+  EXPECT_NE(to_string(bad.errors()).find("mapping: left_ball=Nope: no joint named 'Nope'"), std::string::npos);
+}
+
+TEST(CaptureExtraction, BipedAndCmuNamingSchemesMap) {
+  BvhClip bvh;
+  for (const char* name : {"Bip01", "Bip01 Spine", "Bip01 Neck", "Bip01 L Thigh", "Bip01 L Calf", "Bip01 L Foot",
+                           "Bip01 L Toe0", "Bip01 R Thigh", "Bip01 R Calf", "Bip01 R Foot", "Bip01 R Toe0"}) {
+    bvh.joints.push_back({name, bvh.joints.empty() ? -1 : 0, {}, {}, 0, false, {}});
+  }
+  const auto map = map_capture_joints(bvh);
+  ASSERT_TRUE(map.ok()) << to_string(map.errors());
+  EXPECT_EQ((*map)[CaptureRole::kLeftKnee], 4);
+  EXPECT_EQ((*map)[CaptureRole::kRightBall], 10);
+  EXPECT_EQ((*map)[CaptureRole::kTrunkTop], 2);
+  const BvhClip cmu = read_capture("cmu_02_01_walk.bvh");
+  const auto cmu_map = map_capture_joints(cmu);
+  ASSERT_TRUE(cmu_map.ok());
+  EXPECT_EQ(cmu.joints[static_cast<std::size_t>((*cmu_map)[CaptureRole::kLeftHip])].name, "LeftUpLeg");
+  EXPECT_EQ(cmu.joints[static_cast<std::size_t>((*cmu_map)[CaptureRole::kLeftBall])].name, "LeftToeBase");
 }
 
 }  // namespace

@@ -31,6 +31,9 @@ struct Stride {
 GaitEvents events_from_contacts(const Clip& clip);
 // Strides of one leg, in order; only complete ones (heel strike, toe off, heel strike).
 std::vector<Stride> strides_of(const LegEvents& events, int side);
+// The strides of steady walking: those lasting 2/3 to 3/2 of the median stride. A capture's pauses and
+// stops (a "stride" spanning a rest) would otherwise count; a steady synthesized walk keeps them all.
+std::vector<Stride> steady_strides(std::vector<Stride> strides);
 
 // Contact from foot kinematics, for captures: a foot point (ankle or ball) is in contact while it is
 // within `height_above_ground_m` of the local ground (its lowest height within +-`ground_window_s`) and

@@ -9,7 +9,8 @@
 //   *Foot      X = -ankle               (dorsiflexion lifts the toes)
 //   *ToeBase   X = -ball
 // The upper body (Spine, Neck, Head, shoulders, arms) is sized from a stature estimate, leg length /
-// 0.53 (Winter's hip height ratio), and the arms swing opposite to the legs.
+// 0.53 (Winter's hip height ratio), and the arms swing opposite to the legs as motion::arm_swing() says
+// (the same swing as motion.glb and the stick figure).
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -31,8 +32,6 @@ struct Skeleton3dSettings {
   // Distance between the hip joint centres, in leg lengths: 0.17 L is about 0.09 of stature
   // (Winter's tables put the hip joint centres about 0.09-0.10 H apart).
   double hip_width_leg_lengths = 0.17;
-  double arm_swing_gain = 0.5;       // shoulder flexion per degree of the opposite thigh's inclination
-  double elbow_flexion_deg = 15.0;   // a relaxed arm
 };
 
 struct AnimatedSkeleton {
