@@ -15,7 +15,9 @@ std::string metres(double value) {
   return text.str();
 }
 
-bool in_range(double value, double lo, double hi) { return std::isfinite(value) && value >= lo && value <= hi; }
+bool in_range(double value, double lo, double hi) {
+  return std::isfinite(value) && value >= lo && value <= hi;
+}
 
 void check_range(Diagnostics& problems, const char* name, double value, double lo, double hi) {
   if (in_range(value, lo, hi)) return;

@@ -6,8 +6,12 @@
 namespace fuzzygait::body {
 namespace {
 
-Vec2 sole_forward(double phi) { return {std::cos(phi), std::sin(phi)}; }
-Vec2 sole_normal(double phi) { return {-std::sin(phi), std::cos(phi)}; }
+Vec2 sole_forward(double phi) {
+  return {std::cos(phi), std::sin(phi)};
+}
+Vec2 sole_normal(double phi) {
+  return {-std::sin(phi), std::cos(phi)};
+}
 
 // The angle opposite side c in a triangle with sides a, b, c; the cosine is clamped so that rounding at
 // a straight or folded leg never yields NaN.

@@ -5,7 +5,9 @@
 namespace fuzzygait::world::detail {
 namespace {
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\n' || c == '\r';
+}
 
 // Offset just past the string whose opening quote is at `start` (or the end of an unterminated one).
 std::size_t skip_string(std::string_view text, std::size_t start) {
@@ -25,13 +27,27 @@ std::string decode_key(std::string_view raw) {
     }
     const char c = raw[++i];
     switch (c) {
-      case 'n': key += '\n'; break;
-      case 't': key += '\t'; break;
-      case 'r': key += '\r'; break;
-      case 'b': key += '\b'; break;
-      case 'f': key += '\f'; break;
-      case 'u': key += "\\u"; break;
-      default: key += c; break;
+      case 'n':
+        key += '\n';
+        break;
+      case 't':
+        key += '\t';
+        break;
+      case 'r':
+        key += '\r';
+        break;
+      case 'b':
+        key += '\b';
+        break;
+      case 'f':
+        key += '\f';
+        break;
+      case 'u':
+        key += "\\u";
+        break;
+      default:
+        key += c;
+        break;
     }
   }
   return key;
@@ -149,7 +165,9 @@ ValueLocation JsonLocations::find(const std::string& path) const {
   }
 }
 
-JsonLocations locate_json_values(std::string_view text) { return Locator(text).run(); }
+JsonLocations locate_json_values(std::string_view text) {
+  return Locator(text).run();
+}
 
 std::string child_path(const std::string& parent, const std::string& key) {
   return parent.empty() ? key : parent + "." + key;

@@ -22,8 +22,10 @@ void check_length(std::vector<SegmentProblem>& problems, const SceneSegment& s) 
 
 void check_slope(std::vector<SegmentProblem>& problems, const SceneSegment& s) {
   if (!(std::isfinite(s.slope_deg) && std::abs(s.slope_deg) < kMaxSlopeDeg)) {
-    problems.push_back({"degrees", "expected an inclination between -60 and 60 degrees (exclusive; + up, "
-                                   "- down), got " + number(s.slope_deg)});
+    problems.push_back({"degrees",
+                        "expected an inclination between -60 and 60 degrees (exclusive; + up, "
+                        "- down), got " +
+                            number(s.slope_deg)});
   }
   check_length(problems, s);
 }
@@ -34,8 +36,8 @@ void check_stairs(std::vector<SegmentProblem>& problems, const SceneSegment& s) 
                                     " m either way (+ up, - down), got " + number(s.rise_m)});
   }
   if (!(std::isfinite(s.run_m) && s.run_m > 0.0 && s.run_m <= kMaxStairRunM)) {
-    problems.push_back({"run", "expected a tread depth > 0 m and at most " + number(kMaxStairRunM) + " m, got " +
-                                   number(s.run_m)});
+    problems.push_back({"run", "expected a tread depth > 0 m and at most " + number(kMaxStairRunM) +
+                                   " m, got " + number(s.run_m)});
   }
   if (s.count < 1 || s.count > kMaxStairCount) {
     problems.push_back({"count", "expected 1 to " + std::to_string(kMaxStairCount) + " steps, got " +
@@ -47,9 +49,12 @@ void check_stairs(std::vector<SegmentProblem>& problems, const SceneSegment& s) 
 
 const char* to_string(SegmentType type) {
   switch (type) {
-    case SegmentType::kFlat: return "flat";
-    case SegmentType::kSlope: return "slope";
-    case SegmentType::kStairs: return "stairs";
+    case SegmentType::kFlat:
+      return "flat";
+    case SegmentType::kSlope:
+      return "slope";
+    case SegmentType::kStairs:
+      return "stairs";
   }
   return "unknown";
 }
@@ -57,24 +62,32 @@ const char* to_string(SegmentType type) {
 std::vector<SegmentProblem> check_segment(const SceneSegment& segment) {
   std::vector<SegmentProblem> problems;
   switch (segment.type) {
-    case SegmentType::kFlat: check_length(problems, segment); break;
-    case SegmentType::kSlope: check_slope(problems, segment); break;
-    case SegmentType::kStairs: check_stairs(problems, segment); break;
+    case SegmentType::kFlat:
+      check_length(problems, segment);
+      break;
+    case SegmentType::kSlope:
+      check_slope(problems, segment);
+      break;
+    case SegmentType::kStairs:
+      check_stairs(problems, segment);
+      break;
   }
   return problems;
 }
 
 long terrain_feature_count(const SceneDescription& scene) {
   long count = 2;
-  for (const auto& s : scene.segments) count += s.type == SegmentType::kStairs ? (s.count > 0 ? s.count : 0) : 1;
+  for (const auto& s : scene.segments)
+    count += s.type == SegmentType::kStairs ? (s.count > 0 ? s.count : 0) : 1;
   return count;
 }
 
 std::string check_scene_size(const SceneDescription& scene) {
   const long count = terrain_feature_count(scene);
   if (count <= kMaxTerrainFeatures) return {};
-  return "the scene has " + std::to_string(count) + " pieces of ground (flats, slopes, stair treads); at most " +
-         std::to_string(kMaxTerrainFeatures) + " are allowed";
+  return "the scene has " + std::to_string(count) +
+         " pieces of ground (flats, slopes, stair treads); at most " + std::to_string(kMaxTerrainFeatures) +
+         " are allowed";
 }
 
 }  // namespace fuzzygait::world

@@ -12,8 +12,8 @@
 namespace fuzzygait::world {
 namespace {
 
-using nlohmann::json;
 using detail::JsonLocations;
+using nlohmann::json;
 
 struct FieldSpec {
   const char* key;
@@ -72,7 +72,8 @@ class SceneReader {
   Result<SceneDescription> read() {
     if (text_.size() > kMaxSceneFileBytes) {
       return Diagnostics{{file_, 0, 0,
-                          "the file is " + std::to_string(text_.size()) + " bytes; scene files may be at most " +
+                          "the file is " + std::to_string(text_.size()) +
+                              " bytes; scene files may be at most " +
                               std::to_string(kMaxSceneFileBytes / (1024 * 1024)) + " MiB"}};
     }
     // nlohmann recurses once per nesting level: a deep enough text would overflow the stack.
@@ -118,7 +119,8 @@ class SceneReader {
       return;
     }
     for (const auto& [key, value] : root.items()) {
-      if (key != "segments") add(key, true, "unknown key " + in_quotes(key) + "; a scene has only \"segments\"");
+      if (key != "segments")
+        add(key, true, "unknown key " + in_quotes(key) + "; a scene has only \"segments\"");
     }
     const auto segments = root.find("segments");
     if (segments == root.end()) {
@@ -131,15 +133,17 @@ class SceneReader {
     }
     bool all_valid = true;
     for (std::size_t i = 0; i < segments->size(); ++i) all_valid &= read_segment((*segments)[i], i);
-    if (const std::string size = check_scene_size(scene_); all_valid && !size.empty()) add("segments", false, size);
+    if (const std::string size = check_scene_size(scene_); all_valid && !size.empty())
+      add("segments", false, size);
   }
 
   // Adds the segment to scene_ and returns true when it is valid; else reports every problem.
   bool read_segment(const json& j, std::size_t index) {
     const std::string path = detail::element_path("segments", index);
     if (!j.is_object()) {
-      add(path, false, std::string("expected a segment object such as {\"type\": \"flat\", \"length\": 2}, got ") +
-                           j.type_name());
+      add(path, false,
+          std::string("expected a segment object such as {\"type\": \"flat\", \"length\": 2}, got ") +
+              j.type_name());
       return false;
     }
     const auto type = j.find("type");
@@ -149,7 +153,8 @@ class SceneReader {
     }
     const std::string type_path = path + ".type";
     if (!type->is_string()) {
-      add(type_path, false, std::string("expected a string: flat, slope or stairs, got ") + type->type_name());
+      add(type_path, false,
+          std::string("expected a string: flat, slope or stairs, got ") + type->type_name());
       return false;
     }
     const std::string& name = type->get_ref<const std::string&>();
@@ -166,20 +171,22 @@ class SceneReader {
     bool values_ok = true;
     for (const FieldSpec& field : fields) values_ok &= read_field(j, path, field, segment);
     if (!values_ok) return false;
-    for (const auto& problem : check_segment(segment)) add(path + "." + problem.field, false, problem.message);
+    for (const auto& problem : check_segment(segment))
+      add(path + "." + problem.field, false, problem.message);
     if (!keys_ok || !check_segment(segment).empty()) return false;
     scene_.segments.push_back(segment);
     return true;
   }
 
-  bool check_keys(const json& j, const std::string& path, const char* type, std::initializer_list<FieldSpec> fields) {
+  bool check_keys(const json& j, const std::string& path, const char* type,
+                  std::initializer_list<FieldSpec> fields) {
     std::string expected = "type";
     for (const FieldSpec& f : fields) expected += std::string(", ") + f.key;
     bool ok = true;
-    for (const auto& [key, value] : j.items()) {
-      const bool known = key == "type" || std::any_of(fields.begin(), fields.end(), [&](const FieldSpec& f) {
-                           return key == f.key;
-                         });
+    for (const auto& item : j.items()) {
+      const std::string& key = item.key();
+      const bool known = key == "type" || std::any_of(fields.begin(), fields.end(),
+                                                      [&](const FieldSpec& f) { return key == f.key; });
       if (known) continue;
       add(detail::child_path(path, key), true,
           "unknown key " + in_quotes(key) + " for a " + type + " segment; expected " + expected);
@@ -230,12 +237,11 @@ class SceneReader {
 
   void add(const std::string& path, bool at_key, const std::string& message) {
     const auto where = locations_.find(path);
-    add_at(at_key ? where.key : where.value, (path.empty() ? std::string() : path + ": ") + message);
+    add_at(at_key ? where.key : where.value,
+           (path.empty() ? std::string() : printable(path) + ": ") + message);
   }
 
-  void add_at(std::size_t offset, const std::string& message) {
-    problems_.push_back({offset, message});
-  }
+  void add_at(std::size_t offset, const std::string& message) { problems_.push_back({offset, message}); }
 
   Result<SceneDescription> finish() {
     if (problems_.empty()) return std::move(scene_);
@@ -265,7 +271,8 @@ Result<SceneDescription> read_scene_json(std::string_view text, const std::strin
 Result<SceneDescription> read_scene_file(const std::filesystem::path& path) {
   const std::string name = path.string();
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) return Diagnostics{{name, 0, 0, "is a folder, expected a scene file"}};
+  if (std::filesystem::is_directory(path, ec))
+    return Diagnostics{{name, 0, 0, "is a folder, expected a scene file"}};
   if (!std::filesystem::exists(path, ec)) return Diagnostics{{name, 0, 0, "cannot open: no such file"}};
   const auto size = std::filesystem::file_size(path, ec);
   if (!ec && size > kMaxSceneFileBytes) {

@@ -10,7 +10,9 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-Feature level(double x_begin, double x_end, double y) { return {FeatureType::kFlat, x_begin, x_end, y, y, 0.0}; }
+Feature level(double x_begin, double x_end, double y) {
+  return {FeatureType::kFlat, x_begin, x_end, y, y, 0.0};
+}
 
 // Appends the features of one valid segment that starts at (x, y).
 void append_segment(std::vector<Feature>& out, const SceneSegment& s, int index, double x, double y) {
@@ -94,7 +96,9 @@ std::size_t Terrain::feature_index_at(double x) const {
   return i;
 }
 
-const Feature& Terrain::feature_at(double x) const { return features_[feature_index_at(x)]; }
+const Feature& Terrain::feature_at(double x) const {
+  return features_[feature_index_at(x)];
+}
 
 double Terrain::height_at(double x) const {
   const Feature& f = feature_at(x);
@@ -103,7 +107,9 @@ double Terrain::height_at(double x) const {
   return std::lerp(f.y_begin, f.y_end, (x - f.x_begin) / (f.x_end - f.x_begin));
 }
 
-double Terrain::surface_angle_at(double x) const { return feature_at(x).angle_rad; }
+double Terrain::surface_angle_at(double x) const {
+  return feature_at(x).angle_rad;
+}
 
 double Terrain::signed_distance(Vec2 p) const {
   const double vertical = height_at(p.x) - p.y;
@@ -125,7 +131,8 @@ std::vector<Vec2> Terrain::vertices_between(double x0, double x1) const {
   std::vector<Vec2> out{{x0, height_at(x0)}};
   if (!(x1 > x0)) return out;
   const auto by_x = [](const Vec2& v, double x) { return v.x < x; };
-  auto i = static_cast<std::size_t>(std::lower_bound(vertices_.begin(), vertices_.end(), x0, by_x) - vertices_.begin());
+  auto i = static_cast<std::size_t>(std::lower_bound(vertices_.begin(), vertices_.end(), x0, by_x) -
+                                    vertices_.begin());
   // At a riser on x0 the polyline starts on the higher tread: skip the riser's lower end if it comes first.
   std::size_t highest = i;
   for (std::size_t j = i; j < vertices_.size() && vertices_[j].x == x0; ++j) {

@@ -54,16 +54,19 @@ Result<SceneDescription> scene_with(std::string_view spec, const SceneSegment& s
 }
 
 Result<SceneDescription> parse_slope(std::string_view spec, const std::vector<std::string_view>& parts) {
-  if (parts.size() != 2) return failure(spec, "expected slope:DEG, e.g. slope:8 (uphill) or slope:-5 (downhill)");
+  if (parts.size() != 2)
+    return failure(spec, "expected slope:DEG, e.g. slope:8 (uphill) or slope:-5 (downhill)");
   const auto degrees = parse_number(parts[1]);
-  if (!degrees) return failure(spec, "DEG must be a number of degrees, got \"" + std::string(parts[1]) + "\"");
+  if (!degrees)
+    return failure(spec, "DEG must be a number of degrees, got \"" + std::string(parts[1]) + "\"");
   return scene_with(spec, slope_segment(*degrees, kSpecSlopeLengthM));
 }
 
 Result<SceneDescription> parse_stairs(std::string_view spec, const std::vector<std::string_view>& parts) {
   if (parts.size() != 4) {
-    return failure(spec, "expected stairs:RISE:RUN:COUNT (metres, metres, steps), e.g. stairs:0.17:0.28:10, got " +
-                             std::to_string(parts.size() - 1) + " value(s)");
+    return failure(spec,
+                   "expected stairs:RISE:RUN:COUNT (metres, metres, steps), e.g. stairs:0.17:0.28:10, got " +
+                       std::to_string(parts.size() - 1) + " value(s)");
   }
   const auto rise = parse_number(parts[1]);
   const auto run = parse_number(parts[2]);

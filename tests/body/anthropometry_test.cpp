@@ -72,7 +72,8 @@ TEST(Anthropometry, RejectsHeightsOutsideTheRangeWithAMessage) {
     EXPECT_NE(s.errors()[0].message.find("body height: expected 0.5 m to 3 m"), std::string::npos)
         << s.errors()[0].message;
   }
-  EXPECT_EQ(build_segments_from_height(7.0).errors()[0].message, "body height: expected 0.5 m to 3 m, got 7 m");
+  EXPECT_EQ(build_segments_from_height(7.0).errors()[0].message,
+            "body height: expected 0.5 m to 3 m, got 7 m");
   EXPECT_EQ(build_segments_from_height(nan).errors()[0].message,
             "body height: expected 0.5 m to 3 m, got a non-finite number");
 }

@@ -125,7 +125,8 @@ TEST(InverseKinematics, ANonFiniteTargetIsFlaggedUnreachable) {
   const SegmentLengths s;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   EXPECT_FALSE(solve_leg_ik(s, {0.0, 1.0}, 0.0, {nan, 0.0}, 0.0).reachable);
-  EXPECT_FALSE(solve_leg_ik(s, {0.0, 1.0}, 0.0, {0.0, -std::numeric_limits<double>::infinity()}, 0.0).reachable);
+  EXPECT_FALSE(
+      solve_leg_ik(s, {0.0, 1.0}, 0.0, {0.0, -std::numeric_limits<double>::infinity()}, 0.0).reachable);
 }
 
 TEST(InverseKinematics, OddProportionsRoundTripToo) {

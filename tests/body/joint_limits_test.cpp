@@ -23,9 +23,9 @@ TEST(JointLimits, DefaultsAreTypicalHumanRanges) {
 TEST(JointLimits, DefaultsContainANormalWalk) {
   const auto limits = build_joint_limits();
   ASSERT_TRUE(limits.ok());
-  const LegAngles walk_extremes[] = {
-      {degrees_to_radians(22.6), degrees_to_radians(66.6), degrees_to_radians(-20.5), degrees_to_radians(30.0)},
-      {degrees_to_radians(-6.2), 0.0, degrees_to_radians(10.0), 0.0}};
+  const LegAngles walk_extremes[] = {{degrees_to_radians(22.6), degrees_to_radians(66.6),
+                                      degrees_to_radians(-20.5), degrees_to_radians(30.0)},
+                                     {degrees_to_radians(-6.2), 0.0, degrees_to_radians(10.0), 0.0}};
   for (const auto& pose : walk_extremes) EXPECT_TRUE(within_limits(pose, *limits));
 }
 

@@ -22,7 +22,8 @@ TEST(Kinematics, DirectionIsMeasuredFromTheDownwardVerticalForwardPositive) {
   expect_near(direction_at(0.0), {0.0, -1.0});
   expect_near(direction_at(kPi / 2), {1.0, 0.0});
   expect_near(direction_at(-kPi / 2), {-1.0, 0.0});
-  for (double t : {-3.0, -1.0, 0.0, 0.4, 2.9}) EXPECT_NEAR(angle_of_direction(direction_at(t) * 2.5), t, kTol);
+  for (double t : {-3.0, -1.0, 0.0, 0.4, 2.9})
+    EXPECT_NEAR(angle_of_direction(direction_at(t) * 2.5), t, kTol);
 }
 
 TEST(Kinematics, StandingStraightPutsTheHipALegLengthAboveAFlatSole) {

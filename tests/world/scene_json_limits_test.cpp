@@ -47,11 +47,13 @@ TEST(SceneJsonLimits, InvalidUtf8IsASyntaxErrorPrintedSafely) {
   const std::string& message = scene.errors()[0].message;
   EXPECT_NE(message.find("ill-formed UTF-8"), std::string::npos) << message;
   EXPECT_NE(message.find("\\xff"), std::string::npos) << message;
-  for (char c : message) EXPECT_TRUE(static_cast<unsigned char>(c) >= 0x20 && static_cast<unsigned char>(c) < 0x7f);
+  for (char c : message)
+    EXPECT_TRUE(static_cast<unsigned char>(c) >= 0x20 && static_cast<unsigned char>(c) < 0x7f);
 }
 
 TEST(SceneJsonLimits, NullAndBooleansAreWrongTypes) {
-  const auto scene = read_scene_json(R"({"segments": [{"type": "flat", "length": null}, {"type": "flat", "length": true}]})", "n.json");
+  const auto scene = read_scene_json(
+      R"({"segments": [{"type": "flat", "length": null}, {"type": "flat", "length": true}]})", "n.json");
   ASSERT_FALSE(scene.ok());
   ASSERT_EQ(scene.errors().size(), 2u);
   EXPECT_NE(scene.errors()[0].message.find("got null"), std::string::npos);
@@ -60,12 +62,66 @@ TEST(SceneJsonLimits, NullAndBooleansAreWrongTypes) {
 
 TEST(SceneJsonLimits, TooManyTreadsInOneSceneAreRefused) {
   std::string text = "{\"segments\": [";
-  for (int i = 0; i < 101; ++i) text += std::string(i ? "," : "") + R"({"type":"stairs","rise":0.1,"run":0.3,"count":10000})";
+  for (int i = 0; i < 101; ++i)
+    text += std::string(i ? "," : "") + R"({"type":"stairs","rise":0.1,"run":0.3,"count":10000})";
   text += "]}";
   const auto scene = read_scene_json(text, "many.json");
   ASSERT_FALSE(scene.ok());
   EXPECT_EQ(scene.errors()[0].message.rfind("segments: the scene has 1010002 pieces of ground", 0), 0u)
       << scene.errors()[0].message;
+}
+
+TEST(SceneJsonLimits, AByteOrderMarkIsSkippedAndPositionsStillMatch) {
+  const auto good =
+      read_scene_json("\xEF\xBB\xBF{\"segments\": [{\"type\": \"flat\", \"length\": 1}]}", "bom.json");
+  ASSERT_TRUE(good.ok()) << good.errors()[0].message;
+  const auto bad =
+      read_scene_json("\xEF\xBB\xBF{\"segments\": [{\"type\": \"flat\", \"length\": 0}]}", "bom.json");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.errors()[0].column, 45u);  // counted in bytes, the mark included
+  EXPECT_EQ(bad.errors()[0].message.rfind("segments[0].length:", 0), 0u);
+}
+
+TEST(SceneJsonLimits, TrailingTextAndCommentsAreSyntaxErrors) {
+  const auto trailing = read_scene_json("{\"segments\": []}\n{}", "t.json");
+  ASSERT_FALSE(trailing.ok());
+  EXPECT_EQ(trailing.errors()[0].line, 2u);
+  EXPECT_EQ(trailing.errors()[0].column, 1u);
+  EXPECT_NE(trailing.errors()[0].message.find("expected end of input"), std::string::npos);
+  const auto comment = read_scene_json("{\"segments\": [] // none\n}", "c.json");
+  ASSERT_FALSE(comment.ok());
+  EXPECT_EQ(comment.errors()[0].line, 1u);
+}
+
+TEST(SceneJsonLimits, WindowsLineEndingsKeepLineNumbers) {
+  const auto scene = read_scene_json(
+      "{\r\n\"segments\": [\r\n{\"type\": \"slope\", \"degrees\": 90, \"length\": 1}]}", "crlf.json");
+  ASSERT_FALSE(scene.ok());
+  EXPECT_EQ(scene.errors()[0].line, 3u);
+  EXPECT_EQ(scene.errors()[0].column, 30u);
+}
+
+TEST(SceneJsonLimits, EscapedKeysAreDecodedBeforeTheyAreChecked) {
+  const auto scene = read_scene_json(R"({"segments": [{"type": "flat", "len\u0067th": 2}]})", "e.json");
+  ASSERT_TRUE(scene.ok()) << scene.errors()[0].message;
+  EXPECT_EQ(scene->segments[0].length_m, 2.0);
+  const auto unknown =
+      read_scene_json(R"({"segments": [{"type": "flat", "length": 2, "tab\tkey": 1}]})", "e.json");
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_EQ(unknown.errors()[0].message,
+            "segments[0].tab\\x09key: unknown key \"tab\\x09key\" for a flat segment; expected type, length");
+  EXPECT_EQ(unknown.errors()[0].column, 45u);
+}
+
+TEST(SceneJsonLimits, ManyBadSegmentsAreAllReported) {
+  std::string text = "{\"segments\": [\n";
+  for (int i = 0; i < 500; ++i) text += std::string(i ? ",\n" : "") + R"({"type": "flat", "length": -1})";
+  text += "]}";
+  const auto scene = read_scene_json(text, "m.json");
+  ASSERT_FALSE(scene.ok());
+  ASSERT_EQ(scene.errors().size(), 500u);
+  EXPECT_EQ(scene.errors()[499].line, 501u);
+  EXPECT_EQ(scene.errors()[499].message.rfind("segments[499].length:", 0), 0u);
 }
 
 class SceneFile : public ::testing::Test {

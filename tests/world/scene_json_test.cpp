@@ -43,13 +43,15 @@ TEST(SceneJson, AnEmptyListIsLevelGround) {
 }
 
 TEST(SceneJson, AWholeNumberWrittenAsAFloatIsACount) {
-  const auto scene = read_scene_json(R"({"segments": [{"type": "stairs", "rise": -0.2, "run": 0.3, "count": 4.0}]})", "a");
+  const auto scene =
+      read_scene_json(R"({"segments": [{"type": "stairs", "rise": -0.2, "run": 0.3, "count": 4.0}]})", "a");
   ASSERT_TRUE(scene.ok()) << messages(scene.errors());
   EXPECT_EQ(scene->segments[0].count, 4);
 }
 
 TEST(SceneJson, SyntaxErrorsGiveLineAndColumn) {
-  const auto scene = read_scene_json("{\"segments\": [\n  {\"type\": \"flat\", \"length\": 2,}\n]}", "bad.json");
+  const auto scene =
+      read_scene_json("{\"segments\": [\n  {\"type\": \"flat\", \"length\": 2,}\n]}", "bad.json");
   ASSERT_FALSE(scene.ok());
   ASSERT_EQ(scene.errors().size(), 1u);
   const Diagnostic& d = scene.errors()[0];
@@ -75,21 +77,22 @@ TEST(SceneJson, ReportsEveryValueOutOfRangeWithItsPathAndPosition) {
 ]})";
   const auto scene = read_scene_json(text, "scene.json");
   ASSERT_FALSE(scene.ok());
-  EXPECT_EQ(messages(scene.errors()),
-            "scene.json:2:30: segments[0].length: expected a length > 0 m and at most 100000 m, got -1\n"
-            "scene.json:3:32: segments[1].degrees: expected an inclination between -60 and 60 degrees (exclusive; "
-            "+ up, - down), got 75\n"
-            "scene.json:3:46: segments[1].length: expected a length > 0 m and at most 100000 m, got 0\n"
-            "scene.json:4:30: segments[2].rise: expected a step height other than 0 and at most 2 m either way "
-            "(+ up, - down), got 0\n"
-            "scene.json:4:40: segments[2].run: expected a tread depth > 0 m and at most 20 m, got 0\n"
-            "scene.json:4:52: segments[2].count: expected 1 to 10000 steps, got 0\n");
+  EXPECT_EQ(
+      messages(scene.errors()),
+      "scene.json:2:30: segments[0].length: expected a length > 0 m and at most 100000 m, got -1\n"
+      "scene.json:3:32: segments[1].degrees: expected an inclination between -60 and 60 degrees (exclusive; "
+      "+ up, - down), got 75\n"
+      "scene.json:3:46: segments[1].length: expected a length > 0 m and at most 100000 m, got 0\n"
+      "scene.json:4:30: segments[2].rise: expected a step height other than 0 and at most 2 m either way "
+      "(+ up, - down), got 0\n"
+      "scene.json:4:40: segments[2].run: expected a tread depth > 0 m and at most 20 m, got 0\n"
+      "scene.json:4:52: segments[2].count: expected 1 to 10000 steps, got 0\n");
 }
 
 TEST(SceneJson, SixtyDegreesIsTooSteepEitherWay) {
   for (const char* degrees : {"60", "-60", "59.9999"}) {
-    const std::string text = std::string(R"({"segments": [{"type": "slope", "degrees": )") + degrees +
-                             R"(, "length": 1}]})";
+    const std::string text =
+        std::string(R"({"segments": [{"type": "slope", "degrees": )") + degrees + R"(, "length": 1}]})";
     const auto scene = read_scene_json(text, "s.json");
     EXPECT_EQ(scene.ok(), std::string(degrees) == "59.9999") << degrees;
   }
@@ -107,18 +110,19 @@ TEST(SceneJson, ReportsWrongTypesMissingAndUnknownKeys) {
 ], "name": "x"})";
   const auto scene = read_scene_json(text, "s.json");
   ASSERT_FALSE(scene.ok());
-  EXPECT_EQ(messages(scene.errors()),
-            "s.json:2:30: segments[0].length: expected a number (the horizontal length in metres), got string\n"
-            "s.json:3:3: segments[1]: missing key \"degrees\" (the inclination in degrees, + up, - down)\n"
-            "s.json:3:34: segments[1].grade: unknown key \"grade\" for a slope segment; expected type, degrees, "
-            "length\n"
-            "s.json:4:12: segments[2].type: unknown segment type \"hill\"; expected flat, slope or stairs\n"
-            "s.json:5:3: segments[3]: missing key \"type\" (flat, slope or stairs)\n"
-            "s.json:6:12: segments[4].type: expected a string: flat, slope or stairs, got number\n"
-            "s.json:7:3: segments[5]: expected a segment object such as {\"type\": \"flat\", \"length\": 2}, got "
-            "array\n"
-            "s.json:8:58: segments[6].count: expected a whole number of steps, got 2.5\n"
-            "s.json:9:4: name: unknown key \"name\"; a scene has only \"segments\"\n");
+  EXPECT_EQ(
+      messages(scene.errors()),
+      "s.json:2:30: segments[0].length: expected a number (the horizontal length in metres), got string\n"
+      "s.json:3:3: segments[1]: missing key \"degrees\" (the inclination in degrees, + up, - down)\n"
+      "s.json:3:34: segments[1].grade: unknown key \"grade\" for a slope segment; expected type, degrees, "
+      "length\n"
+      "s.json:4:12: segments[2].type: unknown segment type \"hill\"; expected flat, slope or stairs\n"
+      "s.json:5:3: segments[3]: missing key \"type\" (flat, slope or stairs)\n"
+      "s.json:6:12: segments[4].type: expected a string: flat, slope or stairs, got number\n"
+      "s.json:7:3: segments[5]: expected a segment object such as {\"type\": \"flat\", \"length\": 2}, got "
+      "array\n"
+      "s.json:8:58: segments[6].count: expected a whole number of steps, got 2.5\n"
+      "s.json:9:4: name: unknown key \"name\"; a scene has only \"segments\"\n");
 }
 
 TEST(SceneJson, RejectsARootThatIsNotASceneObject) {
@@ -129,11 +133,13 @@ TEST(SceneJson, RejectsARootThatIsNotASceneObject) {
   EXPECT_EQ(messages(missing.errors()),
             "a.json:1:1: missing key \"segments\" (an array of flat, slope and stairs segments)\n");
   const auto not_array = read_scene_json("{\n  \"segments\": {\"type\": \"flat\"}}", "a.json");
-  EXPECT_EQ(messages(not_array.errors()), "a.json:2:15: segments: expected an array of segments, got object\n");
+  EXPECT_EQ(messages(not_array.errors()),
+            "a.json:2:15: segments: expected an array of segments, got object\n");
 }
 
 TEST(SceneJson, RepeatedKeysAreReported) {
-  const auto scene = read_scene_json(R"({"segments": [{"type": "flat", "length": 1, "length": 2}]})", "d.json");
+  const auto scene =
+      read_scene_json(R"({"segments": [{"type": "flat", "length": 1, "length": 2}]})", "d.json");
   ASSERT_FALSE(scene.ok());
   EXPECT_EQ(messages(scene.errors()),
             "d.json:1:45: segments[0].length: repeated key; each key may appear once in an object\n");
@@ -152,7 +158,8 @@ TEST(SceneJson, HugeCountsAreOutOfRangeNotWrappedAround) {
 }
 
 TEST(SceneJson, NumberOverflowIsReportedWhereTheNumberIs) {
-  const auto scene = read_scene_json("{\"segments\": [\n {\"type\": \"flat\", \"length\": 1e999}]}", "o.json");
+  const auto scene =
+      read_scene_json("{\"segments\": [\n {\"type\": \"flat\", \"length\": 1e999}]}", "o.json");
   ASSERT_FALSE(scene.ok());
   EXPECT_EQ(messages(scene.errors()), "o.json:2:29: number out of range: number overflow parsing '1e999'\n");
 }

@@ -27,7 +27,8 @@ double distance_to_segment(Vec2 p, Vec2 a, Vec2 b) {
 double brute_force_distance(const Terrain& t, Vec2 p) {
   const auto line = t.vertices_between(-1e3, 1e3);
   double best = 1e300;
-  for (std::size_t i = 0; i + 1 < line.size(); ++i) best = std::min(best, distance_to_segment(p, line[i], line[i + 1]));
+  for (std::size_t i = 0; i + 1 < line.size(); ++i)
+    best = std::min(best, distance_to_segment(p, line[i], line[i + 1]));
   return best;
 }
 
@@ -53,7 +54,7 @@ TEST(TerrainGeometry, SignedDistanceMatchesBruteForceEverywhere) {
     const double expected = brute_force_distance(t, p);
     const double signed_distance = t.signed_distance(p);
     EXPECT_NEAR(std::abs(signed_distance), expected, 1e-12) << p.x << " " << p.y;
-    EXPECT_EQ(signed_distance < 0.0, t.depth_below_surface(p) > 0.0) << p.x << " " << p.y;
+    EXPECT_EQ(signed_distance<0.0, t.depth_below_surface(p)> 0.0) << p.x << " " << p.y;
   }
 }
 
@@ -81,7 +82,8 @@ TEST(TerrainGeometry, VerticesBetweenStartAndEndOnTheQueriedXs) {
 }
 
 TEST(TerrainGeometry, VerticesBetweenRisersAtEitherEnd) {
-  const auto t = Terrain::build({{flat_segment(1.0), stairs_segment(0.2, 0.5, 1), stairs_segment(-0.2, 0.5, 1)}});
+  const auto t =
+      Terrain::build({{flat_segment(1.0), stairs_segment(0.2, 0.5, 1), stairs_segment(-0.2, 0.5, 1)}});
   ASSERT_TRUE(t.ok());
   // Up riser at x = 1, down riser at x = 1.5.
   const auto up_start = t->vertices_between(1.0, 1.5);
@@ -94,7 +96,8 @@ TEST(TerrainGeometry, VerticesBetweenRisersAtEitherEnd) {
   const std::vector<Vec2> expected_ends_on_up{{0.5, 0}, {1, 0}, {1, 0.2}};
   EXPECT_EQ(ends_on_up, expected_ends_on_up);
   const auto starts_on_down = t->vertices_between(1.5, 3.0);
-  const std::vector<Vec2> expected_starts_on_down{{1.5, 0.2}, {1.5, 0}, {2, 0}, {3, 0}};  // {2, 0}: end of the tread
+  const std::vector<Vec2> expected_starts_on_down{
+      {1.5, 0.2}, {1.5, 0}, {2, 0}, {3, 0}};  // {2, 0}: end of the tread
   EXPECT_EQ(starts_on_down, expected_starts_on_down);
   const auto single = t->vertices_between(1.2, 1.2);
   ASSERT_EQ(single.size(), 1u);

@@ -51,32 +51,43 @@ TEST(TerrainSpec, StairsAreTwoMetresFlatThenTheFlight) {
 
 TEST(TerrainSpec, MalformedSpecsSayWhatWasExpected) {
   EXPECT_EQ(error_of(""), "terrain \"\": empty; expected flat, slope:DEG or stairs:RISE:RUN:COUNT");
-  EXPECT_EQ(error_of("hill"), "terrain \"hill\": unknown terrain \"hill\"; expected flat, slope:DEG or "
-                              "stairs:RISE:RUN:COUNT");
-  EXPECT_EQ(error_of("flat:2"), "terrain \"flat:2\": flat takes no values; expected flat, slope:DEG or "
-                                "stairs:RISE:RUN:COUNT");
-  EXPECT_EQ(error_of("slope"), "terrain \"slope\": expected slope:DEG, e.g. slope:8 (uphill) or slope:-5 (downhill)");
+  EXPECT_EQ(error_of("hill"),
+            "terrain \"hill\": unknown terrain \"hill\"; expected flat, slope:DEG or "
+            "stairs:RISE:RUN:COUNT");
+  EXPECT_EQ(error_of("flat:2"),
+            "terrain \"flat:2\": flat takes no values; expected flat, slope:DEG or "
+            "stairs:RISE:RUN:COUNT");
+  EXPECT_EQ(error_of("slope"),
+            "terrain \"slope\": expected slope:DEG, e.g. slope:8 (uphill) or slope:-5 (downhill)");
   EXPECT_EQ(error_of("slope:abc"), "terrain \"slope:abc\": DEG must be a number of degrees, got \"abc\"");
   EXPECT_EQ(error_of("slope:"), "terrain \"slope:\": DEG must be a number of degrees, got \"\"");
-  EXPECT_EQ(error_of("slope:8:2"), "terrain \"slope:8:2\": expected slope:DEG, e.g. slope:8 (uphill) or "
-                                   "slope:-5 (downhill)");
-  EXPECT_EQ(error_of("slope:60"), "terrain \"slope:60\": degrees: expected an inclination between -60 and 60 "
-                                  "degrees (exclusive; + up, - down), got 60");
+  EXPECT_EQ(error_of("slope:8:2"),
+            "terrain \"slope:8:2\": expected slope:DEG, e.g. slope:8 (uphill) or "
+            "slope:-5 (downhill)");
+  EXPECT_EQ(error_of("slope:60"),
+            "terrain \"slope:60\": degrees: expected an inclination between -60 and 60 "
+            "degrees (exclusive; + up, - down), got 60");
   EXPECT_EQ(error_of("slope:nan"), "terrain \"slope:nan\": DEG must be a number of degrees, got \"nan\"");
   EXPECT_EQ(error_of("slope:inf"), "terrain \"slope:inf\": DEG must be a number of degrees, got \"inf\"");
   EXPECT_EQ(error_of("slope:8x"), "terrain \"slope:8x\": DEG must be a number of degrees, got \"8x\"");
-  EXPECT_EQ(error_of("stairs:0.17:0.28"), "terrain \"stairs:0.17:0.28\": expected stairs:RISE:RUN:COUNT (metres, "
-                                          "metres, steps), e.g. stairs:0.17:0.28:10, got 2 value(s)");
-  EXPECT_EQ(error_of("stairs:0.17:0:5"), "terrain \"stairs:0.17:0:5\": run: expected a tread depth > 0 m and at "
-                                         "most 20 m, got 0");
-  EXPECT_EQ(error_of("stairs:a:0.28:b"), "terrain \"stairs:a:0.28:b\": RISE must be a number of metres, got "
-                                         "\"a\"; COUNT must be a whole number of steps, got \"b\"");
-  EXPECT_EQ(error_of("stairs:0.17:0.28:2.5"), "terrain \"stairs:0.17:0.28:2.5\": COUNT must be a whole number "
-                                              "of steps, got \"2.5\"");
-  EXPECT_EQ(error_of("stairs:0:0.28:5"), "terrain \"stairs:0:0.28:5\": rise: expected a step height other than 0 "
-                                         "and at most 2 m either way (+ up, - down), got 0");
-  EXPECT_EQ(error_of("Slope:8"), "terrain \"Slope:8\": unknown terrain \"Slope\"; expected flat, slope:DEG or "
-                                 "stairs:RISE:RUN:COUNT");
+  EXPECT_EQ(error_of("stairs:0.17:0.28"),
+            "terrain \"stairs:0.17:0.28\": expected stairs:RISE:RUN:COUNT (metres, "
+            "metres, steps), e.g. stairs:0.17:0.28:10, got 2 value(s)");
+  EXPECT_EQ(error_of("stairs:0.17:0:5"),
+            "terrain \"stairs:0.17:0:5\": run: expected a tread depth > 0 m and at "
+            "most 20 m, got 0");
+  EXPECT_EQ(error_of("stairs:a:0.28:b"),
+            "terrain \"stairs:a:0.28:b\": RISE must be a number of metres, got "
+            "\"a\"; COUNT must be a whole number of steps, got \"b\"");
+  EXPECT_EQ(error_of("stairs:0.17:0.28:2.5"),
+            "terrain \"stairs:0.17:0.28:2.5\": COUNT must be a whole number "
+            "of steps, got \"2.5\"");
+  EXPECT_EQ(error_of("stairs:0:0.28:5"),
+            "terrain \"stairs:0:0.28:5\": rise: expected a step height other than 0 "
+            "and at most 2 m either way (+ up, - down), got 0");
+  EXPECT_EQ(error_of("Slope:8"),
+            "terrain \"Slope:8\": unknown terrain \"Slope\"; expected flat, slope:DEG or "
+            "stairs:RISE:RUN:COUNT");
 }
 
 TEST(TerrainSpec, TwoBadStairValuesAreBothReported) {
@@ -89,8 +100,9 @@ TEST(TerrainSpec, TwoBadStairValuesAreBothReported) {
 }
 
 TEST(TerrainSpec, ACountTooLargeForAnIntIsMalformed) {
-  EXPECT_EQ(error_of("stairs:0.1:0.2:99999999999"), "terrain \"stairs:0.1:0.2:99999999999\": COUNT must be a "
-                                                     "whole number of steps, got \"99999999999\"");
+  EXPECT_EQ(error_of("stairs:0.1:0.2:99999999999"),
+            "terrain \"stairs:0.1:0.2:99999999999\": COUNT must be a "
+            "whole number of steps, got \"99999999999\"");
 }
 
 }  // namespace

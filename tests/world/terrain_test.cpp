@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "support/allocation_counter.hpp"
 
@@ -30,9 +31,15 @@ TEST(Terrain, AnEmptySceneIsLevelGroundEverywhere) {
 
 TEST(Terrain, StairsUpAreTreadsJoinedByVerticalRisers) {
   const Terrain t = build({{flat_segment(2.0), stairs_segment(0.17, 0.28, 3)}});
-  const std::vector<Vec2> expected{{-5, 0},         {0, 0},          {2, 0},          {2, 0.17},
-                                   {2.28, 0.17},    {2.28, 0.34},    {2 + 2 * 0.28, 0.34},
-                                   {2 + 2 * 0.28, 0.51}, {2 + 3 * 0.28, 0.51}};
+  const std::vector<Vec2> expected{{-5, 0},
+                                   {0, 0},
+                                   {2, 0},
+                                   {2, 0.17},
+                                   {2.28, 0.17},
+                                   {2.28, 0.34},
+                                   {2 + 2 * 0.28, 0.34},
+                                   {2 + 2 * 0.28, 0.51},
+                                   {2 + 3 * 0.28, 0.51}};
   ASSERT_EQ(t.vertices().size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) {
     EXPECT_NEAR(t.vertices()[i].x, expected[i].x, 1e-12) << i;
@@ -106,11 +113,13 @@ TEST(Terrain, ALongFlightEndsExactlyWhereCountTimesRunSays) {
 }
 
 TEST(Terrain, BuildReportsEveryBadSegmentByIndexAndField) {
-  const auto t = Terrain::build({{flat_segment(0.0), slope_segment(60.0, 3.0), stairs_segment(0.0, -1.0, 0)}});
+  const auto t =
+      Terrain::build({{flat_segment(0.0), slope_segment(60.0, 3.0), stairs_segment(0.0, -1.0, 0)}});
   ASSERT_FALSE(t.ok());
   ASSERT_EQ(t.errors().size(), 5u);
   EXPECT_EQ(t.errors()[0].message, "segments[0].length: expected a length > 0 m and at most 100000 m, got 0");
-  EXPECT_EQ(t.errors()[1].message.rfind("segments[1].degrees: expected an inclination between -60 and 60", 0), 0u);
+  EXPECT_EQ(t.errors()[1].message.rfind("segments[1].degrees: expected an inclination between -60 and 60", 0),
+            0u);
   EXPECT_EQ(t.errors()[2].message.rfind("segments[2].rise: expected a step height other than 0", 0), 0u);
   EXPECT_EQ(t.errors()[3].message, "segments[2].run: expected a tread depth > 0 m and at most 20 m, got -1");
   EXPECT_EQ(t.errors()[4].message, "segments[2].count: expected 1 to 10000 steps, got 0");
@@ -121,8 +130,23 @@ TEST(Terrain, BuildRefusesAsceneWithTooManyPiecesOfGround) {
   for (int i = 0; i < 101; ++i) scene.segments.push_back(stairs_segment(0.1, 0.2, 10000));
   const auto t = Terrain::build(scene);
   ASSERT_FALSE(t.ok());
-  EXPECT_EQ(t.errors()[0].message,
-            "the scene has 1010002 pieces of ground (flats, slopes, stair treads); at most 1000000 are allowed");
+  EXPECT_EQ(
+      t.errors()[0].message,
+      "the scene has 1010002 pieces of ground (flats, slopes, stair treads); at most 1000000 are allowed");
+}
+
+TEST(Terrain, NonFiniteQueriesNeitherCrashNorHang) {
+  const Terrain t = build({{flat_segment(2.0), stairs_segment(0.17, 0.28, 3)}});
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_NEAR(t.height_at(inf), 0.51, 1e-12);
+  EXPECT_EQ(t.height_at(-inf), 0.0);
+  EXPECT_NEAR(t.signed_distance({inf, 1.0}), 0.49, 1e-12);
+  EXPECT_NEAR(t.signed_distance({-inf, -1.0}), -1.0, 1e-12);
+  (void)t.height_at(nan);
+  (void)t.feature_at(nan);
+  (void)t.signed_distance({nan, nan});
+  EXPECT_EQ(t.vertices_between(nan, 1.0).size(), 1u);
 }
 
 TEST(Terrain, QueriesDoNotAllocate) {

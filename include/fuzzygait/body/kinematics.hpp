@@ -1,6 +1,7 @@
 #pragma once
 // Forward and inverse kinematics of one sagittal leg. Conventions (binding, agreed with gait and motion):
-// a direction "at angle t" is measured from the downward vertical, forward positive: dir(t) = (sin t, -cos t).
+// a direction "at angle t" is measured from the downward vertical, forward positive: dir(t) = (sin t, -cos
+// t).
 //   t_thigh = hip_flexion - trunk_pitch               knee  = hip  + thigh_m * dir(t_thigh)
 //   t_shank = t_thigh - knee_flexion                  ankle = knee + shank_m * dir(t_shank)
 //   sole pitch phi = t_shank + ankle_dorsiflexion (toes up +); sole forward d = (cos phi, sin phi),
@@ -31,12 +32,18 @@ struct LegPoints {
 };
 
 // The unit direction at angle t from the downward vertical, forward positive.
-inline Vec2 direction_at(double t_rad) { return {std::sin(t_rad), -std::cos(t_rad)}; }
+inline Vec2 direction_at(double t_rad) {
+  return {std::sin(t_rad), -std::cos(t_rad)};
+}
 // Inverse of direction_at for any non-zero vector: the angle in (-pi, pi].
-inline double angle_of_direction(Vec2 v) { return std::atan2(v.x, -v.y); }
+inline double angle_of_direction(Vec2 v) {
+  return std::atan2(v.x, -v.y);
+}
 
 // Segment angles from the vertical (t_thigh, t_shank) and the sole pitch phi for a pose.
-inline double thigh_angle(double trunk_pitch_rad, const LegAngles& a) { return a.hip - trunk_pitch_rad; }
+inline double thigh_angle(double trunk_pitch_rad, const LegAngles& a) {
+  return a.hip - trunk_pitch_rad;
+}
 inline double shank_angle(double trunk_pitch_rad, const LegAngles& a) {
   return thigh_angle(trunk_pitch_rad, a) - a.knee;
 }
@@ -52,8 +59,8 @@ Vec2 ankle_from_heel(const SegmentLengths& segments, Vec2 heel, double sole_pitc
 Vec2 ankle_from_ball(const SegmentLengths& segments, Vec2 ball, double sole_pitch_rad);
 
 struct LegIkSolution {
-  LegAngles angles;        // hip, knee, ankle solved; ball copied from the request
-  bool reachable = true;   // false: the target is out of reach, `angles` is the closest pose (see below)
+  LegAngles angles;       // hip, knee, ankle solved; ball copied from the request
+  bool reachable = true;  // false: the target is out of reach, `angles` is the closest pose (see below)
 };
 
 // Two-link inverse kinematics: hip, knee and ankle angles that put the ankle at `ankle_target` with the
@@ -61,7 +68,7 @@ struct LegIkSolution {
 // thigh + shank), the leg is straight and points at the target; nearer than |thigh - shank|, the knee is
 // folded fully toward the target. Both set reachable = false. If the target coincides with the hip, the
 // thigh hangs along the trunk axis.
-LegIkSolution solve_leg_ik(const SegmentLengths& segments, Vec2 hip, double trunk_pitch_rad, Vec2 ankle_target,
-                           double sole_pitch_rad, double ball_extension_rad = 0.0);
+LegIkSolution solve_leg_ik(const SegmentLengths& segments, Vec2 hip, double trunk_pitch_rad,
+                           Vec2 ankle_target, double sole_pitch_rad, double ball_extension_rad = 0.0);
 
 }  // namespace fuzzygait::body

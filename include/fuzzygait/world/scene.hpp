@@ -11,18 +11,20 @@ enum class SegmentType { kFlat, kSlope, kStairs };
 
 struct SceneSegment {
   SegmentType type = SegmentType::kFlat;
-  double length_m = 0.0;    // flat, slope: horizontal extent (along x, not along the surface)
-  double slope_deg = 0.0;   // slope: + uphill, - downhill; |slope_deg| < 60
-  double rise_m = 0.0;      // stairs: height of each step, + up, - down; never 0
-  double run_m = 0.0;       // stairs: tread depth, > 0
-  int count = 0;            // stairs: number of steps, 1 .. kMaxStairCount
+  double length_m = 0.0;   // flat, slope: horizontal extent (along x, not along the surface)
+  double slope_deg = 0.0;  // slope: + uphill, - downhill; |slope_deg| < 60
+  double rise_m = 0.0;     // stairs: height of each step, + up, - down; never 0
+  double run_m = 0.0;      // stairs: tread depth, > 0
+  int count = 0;           // stairs: number of steps, 1 .. kMaxStairCount
 };
 
 struct SceneDescription {
   std::vector<SceneSegment> segments;
 };
 
-inline SceneSegment flat_segment(double length_m) { return {SegmentType::kFlat, length_m, 0, 0, 0, 0}; }
+inline SceneSegment flat_segment(double length_m) {
+  return {SegmentType::kFlat, length_m, 0, 0, 0, 0};
+}
 inline SceneSegment slope_segment(double slope_deg, double length_m) {
   return {SegmentType::kSlope, length_m, slope_deg, 0, 0, 0};
 }
@@ -31,10 +33,10 @@ inline SceneSegment stairs_segment(double rise_m, double run_m, int count) {
 }
 
 // Limits of what a scene may ask for: beyond them a scene is a typo, not a terrain.
-inline constexpr double kMaxSlopeDeg = 60.0;          // exclusive
+inline constexpr double kMaxSlopeDeg = 60.0;  // exclusive
 inline constexpr int kMaxStairCount = 10000;
-inline constexpr double kMaxSegmentLengthM = 1.0e5;   // one flat or slope, 100 km
-inline constexpr double kMaxStairRiseM = 2.0;         // |rise|, enough for a giant's stairs
+inline constexpr double kMaxSegmentLengthM = 1.0e5;  // one flat or slope, 100 km
+inline constexpr double kMaxStairRiseM = 2.0;        // |rise|, enough for a giant's stairs
 inline constexpr double kMaxStairRunM = 20.0;
 inline constexpr long kMaxTerrainFeatures = 1000000;  // treads + flats + slopes in one scene
 

@@ -20,11 +20,11 @@ struct Feature {
   FeatureType type = FeatureType::kFlat;
   double x_begin = 0.0;
   double x_end = 0.0;
-  double y_begin = 0.0;   // height at x_begin (for the lead-in: its constant height)
-  double y_end = 0.0;     // height at x_end
-  double angle_rad = 0.0; // inclination, + uphill; 0 for flats and treads
-  int segment_index = -1; // index into SceneDescription::segments; -1 for the lead-in and the run-out
-  int step_index = -1;    // stairs: 0 for the first tread after the first riser; -1 otherwise
+  double y_begin = 0.0;    // height at x_begin (for the lead-in: its constant height)
+  double y_end = 0.0;      // height at x_end
+  double angle_rad = 0.0;  // inclination, + uphill; 0 for flats and treads
+  int segment_index = -1;  // index into SceneDescription::segments; -1 for the lead-in and the run-out
+  int step_index = -1;     // stairs: 0 for the first tread after the first riser; -1 otherwise
 };
 
 inline constexpr double kLeadInM = 5.0;  // level ground written out before x = 0

@@ -11,7 +11,7 @@
 
 namespace fuzzygait::world {
 
-inline constexpr double kSpecApproachM = 2.0;      // flat before the slope or the stairs
+inline constexpr double kSpecApproachM = 2.0;  // flat before the slope or the stairs
 inline constexpr double kSpecSlopeLengthM = 1000.0;
 
 Result<SceneDescription> parse_terrain_spec(std::string_view spec);
