@@ -234,6 +234,27 @@ double rest_leg_length(const BvhClip& bvh, const CaptureJointMap& map) {
   return sum;
 }
 
+// Heights measured from the floor, as in a synthesized walk: the floor is the median over contact frames
+// of the supporting foot's lowest captured point (ball joint or toe tip). Returns the height removed.
+double shift_to_floor(Clip& clip) {
+  std::vector<double> lowest;
+  for (const Frame& frame : clip.frames) {
+    for (const LegFrame& leg : frame.legs) {
+      if (leg.contact) lowest.push_back(std::min(leg.ball.y, leg.toe.y));
+    }
+  }
+  if (lowest.empty()) return 0.0;
+  std::nth_element(lowest.begin(), lowest.begin() + static_cast<std::ptrdiff_t>(lowest.size() / 2), lowest.end());
+  const double floor = lowest[lowest.size() / 2];
+  for (Frame& frame : clip.frames) {
+    frame.root.y -= floor;
+    for (LegFrame& leg : frame.legs) {
+      for (Vec2* p : {&leg.hip, &leg.knee, &leg.ankle, &leg.heel, &leg.ball, &leg.toe}) p->y -= floor;
+    }
+  }
+  return floor;
+}
+
 }  // namespace
 
 Result<CaptureExtraction> extract_sagittal(const BvhClip& bvh, const CaptureSettings& settings) {
@@ -285,6 +306,7 @@ Result<CaptureExtraction> extract_sagittal(const BvhClip& bvh, const CaptureSett
     }
     out.heading_deg[f] = radians_to_degrees(std::atan2(forward[f].x, forward[f].z));
   }
+  out.floor_m = shift_to_floor(clip);
   return out;
 }
 

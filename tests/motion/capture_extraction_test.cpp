@@ -112,6 +112,7 @@ TEST(CaptureExtraction, TheLevelKneeCurveLooksLikeWintersAndAStandingPoseReadsNe
   const auto standing = extract_sagittal(snu);
   ASSERT_TRUE(standing.ok());
   const Frame& last = standing->clip.frames.back();
+  EXPECT_NEAR(last.root.y, 0.91, 0.06);  // heights from the floor: the hip joint about a leg length up
   for (const LegFrame& leg : last.legs) {
     EXPECT_LT(std::abs(leg.knee_deg), 15.0);
     EXPECT_LT(std::abs(leg.hip_deg), 15.0);

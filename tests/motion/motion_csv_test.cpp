@@ -110,6 +110,16 @@ TEST(MotionCsv, RejectsTimeThatDoesNotIncrease) {
   EXPECT_NE(to_string(result.errors()).find("m.csv:4: expected time_s to increase"), std::string::npos);
 }
 
+TEST(MotionCsv, RejectsAContactFlagOtherThanZeroOrOne) {
+  std::string text = format_motion_csv(two_frame_clip());
+  const auto line_end = text.find('\n', text.find('\n') + 1);  // end of the first frame row
+  text.replace(line_end - 1, 1, "2");
+  const auto result = parse_motion_csv(text, "m.csv");
+  ASSERT_FALSE(result.ok());
+  EXPECT_NE(to_string(result.errors()).find("m.csv:2:"), std::string::npos);
+  EXPECT_NE(to_string(result.errors()).find("expected a contact flag 0 or 1"), std::string::npos);
+}
+
 TEST(MotionCsv, EmptyAndHeaderOnlyFilesAreErrorsNotCrashes) {
   EXPECT_FALSE(parse_motion_csv("", "e.csv").ok());
   EXPECT_FALSE(parse_motion_csv(motion_csv_header() + "\n", "e.csv").ok());

@@ -39,8 +39,11 @@ struct CaptureSettings {
 };
 
 struct CaptureExtraction {
-  Clip clip;           // x forward in the plane of progression, y up, metres; body = the actor's measurements
+  // x forward in the plane of progression (0 at the first frame's root), y up from the floor (the median
+  // height of the supporting foot's lowest point), metres; body = the actor's measurements.
+  Clip clip;
   double unit_m = 1.0; // the unit used
+  double floor_m = 0.0; // the capture's floor height, subtracted from every y
   CaptureJointMap map;
   std::vector<double> heading_deg;  // per frame: the plane of progression's direction, about +Y from +Z
 };
