@@ -11,7 +11,7 @@ int main(int argc, char** argv) {
   CLI::App app{"fuzzygait: human walks driven by fuzzy controllers an animator can read"};
   app.require_subcommand(1);
   add_fuzzy_commands(app);
-  add_analyze_commands(app);
+  add_walk_commands(app);
   add_learn_commands(app);
   try {
     app.parse(argc, argv);

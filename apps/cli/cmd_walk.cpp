@@ -1,0 +1,188 @@
+// `fuzzygait walk`: one character walking over a terrain, written as motion.csv, terrain.csv, body.json,
+// motion.bvh and metrics.json (DESIGN.md, "Files a walk writes").
+#include <CLI/CLI.hpp>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "cli_errors.hpp"
+#include "commands.hpp"
+#include "fuzzygait/body/anthropometry.hpp"
+#include "fuzzygait/gait/walk.hpp"
+#include "fuzzygait/motion/body_json.hpp"
+#include "fuzzygait/motion/bvh_writer.hpp"
+#include "fuzzygait/motion/metrics_json.hpp"
+#include "fuzzygait/motion/motion_csv.hpp"
+#include "fuzzygait/motion/terrain_csv.hpp"
+#include "fuzzygait/world/scene_json.hpp"
+#include "fuzzygait/world/terrain_spec.hpp"
+
+namespace fuzzygait::cli {
+namespace {
+
+struct WalkOptions {
+  std::string terrain = "flat";
+  std::string scene;
+  std::optional<double> height, thigh, shank, foot;
+  std::optional<double> step, tempo, knee_lift, toe_clearance;
+  int steps = 12;
+  double fps = 60.0;
+  std::string controllers = "default";
+  std::string start_pose = "standing";
+  std::string out = "out/walk";
+};
+
+void require_positive(const std::optional<double>& value, const char* option) {
+  if (value && !(std::isfinite(*value) && *value > 0.0)) {
+    throw UsageError(std::string(option) + ": expected a positive number, got " + std::to_string(*value));
+  }
+}
+
+body::SegmentLengths body_from(const WalkOptions& o) {
+  const bool any_length = o.thigh || o.shank || o.foot;
+  if (any_length && o.height) throw UsageError("give either --height or --thigh/--shank/--foot, not both");
+  if (any_length) {
+    if (!(o.thigh && o.shank && o.foot)) throw UsageError("--thigh, --shank and --foot go together: give all three");
+    auto built = body::build_segments_from_lengths(*o.thigh, *o.shank, *o.foot);
+    if (!built) throw UsageError(to_string(built.errors()));
+    return built.value();
+  }
+  auto built = body::build_segments_from_height(o.height.value_or(1.75));
+  if (!built) throw UsageError(to_string(built.errors()));
+  return built.value();
+}
+
+world::SceneDescription scene_from(const WalkOptions& o, bool terrain_given) {
+  if (!o.scene.empty()) {
+    if (terrain_given) throw UsageError("give either --terrain or --scene, not both");
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(o.scene, ec)) throw UsageError(o.scene + ": no such scene file");
+    auto scene = world::read_scene_file(o.scene);
+    if (!scene) throw InputError(scene.errors());
+    return scene.value();
+  }
+  auto scene = world::parse_terrain_spec(o.terrain);
+  if (!scene) throw UsageError("--terrain " + o.terrain + ": " + scene.errors().front().message);
+  return scene.value();
+}
+
+gait::ControllerSet controllers_from(const std::string& name) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(name, ec)) {
+    auto set = gait::ControllerSet::load(name);
+    if (!set) throw InputError(set.errors());
+    return std::move(set).value();
+  }
+  if (gait::ControllerSet::is_builtin(name)) {
+    auto set = gait::ControllerSet::load_builtin(name);
+    if (!set) throw InputError(set.errors());
+    return std::move(set).value();
+  }
+  throw UsageError("--controllers " + name + ": no such folder (or built-in set: default, light, heavy)");
+}
+
+gait::StartPose start_from(const std::string& spec) {
+  if (spec == "standing") return {};
+  const std::string prefix = "random:";
+  if (spec.rfind(prefix, 0) == 0) {
+    const std::string seed = spec.substr(prefix.size());
+    if (!seed.empty() && seed.find_first_not_of("0123456789") == std::string::npos && seed.size() <= 19) {
+      return {true, std::stoull(seed)};
+    }
+  }
+  throw UsageError("--start-pose " + spec + ": expected standing or random:SEED (SEED a whole number)");
+}
+
+void write_or_fail(const std::string& problem) {
+  if (!problem.empty()) throw UsageError(problem);
+}
+
+void run_walk(const WalkOptions& o, bool terrain_given) {
+  require_positive(o.height, "--height");
+  require_positive(o.thigh, "--thigh");
+  require_positive(o.shank, "--shank");
+  require_positive(o.foot, "--foot");
+  require_positive(o.step, "--step");
+  require_positive(o.tempo, "--tempo");
+  require_positive(o.knee_lift, "--knee-lift");
+  require_positive(o.toe_clearance, "--toe-clearance");
+  if (o.steps <= 0 || o.steps > 100000) throw UsageError("--steps: expected 1 to 100000, got " + std::to_string(o.steps));
+  if (!(std::isfinite(o.fps) && o.fps >= 1.0 && o.fps <= 1000.0)) {
+    throw UsageError("--fps: expected 1 to 1000 frames per second, got " + std::to_string(o.fps));
+  }
+  if (o.step && *o.step > 3.0) throw UsageError("--step: expected at most 3 m, got " + std::to_string(*o.step));
+  if (o.tempo && (*o.tempo < 20.0 || *o.tempo > 250.0)) {
+    throw UsageError("--tempo: expected 20 to 250 steps per minute, got " + std::to_string(*o.tempo));
+  }
+  const auto start = start_from(o.start_pose);
+  gait::WalkSettings settings;
+  settings.body = body_from(o);
+  settings.step_length_m = o.step.value_or(0.0);
+  settings.tempo_steps_per_min = o.tempo.value_or(0.0);
+  settings.knee_lift = o.knee_lift.value_or(0.0);
+  settings.toe_clearance_m = o.toe_clearance.value_or(0.0);
+  if (settings.step_length_m > 1.5 * settings.body.leg_length_m()) {
+    throw UsageError("--step: " + std::to_string(settings.step_length_m) + " m is more than 1.5 leg lengths (" +
+                     std::to_string(1.5 * settings.body.leg_length_m()) + " m) for this body");
+  }
+  const auto scene = scene_from(o, terrain_given);
+  auto terrain = world::Terrain::build(scene);
+  if (!terrain) throw InputError(terrain.errors());
+  const auto controllers = controllers_from(o.controllers);
+  auto gait = gait::Gait::build(settings, terrain.value(), controllers);
+  if (!gait) throw UsageError(to_string(gait.errors()));
+
+  const bool show_progress = ::isatty(STDERR_FILENO) != 0;
+  gait::WalkRun run{o.steps, o.fps, start};
+  auto walk = gait::simulate_walk(gait.value(), run, [&](int done, int total) {
+    if (show_progress) std::fprintf(stderr, "\rwalking: step %d of %d", done, total);
+  });
+  if (show_progress) std::fprintf(stderr, "\n");
+
+  const std::filesystem::path out = o.out;
+  const auto vertices = terrain->vertices_between(walk.min_x - 0.5, walk.max_x + 0.5);
+  write_or_fail(motion::write_motion_csv(out / "motion.csv", walk.clip));
+  write_or_fail(motion::write_terrain_csv(out / "terrain.csv", vertices));
+  write_or_fail(motion::write_body_json(out / "body.json", walk.clip.body));
+  write_or_fail(motion::write_bvh(out / "motion.bvh", walk.clip));
+  const motion::TerrainPolyline polyline(vertices);
+  write_or_fail(motion::write_metrics_json(out / "metrics.json", motion::make_walk_report(walk.clip, &polyline)));
+  std::cout << "walked " << walk.steps_taken << " steps in " << walk.clip.frames.size() << " frames; wrote "
+            << out.string() << "/{motion.csv,terrain.csv,body.json,motion.bvh,metrics.json}\n";
+  if (walk.stalled) std::cerr << "fuzzygait: warning: a swing foot never found the ground and was put down\n";
+  if (walk.steps_taken < o.steps) {
+    throw InputError(Diagnostics{{"", 0, 0, "the walk stopped after " + std::to_string(walk.steps_taken) + " of " +
+                                               std::to_string(o.steps) + " steps"}});
+  }
+}
+
+}  // namespace
+
+void add_walk_commands(CLI::App& app) {
+  auto options = std::make_shared<WalkOptions>();
+  auto* walk = app.add_subcommand("walk", "walk a character over a terrain and write the motion files");
+  auto* terrain = walk->add_option("--terrain", options->terrain, "flat | slope:DEG | stairs:RISE:RUN:COUNT");
+  walk->add_option("--scene", options->scene, "a scene JSON file (instead of --terrain)");
+  walk->add_option("--height", options->height, "body height, metres (default 1.75)");
+  walk->add_option("--thigh", options->thigh, "thigh length (hip to knee), metres");
+  walk->add_option("--shank", options->shank, "shank length (knee to ankle), metres");
+  walk->add_option("--foot", options->foot, "foot length (heel to toe tip), metres");
+  walk->add_option("--step", options->step, "step length, metres (default: the style's, 0.76 leg lengths)");
+  walk->add_option("--tempo", options->tempo, "cadence, steps per minute (default: the style's, 110)");
+  walk->add_option("--knee-lift", options->knee_lift, "scales the swing knee's peak flexion (default 1)");
+  walk->add_option("--toe-clearance", options->toe_clearance, "lowest foot point in mid swing, metres");
+  walk->add_option("--steps", options->steps, "steps to walk (default 12)");
+  walk->add_option("--fps", options->fps, "output frames per second (default 60)");
+  walk->add_option("--controllers", options->controllers, "controller set: a folder, or default | light | heavy");
+  walk->add_option("--start-pose", options->start_pose, "standing | random:SEED");
+  walk->add_option("--out", options->out, "output folder (default out/walk)");
+  walk->callback([options, terrain] { run_walk(*options, terrain->count() > 0); });
+}
+
+}  // namespace fuzzygait::cli

@@ -1,0 +1,141 @@
+#pragma once
+// One walking character: its state (a small plain struct, < 1 KiB) and the immutable Gait that steps it.
+//
+// Who decides what (DESIGN.md, gait): the controllers decide how fast each joint moves toward where it is
+// going; geometry decides contacts. The supporting foot rolls over heel, then flat, then ball, each pivot
+// fixed in the world while it bears the weight, and the pelvis is placed from it up the stance leg. The
+// trailing leg in double support is solved from the pelvis to its planted ball. The swinging leg hangs from
+// the hip, its angles integrated from controller speeds at a fixed step, clamped to the joint limits, and
+// it lands when its lowest foot point reaches the surface, resolved inside the step.
+#include <array>
+#include <cstdint>
+
+#include "fuzzygait/body/joint_limits.hpp"
+#include "fuzzygait/body/kinematics.hpp"
+#include "fuzzygait/diagnostics.hpp"
+#include "fuzzygait/gait/contact_pose.hpp"
+#include "fuzzygait/gait/controller_set.hpp"
+#include "fuzzygait/gait/footstep_planner.hpp"
+#include "fuzzygait/motion/clip.hpp"
+#include "fuzzygait/world/terrain.hpp"
+
+namespace fuzzygait::gait {
+
+// What an animator sets for one walk. Zero means "the controller set's style default".
+struct WalkSettings {
+  body::SegmentLengths body;
+  double step_length_m = 0.0;
+  double tempo_steps_per_min = 0.0;
+  double knee_lift = 0.0;        // scales the swing knee's peak flexion (1 = the style's)
+  double toe_clearance_m = 0.0;  // lowest foot point above the ground in mid swing
+  double time_step_s = 1.0 / 480.0;  // internal fixed step, independent of the output frame rate
+  body::JointLimitsDeg limits;
+};
+
+enum class LegPhase : std::uint8_t { kStance, kPreSwing, kSwing };
+enum class Pivot : std::uint8_t { kHeel, kBall };
+
+// One degree of freedom on its way from one key value to the next under one controller.
+struct Move {
+  double from = 0.0, to = 0.0;  // radians
+  double rate = 0.0;            // rad/s at normalized speed 1
+  double split = 0.0;           // delta metric: the angle where delta is 0 (trunk aligned); NaN: linear
+  double key_time = 0.0;        // step time by which it should arrive
+  ControllerId controller = ControllerId::kHipSwing;
+  std::uint8_t stage = 0;
+};
+
+struct LegState {
+  body::LegAngles angles;       // radians
+  double sole_pitch = 0.0;      // world pitch of the sole, radians (toes up +)
+  Vec2 pivot;                   // stance / pre-swing: the point bearing weight, fixed in the world
+  LegPhase phase = LegPhase::kSwing;
+  Pivot pivot_kind = Pivot::kHeel;
+};
+
+enum StanceDof : std::uint8_t { kSolePitch = 0, kStanceAnkle = 1, kStanceKnee = 2 };
+enum SwingDof : std::uint8_t { kSwingHip = 0, kSwingKnee = 1, kSwingAnkle = 2, kSwingBall = 3 };
+
+struct CharacterState {
+  double time_s = 0.0;
+  double step_time_s = 0.0;    // since the last heel strike (the step's start)
+  double toe_off_time_s = 0.0; // step time of this step's toe off
+  double trunk_pitch = 0.0;    // radians, forward +
+  double trunk_target = 0.0;
+  Vec2 hip;                    // hip joint centre
+  std::array<LegState, 2> legs;
+  std::uint8_t lead = 0;       // the supporting leg (the last to strike)
+  std::uint8_t stance_stage = 0;  // 0 loading response, 1 mid stance, 2 terminal stance
+  std::uint8_t landed = 0;     // set on the step that resolves a heel strike
+  std::uint8_t stalled = 0;    // the swing foot never found the ground (a landing was forced)
+  std::uint32_t steps = 0;     // heel strikes so far
+  Footstep target;             // the swinging foot's footstep
+  ContactPose plan;            // the pose at its landing
+  std::array<double, 4> stance_keys{};  // ankle, knee at the end of loading; ankle, knee at heel rise
+  std::array<Move, 3> stance;  // StanceDof
+  std::array<Move, 4> swing;   // SwingDof
+  Move trail_rise;             // pre-swing: the trailing heel rises toward toe off
+};
+static_assert(sizeof(CharacterState) < 1024, "a character's state stays a small plain struct");
+
+// How a walk starts: standing on both feet, or random joint angles within the limits.
+struct StartPose {
+  bool random = false;
+  std::uint64_t seed = 0;
+};
+
+class Gait {
+ public:
+  // The terrain and controller set must outlive the Gait; both are shared, never copied.
+  static Result<Gait> build(const WalkSettings& settings, const world::Terrain& terrain,
+                            const ControllerSet& controllers);
+
+  CharacterState start(const StartPose& pose) const;
+  // One internal step of time_step_s: all controllers, kinematics and contacts. No allocation.
+  void step(CharacterState& state, ControllerSet::Workspace& workspace) const noexcept;
+  // The pose as motion.csv describes it (degrees, world positions, contacts).
+  motion::Frame frame(const CharacterState& state) const noexcept;
+
+  const body::SegmentLengths& body() const { return body_; }
+  double step_period_s() const { return step_period_; }
+  double time_step_s() const { return dt_; }
+  double step_length_m() const { return step_length_; }
+  const world::Terrain& terrain() const { return *terrain_; }
+  const ControllerSet& controllers() const { return *controllers_; }
+
+ private:
+  Gait() = default;
+  // character.cpp: the step's events.
+  void integrate(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept;
+  void land(CharacterState& s) const noexcept;
+  void toe_off(CharacterState& s) const noexcept;
+  void plan_step(CharacterState& s) const noexcept;
+  // stance.cpp
+  void begin_stance_stage(CharacterState& s, int stage) const noexcept;
+  void advance_stance(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept;
+  void place_pelvis(CharacterState& s) const noexcept;
+  void solve_trail(CharacterState& s) const noexcept;
+  double ankle_for_hip_x(Vec2 ankle, double surface, double knee, double hip_x, double trunk) const noexcept;
+  // swing.cpp
+  void begin_swing_stage(CharacterState& s, int dof, int stage) const noexcept;
+  void advance_swing(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept;
+  void guard_clearance(CharacterState& s, double dt) const noexcept;
+  double swing_clearance(const CharacterState& s, double lookahead) const noexcept;
+  double landing_depth(const CharacterState& s, int* point) const noexcept;
+  // moves
+  Move make_move(ControllerId id, double from, double to, double now, double key_time, double split) const noexcept;
+  double advance_move(const Move& m, double angle, ControllerSet::Workspace& ws, double dt) const noexcept;
+
+  body::SegmentLengths body_;
+  body::JointLimits limits_;
+  const world::Terrain* terrain_ = nullptr;
+  const ControllerSet* controllers_ = nullptr;
+  Style style_;
+  double step_length_ = 0.7;
+  double step_period_ = 0.5;
+  double knee_lift_ = 1.0;
+  double toe_clearance_ = 0.02;
+  double dt_ = 1.0 / 480.0;
+};
+
+}  // namespace fuzzygait::gait

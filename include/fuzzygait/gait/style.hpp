@@ -1,0 +1,49 @@
+#pragma once
+// A walking style: the key poses and timing shares of a stride that a controller set is tuned for, and the
+// artist defaults (tempo, step length, knee lift, toe clearance) a walk uses unless told otherwise.
+// Each controller set folder may carry a style.json overriding any of these by name.
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "fuzzygait/diagnostics.hpp"
+
+namespace fuzzygait::gait {
+
+struct Style {
+  // Artist defaults.
+  double tempo_steps_per_min = 110.0;    // cadence; adults walk at about 98-126 (gait_facts.md)
+  double step_length_leg_lengths = 0.70; // between Schwartz 2008 slow (0.64) and free (0.76)
+  double knee_lift = 1.0;                // scales the swing knee's peak flexion
+  double toe_clearance_m = 0.02;         // the lowest foot point stays this high in mid swing
+
+  // Timing, as shares of one step (heel strike to the other foot's heel strike).
+  double double_support_share = 0.2;     // 10 % of the stride at each end of single support (Winter)
+  double heel_rise_share = 0.6;          // the stance heel leaves the ground (about 30 % of the stride)
+  double knee_peak_share = 0.28;         // of the swing: knee peak at about 71 % of the stride (Winter)
+  double hip_peak_share = 0.6;           // of the swing: hip peak flexion at about 83 % of the stride
+  double ankle_clear_share = 0.65;       // of the swing: the foot is level again by mid swing
+
+  // Key poses (degrees; flexion and dorsiflexion +). Perry's phases, gait_facts.md.
+  double knee_loading_deg = 15.0;        // loading response
+  double knee_midstance_deg = 5.0;       // mid stance
+  double knee_swing_peak_deg = 62.0;     // initial swing, before knee_lift scales it
+  double lead_knee_contact_deg = 3.0;    // terminal swing / initial contact
+  double trail_knee_contact_deg = 12.0;  // the trailing knee when the other foot strikes
+  double heel_strike_ankle_deg = 0.0;    // ankle at initial contact
+  double toe_off_heel_rise_deg = 35.0;   // sole against the surface when the trailing foot leaves
+  double max_heel_rise_deg = 58.0;       // beyond this the trailing foot must leave the ground
+  double hip_retraction_deg = 4.0;       // terminal swing: the thigh swings back this much before contact
+  double swing_sole_toes_up_deg = 4.0;   // mid swing: toes lifted this much above the surface's line
+  double contact_split = 0.5;            // pelvis between trailing ball (0) and leading ankle (1) at contact
+  double trunk_pitch_deg = 2.0;          // trunk forward lean on level ground
+  double trunk_pitch_per_grade = 0.3;    // extra lean per degree of uphill grade
+  double stair_ascent_trunk_deg = 6.0;   // extra lean on stairs going up
+};
+
+// Reads style.json: an object whose keys are the members above (each a finite number); unknown keys,
+// wrong types and values out of range are reported with file:line:column.
+Result<Style> read_style_json(std::string_view text, const std::string& file_name, const Style& defaults = {});
+Result<Style> read_style_file(const std::filesystem::path& path, const Style& defaults = {});
+
+}  // namespace fuzzygait::gait

@@ -1,0 +1,281 @@
+// The character's step: stance, double support, swing and the events between them.
+#include "fuzzygait/gait/character.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace fuzzygait::gait {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kLandingAim = 0.002;  // m
+constexpr double kTrunkRate = 0.35;  // rad/s: the trunk leans in or out over a few steps, never jumps
+
+// splitmix64: a portable, seedable stream for random start poses.
+struct SplitMix {
+  std::uint64_t state;
+  double next_unit() {
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return static_cast<double>(z >> 11) * (1.0 / 9007199254740992.0);
+  }
+  double between(double lo, double hi) { return lo + (hi - lo) * next_unit(); }
+};
+
+double lowest_y(const body::LegPoints& p) { return std::min({p.heel.y, p.ball.y, p.toe.y}); }
+
+}  // namespace
+
+Result<Gait> Gait::build(const WalkSettings& settings, const world::Terrain& terrain, const ControllerSet& controllers) {
+  Diagnostics problems;
+  auto limits = body::build_joint_limits(settings.limits);
+  if (!limits) problems.insert(problems.end(), limits.errors().begin(), limits.errors().end());
+  const auto& style = controllers.style();
+  Gait gait;
+  gait.body_ = settings.body;
+  gait.terrain_ = &terrain;
+  gait.controllers_ = &controllers;
+  gait.style_ = style;
+  auto pick = [](double given, double fallback) { return given > 0.0 ? given : fallback; };
+  gait.step_length_ = pick(settings.step_length_m, style.step_length_leg_lengths * settings.body.leg_length_m());
+  const double tempo = pick(settings.tempo_steps_per_min, style.tempo_steps_per_min);
+  gait.knee_lift_ = pick(settings.knee_lift, style.knee_lift);
+  gait.toe_clearance_ = pick(settings.toe_clearance_m, style.toe_clearance_m);
+  gait.dt_ = settings.time_step_s;
+  auto positive = [&](double v, const char* what) {
+    if (!(std::isfinite(v) && v > 0.0)) problems.push_back({"", 0, 0, std::string(what) + ": expected a positive number"});
+  };
+  positive(gait.step_length_, "step length");
+  positive(tempo, "tempo");
+  positive(gait.knee_lift_, "knee lift");
+  positive(gait.toe_clearance_, "toe clearance");
+  positive(gait.dt_, "time step");
+  if (!problems.empty()) return problems;
+  gait.limits_ = limits.value();
+  gait.step_period_ = 60.0 / tempo;
+  return gait;
+}
+
+void Gait::plan_step(CharacterState& s) const noexcept {
+  auto& lead = s.legs[s.lead];
+  const double surface = terrain_->surface_angle_at(lead.pivot.x);
+  const Vec2 along{std::cos(surface), std::sin(surface)};
+  const double heel_to_ball = body_.heel_back_m + body_.ball_forward_m;
+  // Where the supporting foot will lie flat: heel and ball.
+  const Vec2 heel = lead.pivot_kind == Pivot::kHeel ? lead.pivot : lead.pivot - along * heel_to_ball;
+  const Vec2 ball = heel + along * heel_to_ball;
+  s.target = plan_footstep(*terrain_, body_, heel.x, step_length_);
+
+  const bool ascending_stairs = s.target.landing == LandingPoint::kBall && s.target.point.y > ball.y + 0.02;
+  s.trunk_target = degrees_to_radians(style_.trunk_pitch_deg) +
+                   style_.trunk_pitch_per_grade * std::max(0.0, s.target.surface_angle_rad) +
+                   (ascending_stairs ? degrees_to_radians(style_.stair_ascent_trunk_deg) : 0.0);
+  ContactPoseRequest request;
+  request.lead = s.target;
+  // Aim the landing a little below the surface so the foot meets it on its way down, not asymptotically.
+  request.lead.point.y -= kLandingAim;
+  request.trail_ball = ball;
+  request.trail_surface_angle = surface;
+  request.trunk_pitch = s.trunk_target;
+  request.lead_knee = degrees_to_radians(style_.lead_knee_contact_deg);
+  request.trail_knee = degrees_to_radians(style_.trail_knee_contact_deg);
+  request.max_heel_rise = degrees_to_radians(style_.max_heel_rise_deg);
+  request.ankle_dorsiflexion_max = limits_.max.ankle - degrees_to_radians(3.0);
+  s.plan = solve_contact_pose(body_, style_, request);
+
+  // Key poses of this stance: the pelvis moves on at an even pace toward where the landing needs it.
+  const double T = step_period_;
+  const double now = s.step_time_s;
+  const double t_flat = std::max(style_.double_support_share * T, now + 0.1 * T);
+  const double t_rise = std::max(style_.heel_rise_share * T, t_flat + 0.05 * T);
+  const double x0 = s.hip.x, x3 = s.plan.hip.x;
+  const double share1 = (t_flat - now) / (T - now), share2 = (t_rise - now) / (T - now);
+  const Vec2 ankle_flat = body::ankle_from_ball(body_, ball, surface);
+  const double knee_now = lead.angles.knee;
+  const double knee1 = std::max(degrees_to_radians(style_.knee_loading_deg), knee_now + (s.plan.trail.knee - knee_now) * share1);
+  const double knee2 = std::max(degrees_to_radians(style_.knee_midstance_deg), knee_now + (s.plan.trail.knee - knee_now) * share2);
+  s.stance_keys = {ankle_for_hip_x(ankle_flat, surface, knee1, x0 + (x3 - x0) * share1, s.trunk_target), knee1,
+                   ankle_for_hip_x(ankle_flat, surface, knee2, x0 + (x3 - x0) * share2, s.trunk_target), knee2};
+  begin_stance_stage(s, 0);
+
+  auto& trail = s.legs[1 - s.lead];
+  s.toe_off_time_s = std::max(style_.double_support_share * T, now);
+  if (trail.phase == LegPhase::kPreSwing) {
+    const double trail_surface = terrain_->surface_angle_at(trail.pivot.x);
+    s.trail_rise = make_move(ControllerId::kHeelRise, trail.sole_pitch,
+                             trail_surface - degrees_to_radians(style_.toe_off_heel_rise_deg), now, s.toe_off_time_s, kNaN);
+  }
+}
+
+void Gait::toe_off(CharacterState& s) const noexcept {
+  auto& trail = s.legs[1 - s.lead];
+  trail.phase = LegPhase::kSwing;
+  s.toe_off_time_s = s.step_time_s;
+  for (int dof = 0; dof < 4; ++dof) begin_swing_stage(s, dof, 0);
+}
+
+void Gait::land(CharacterState& s) const noexcept {
+  const int swing_side = 1 - s.lead;
+  auto& leg = s.legs[static_cast<std::size_t>(swing_side)];
+  const auto p = body::leg_points(body_, s.hip, s.trunk_pitch, leg.angles);
+  leg.sole_pitch = body::sole_pitch(s.trunk_pitch, leg.angles);
+  const bool heel_first = p.heel.y - terrain_->height_at(p.heel.x) <=
+                          std::min(p.ball.y - terrain_->height_at(p.ball.x), p.toe.y - terrain_->height_at(p.toe.x));
+  if (heel_first) {
+    leg.pivot_kind = Pivot::kHeel;
+    leg.pivot = {p.heel.x, terrain_->height_at(p.heel.x)};
+  } else {
+    // Forefoot first: the toes settle flat on the tread and the ball takes the weight.
+    const double surface = terrain_->surface_angle_at(p.ball.x);
+    leg.pivot_kind = Pivot::kBall;
+    leg.pivot = {p.ball.x, terrain_->height_at(p.ball.x)};
+    leg.sole_pitch = std::min(leg.sole_pitch, surface);
+    leg.angles.ball = surface - leg.sole_pitch;
+  }
+  leg.phase = LegPhase::kStance;
+
+  auto& old = s.legs[s.lead];
+  const double old_surface = terrain_->surface_angle_at(old.pivot.x);
+  const bool ball_down = old.pivot_kind == Pivot::kBall || old.sole_pitch <= old_surface;
+  old.phase = ball_down ? LegPhase::kPreSwing : LegPhase::kSwing;
+  s.lead = static_cast<std::uint8_t>(swing_side);
+  s.step_time_s = 0.0;
+  s.steps += 1;
+  s.landed = 1;
+  place_pelvis(s);
+  plan_step(s);
+  if (old.phase == LegPhase::kSwing) {
+    toe_off(s);
+  } else {
+    solve_trail(s);
+  }
+}
+
+void Gait::integrate(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept {
+  s.time_s += dt;
+  s.step_time_s += dt;
+  const double lean = s.trunk_target - s.trunk_pitch;
+  s.trunk_pitch += std::clamp(lean, -kTrunkRate * dt, kTrunkRate * dt);
+  advance_stance(s, ws, dt);
+  place_pelvis(s);
+  auto& trail = s.legs[1 - s.lead];
+  if (trail.phase == LegPhase::kPreSwing) {
+    trail.sole_pitch = advance_move(s.trail_rise, trail.sole_pitch, ws, dt);
+    solve_trail(s);
+    if (s.step_time_s >= s.toe_off_time_s) toe_off(s);
+  } else {
+    advance_swing(s, ws, dt);
+  }
+}
+
+void Gait::step(CharacterState& s, ControllerSet::Workspace& ws) const noexcept {
+  s.landed = 0;
+  const auto& swing = s.legs[1 - s.lead];
+  const bool may_land = swing.phase == LegPhase::kSwing &&
+                        s.step_time_s >= s.toe_off_time_s + 0.5 * (step_period_ - s.toe_off_time_s);
+  if (!may_land) {
+    integrate(s, ws, dt_);
+    return;
+  }
+  const CharacterState before = s;
+  integrate(s, ws, dt_);
+  const double depth = landing_depth(s, nullptr);
+  if (depth > 0.0) {
+    // Resolve the contact inside the step: redo it for the share of dt that brings the foot to the surface.
+    const double height_before = -landing_depth(before, nullptr);
+    const double share = height_before > 0.0 ? std::clamp(height_before / (height_before + depth), 0.0, 1.0) : 0.0;
+    s = before;
+    integrate(s, ws, dt_ * share);
+    land(s);
+  } else if (s.step_time_s >= step_period_ && depth > -kLandingAim) {
+    land(s);  // on time and within the aim of the surface: down
+  } else if (s.step_time_s > 1.5 * step_period_) {
+    s.stalled = 1;  // the foot never reached the ground: put it down where it is
+    land(s);
+  }
+}
+
+CharacterState Gait::start(const StartPose& pose) const {
+  CharacterState s;
+  s.trunk_pitch = s.trunk_target = degrees_to_radians(style_.trunk_pitch_deg);
+  if (pose.random) {
+    SplitMix random{pose.seed};
+    for (auto& leg : s.legs) {
+      leg.angles = {random.between(limits_.min.hip, limits_.max.hip), random.between(limits_.min.knee, limits_.max.knee),
+                    random.between(limits_.min.ankle, limits_.max.ankle), random.between(limits_.min.ball, limits_.max.ball)};
+      // Toes never below the ball line of the sole: a supporting foot rests on heel or ball.
+      leg.angles.ball = std::clamp(std::max(leg.angles.ball, -body::sole_pitch(s.trunk_pitch, leg.angles)),
+                                   limits_.min.ball, limits_.max.ball);
+    }
+  }
+  std::array<body::LegPoints, 2> p{};
+  for (int side = 0; side < 2; ++side) {
+    p[static_cast<std::size_t>(side)] = body::leg_points(body_, {0.0, 0.0}, s.trunk_pitch, s.legs[static_cast<std::size_t>(side)].angles);
+  }
+  s.lead = lowest_y(p[1]) < lowest_y(p[0]) - 1e-9 ? 1 : 0;
+  const auto& stance_points = p[s.lead];
+  // Both feet on the level lead-in behind x = 0, the supporting one on the ground.
+  double front = -std::numeric_limits<double>::infinity();
+  for (const auto& q : p) front = std::max({front, q.heel.x, q.ball.x, q.toe.x});
+  s.hip = {std::min(0.0, -0.02 - front), -lowest_y(stance_points)};
+  auto& lead = s.legs[s.lead];
+  lead.phase = LegPhase::kStance;
+  lead.sole_pitch = body::sole_pitch(s.trunk_pitch, lead.angles);
+  if (stance_points.heel.y < stance_points.ball.y - 1e-9) {
+    lead.pivot_kind = Pivot::kHeel;
+    lead.pivot = {s.hip.x + stance_points.heel.x, 0.0};
+  } else {
+    lead.pivot_kind = Pivot::kBall;
+    lead.pivot = {s.hip.x + stance_points.ball.x, 0.0};
+  }
+  auto& trail = s.legs[1 - s.lead];
+  const auto& trail_points = p[1 - s.lead];
+  const bool trail_grounded = std::abs(trail_points.ball.y - stance_points.ball.y) < 1e-9 &&
+                              std::abs(lowest_y(trail_points) - lowest_y(stance_points)) < 1e-9;
+  trail.sole_pitch = body::sole_pitch(s.trunk_pitch, trail.angles);
+  if (trail_grounded) {
+    trail.phase = LegPhase::kPreSwing;
+    trail.pivot_kind = Pivot::kBall;
+    trail.pivot = {s.hip.x + trail_points.ball.x, 0.0};
+  } else {
+    trail.phase = LegPhase::kSwing;
+    s.step_time_s = style_.double_support_share * step_period_;
+  }
+  place_pelvis(s);
+  plan_step(s);
+  if (trail.phase == LegPhase::kSwing) {
+    toe_off(s);
+  } else {
+    solve_trail(s);
+  }
+  return s;
+}
+
+motion::Frame Gait::frame(const CharacterState& s) const noexcept {
+  motion::Frame f;
+  f.time_s = s.time_s;
+  f.root = s.hip;
+  f.trunk_pitch_deg = radians_to_degrees(s.trunk_pitch);
+  for (std::size_t side = 0; side < 2; ++side) {
+    const auto& leg = s.legs[side];
+    const auto p = body::leg_points(body_, s.hip, s.trunk_pitch, leg.angles);
+    auto& out = f.legs[side];
+    out.hip_deg = radians_to_degrees(leg.angles.hip);
+    out.knee_deg = radians_to_degrees(leg.angles.knee);
+    out.ankle_deg = radians_to_degrees(leg.angles.ankle);
+    out.ball_deg = radians_to_degrees(leg.angles.ball);
+    out.hip = p.hip;
+    out.knee = p.knee;
+    out.ankle = p.ankle;
+    out.heel = p.heel;
+    out.ball = p.ball;
+    out.toe = p.toe;
+    out.contact = leg.phase != LegPhase::kSwing;
+  }
+  return f;
+}
+
+}  // namespace fuzzygait::gait

@@ -1,0 +1,95 @@
+// Planning the double-support pose at a landing.
+#include "fuzzygait/gait/contact_pose.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fuzzygait::gait {
+namespace {
+
+// Hip-to-ankle distance of a leg with the knee flexed by `knee`.
+double leg_span(const body::SegmentLengths& b, double knee) {
+  return std::sqrt(b.thigh_m * b.thigh_m + b.shank_m * b.shank_m + 2.0 * b.thigh_m * b.shank_m * std::cos(knee));
+}
+
+// The highest hip above `ankle` at horizontal position hip_x for a leg span; -inf when out of reach.
+double reach_height(Vec2 ankle, double hip_x, double span) {
+  const double dx = hip_x - ankle.x;
+  if (std::abs(dx) >= span) return -1e9;
+  return ankle.y + std::sqrt(span * span - dx * dx);
+}
+
+Vec2 landing_ankle(const body::SegmentLengths& b, const Footstep& step, double pitch) {
+  return step.landing == LandingPoint::kHeel ? body::ankle_from_heel(b, step.point, pitch)
+                                             : body::ankle_from_ball(b, step.point, pitch);
+}
+
+}  // namespace
+
+double landing_sole_pitch(const Style& style, const Footstep& step, double lead_shank_angle, bool descending) {
+  const double surface = step.surface_angle_rad;
+  if (step.landing == LandingPoint::kBall) {
+    // Forefoot contact on stairs: nearly flat going up, toes well down going down (Riener 2002).
+    return surface - degrees_to_radians(descending ? 18.0 : 5.0);
+  }
+  const double pitch = lead_shank_angle + degrees_to_radians(style.heel_strike_ankle_deg);
+  return std::clamp(pitch, surface + degrees_to_radians(6.0), surface + degrees_to_radians(35.0));
+}
+
+ContactPose solve_contact_pose(const body::SegmentLengths& b, const Style& style, const ContactPoseRequest& r) {
+  const bool descending = r.lead.point.y < r.trail_ball.y - 0.05;
+  double pitch = landing_sole_pitch(style, r.lead, degrees_to_radians(18.0), descending);
+  ContactPose pose;
+  for (int pass = 0; pass < 2; ++pass) {
+    const Vec2 ankle_b = landing_ankle(b, r.lead, pitch);
+    const double lead_span = leg_span(b, r.lead_knee);
+    double hip_x = r.trail_ball.x + style.contact_split * (ankle_b.x - r.trail_ball.x);
+    hip_x = std::max(hip_x, ankle_b.x - 0.97 * lead_span);
+    const double lead_y = reach_height(ankle_b, hip_x, lead_span);
+
+    // The least heel rise that lets the trailing leg reach that high with its knee at trail_knee.
+    const double trail_span = leg_span(b, r.trail_knee);
+    constexpr int kRiseSamples = 48;
+    double rise = r.max_heel_rise;
+    double best_y = -1e9, best_rise = 0.0;
+    for (int i = 0; i <= kRiseSamples; ++i) {
+      const double candidate = r.max_heel_rise * i / kRiseSamples;
+      const Vec2 ankle_a = body::ankle_from_ball(b, r.trail_ball, r.trail_surface_angle - candidate);
+      const double y = reach_height(ankle_a, hip_x, trail_span);
+      if (y > best_y) {
+        best_y = y;
+        best_rise = candidate;
+      }
+      if (y >= lead_y) {
+        rise = candidate;
+        break;
+      }
+      rise = -1.0;
+    }
+    if (rise < 0.0) rise = best_rise;
+    const double hip_y = std::min(lead_y, best_y > lead_y ? lead_y : best_y);
+    pose.hip = {hip_x, hip_y};
+    pose.reachable = best_y >= lead_y;
+
+    // The trailing ankle must stay within its dorsiflexion limit: raise the heel further if needed.
+    for (int i = 0; i < 24; ++i) {
+      const double trail_pitch = r.trail_surface_angle - rise;
+      const Vec2 ankle_a = body::ankle_from_ball(b, r.trail_ball, trail_pitch);
+      const auto trail = body::solve_leg_ik(b, pose.hip, r.trunk_pitch, ankle_a, trail_pitch, rise);
+      pose.trail = trail.angles;
+      pose.trail_sole_pitch = trail_pitch;
+      if (trail.angles.ankle <= r.ankle_dorsiflexion_max || rise >= r.max_heel_rise) break;
+      rise = std::min(r.max_heel_rise, rise + degrees_to_radians(2.0));
+    }
+    const auto lead = body::solve_leg_ik(b, pose.hip, r.trunk_pitch, ankle_b, pitch,
+                                         r.lead.landing == LandingPoint::kBall ? r.lead.surface_angle_rad - pitch : 0.0);
+    pose.lead = lead.angles;
+    pose.lead_sole_pitch = pitch;
+    pose.reachable = pose.reachable && lead.reachable;
+    if (r.lead.landing == LandingPoint::kBall) break;
+    pitch = landing_sole_pitch(style, r.lead, body::shank_angle(r.trunk_pitch, pose.lead), descending);
+  }
+  return pose;
+}
+
+}  // namespace fuzzygait::gait

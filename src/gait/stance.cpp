@@ -1,0 +1,138 @@
+// The supporting leg, rooted at the ground: the foot rolls heel -> flat -> ball about pivots fixed in the
+// world, the ankle and knee move between the key poses of stance, and the pelvis is placed on top.
+// The trailing leg in double support is solved from the pelvis to its planted ball.
+#include <algorithm>
+#include <cmath>
+
+#include "fuzzygait/gait/character.hpp"
+
+namespace fuzzygait::gait {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double surface_under(const world::Terrain& terrain, Vec2 pivot) { return terrain.surface_angle_at(pivot.x); }
+
+}  // namespace
+
+// The stance ankle angle (foot flat at `surface`, ankle joint at `ankle`) that puts the hip at hip_x with
+// the knee flexed by `knee`: the shank angle solved by bisection (hip x falls as the shank tilts back).
+double Gait::ankle_for_hip_x(Vec2 ankle, double surface, double knee, double hip_x, double trunk) const noexcept {
+  (void)trunk;
+  auto hip_x_at = [&](double t_shank) {
+    return ankle.x - body_.shank_m * std::sin(t_shank) - body_.thigh_m * std::sin(t_shank + knee);
+  };
+  // t_shank from the vertical, forward positive: the knee ahead of the ankle has a negative angle.
+  double lo = degrees_to_radians(-75.0), hi = degrees_to_radians(75.0) - knee;
+  for (int i = 0; i < 40; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    if (hip_x_at(mid) > hip_x) {
+      lo = mid;
+    } else {
+      hi = mid;
+    }
+  }
+  const double t_shank = 0.5 * (lo + hi);
+  const double ankle_angle = surface - t_shank;
+  return std::clamp(ankle_angle, limits_.min.ankle, limits_.max.ankle);
+}
+
+void Gait::begin_stance_stage(CharacterState& s, int stage) const noexcept {
+  auto& leg = s.legs[s.lead];
+  const double now = s.step_time_s;
+  const double T = step_period_;
+  const double surface = surface_under(*terrain_, leg.pivot);
+  s.stance_stage = static_cast<std::uint8_t>(stage);
+  if (stage == 0) {
+    const double key = std::max(style_.double_support_share * T, now + 0.1 * T);
+    s.stance[kSolePitch] = make_move(ControllerId::kFootRoll, leg.sole_pitch, surface, now, key, kNaN);
+    s.stance[kStanceAnkle] = make_move(ControllerId::kAnkleStance, leg.angles.ankle, s.stance_keys[0], now, key, kNaN);
+    s.stance[kStanceKnee] = make_move(ControllerId::kKneeStance, leg.angles.knee, s.stance_keys[1], now, key, kNaN);
+  } else if (stage == 1) {
+    const double key = std::max(style_.heel_rise_share * T, now + 0.05 * T);
+    s.stance[kSolePitch] = make_move(ControllerId::kFootRoll, leg.sole_pitch, leg.sole_pitch, now, key, kNaN);
+    s.stance[kStanceAnkle] = make_move(ControllerId::kAnkleStance, leg.angles.ankle, s.stance_keys[2], now, key, kNaN);
+    s.stance[kStanceKnee] = make_move(ControllerId::kKneeStance, leg.angles.knee, s.stance_keys[3], now, key, kNaN);
+  } else {
+    const double key = std::max(T, now + 0.05 * T);
+    s.stance[kSolePitch] = make_move(ControllerId::kHeelRise, leg.sole_pitch, s.plan.trail_sole_pitch, now, key, kNaN);
+    s.stance[kStanceAnkle] = make_move(ControllerId::kAnkleStance, leg.angles.ankle, s.plan.trail.ankle, now, key, kNaN);
+    s.stance[kStanceKnee] = make_move(ControllerId::kKneeStance, leg.angles.knee, s.plan.trail.knee, now, key, kNaN);
+  }
+  for (auto& m : s.stance) m.stage = static_cast<std::uint8_t>(stage);
+}
+
+void Gait::advance_stance(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept {
+  auto& leg = s.legs[s.lead];
+  if (s.stance_stage < 2 && s.step_time_s >= s.stance[kStanceKnee].key_time) {
+    const bool flat = leg.pivot_kind == Pivot::kBall && leg.sole_pitch == s.stance[kSolePitch].to;
+    if (s.stance_stage == 1 || flat || s.step_time_s >= s.stance[kStanceKnee].key_time + 0.1 * step_period_) {
+      begin_stance_stage(s, s.stance_stage + 1);
+    }
+  }
+  const double pitch = advance_move(s.stance[kSolePitch], leg.sole_pitch, ws, dt);
+  leg.angles.ankle = std::clamp(advance_move(s.stance[kStanceAnkle], leg.angles.ankle, ws, dt), limits_.min.ankle,
+                                limits_.max.ankle);
+  leg.angles.knee = std::clamp(advance_move(s.stance[kStanceKnee], leg.angles.knee, ws, dt), limits_.min.knee,
+                               limits_.max.knee);
+  const double surface = surface_under(*terrain_, leg.pivot);
+  if (leg.pivot_kind == Pivot::kHeel && pitch <= surface) {
+    // Foot flat: the ball takes the weight where the rigid foot puts it, and bears it from now on.
+    const Vec2 ankle = body::ankle_from_heel(body_, leg.pivot, surface);
+    const Vec2 d{std::cos(surface), std::sin(surface)};
+    const Vec2 n{-std::sin(surface), std::cos(surface)};
+    const Vec2 sole_origin = ankle - n * body_.ankle_height_m;
+    leg.pivot = sole_origin + d * body_.ball_forward_m;
+    leg.pivot_kind = Pivot::kBall;
+    leg.sole_pitch = surface;
+  } else if (leg.pivot_kind == Pivot::kBall && s.stance_stage < 2 && pitch > surface) {
+    leg.sole_pitch = surface;  // rolling down onto the ball from a toes-down landing stops flat
+  } else {
+    leg.sole_pitch = pitch;
+  }
+  // Toes stay flat on the ground while the heel is up.
+  leg.angles.ball = leg.pivot_kind == Pivot::kBall ? std::max(0.0, surface - leg.sole_pitch) : leg.angles.ball;
+}
+
+void Gait::place_pelvis(CharacterState& s) const noexcept {
+  auto& leg = s.legs[s.lead];
+  const Vec2 ankle = leg.pivot_kind == Pivot::kHeel ? body::ankle_from_heel(body_, leg.pivot, leg.sole_pitch)
+                                                    : body::ankle_from_ball(body_, leg.pivot, leg.sole_pitch);
+  const double t_shank = leg.sole_pitch - leg.angles.ankle;
+  const double t_thigh = t_shank + leg.angles.knee;
+  const Vec2 knee = ankle - body::direction_at(t_shank) * body_.shank_m;
+  s.hip = knee - body::direction_at(t_thigh) * body_.thigh_m;
+  leg.angles.hip = t_thigh + s.trunk_pitch;
+}
+
+void Gait::solve_trail(CharacterState& s) const noexcept {
+  auto& leg = s.legs[1 - s.lead];
+  const double surface = surface_under(*terrain_, leg.pivot);
+  const double reach = body_.thigh_m + body_.shank_m;
+  auto ankle_at = [&](double pitch) { return body::ankle_from_ball(body_, leg.pivot, pitch); };
+  double pitch = std::min(leg.sole_pitch, surface);
+  if (distance(ankle_at(pitch), s.hip) > reach * 0.9999) {
+    // Out of reach: the heel rises until the leg reaches, or the foot must leave the ground.
+    const double lowest = surface - degrees_to_radians(style_.max_heel_rise_deg);
+    if (distance(ankle_at(lowest), s.hip) > reach * 0.9999) {
+      s.toe_off_time_s = std::min(s.toe_off_time_s, s.step_time_s);
+    } else {
+      double hi = pitch, lo = lowest;  // reachable at lo, not at hi
+      for (int i = 0; i < 30; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        if (distance(ankle_at(mid), s.hip) > reach * 0.9999) {
+          hi = mid;
+        } else {
+          lo = mid;
+        }
+      }
+      pitch = lo;
+    }
+  }
+  leg.sole_pitch = pitch;
+  const double ball = std::max(0.0, surface - pitch);
+  const auto ik = body::solve_leg_ik(body_, s.hip, s.trunk_pitch, ankle_at(pitch), pitch, ball);
+  leg.angles = ik.angles;
+}
+
+}  // namespace fuzzygait::gait

@@ -1,0 +1,121 @@
+// style.json: a flat object of named numbers overriding a Style's defaults.
+#include "fuzzygait/gait/style.hpp"
+
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+namespace fuzzygait::gait {
+namespace {
+
+struct StyleKey {
+  const char* name;
+  double Style::*member;
+  double min, max;  // accepted range, inclusive
+};
+
+constexpr std::array kStyleKeys{
+    StyleKey{"tempo_steps_per_min", &Style::tempo_steps_per_min, 20.0, 250.0},
+    StyleKey{"step_length_leg_lengths", &Style::step_length_leg_lengths, 0.2, 1.5},
+    StyleKey{"knee_lift", &Style::knee_lift, 0.3, 2.0},
+    StyleKey{"toe_clearance_m", &Style::toe_clearance_m, 0.005, 0.2},
+    StyleKey{"double_support_share", &Style::double_support_share, 0.05, 0.45},
+    StyleKey{"heel_rise_share", &Style::heel_rise_share, 0.3, 0.95},
+    StyleKey{"knee_peak_share", &Style::knee_peak_share, 0.1, 0.6},
+    StyleKey{"hip_peak_share", &Style::hip_peak_share, 0.2, 0.9},
+    StyleKey{"ankle_clear_share", &Style::ankle_clear_share, 0.1, 0.9},
+    StyleKey{"knee_loading_deg", &Style::knee_loading_deg, 0.0, 45.0},
+    StyleKey{"knee_midstance_deg", &Style::knee_midstance_deg, 0.0, 30.0},
+    StyleKey{"knee_swing_peak_deg", &Style::knee_swing_peak_deg, 20.0, 110.0},
+    StyleKey{"lead_knee_contact_deg", &Style::lead_knee_contact_deg, 0.0, 30.0},
+    StyleKey{"trail_knee_contact_deg", &Style::trail_knee_contact_deg, 0.0, 40.0},
+    StyleKey{"heel_strike_ankle_deg", &Style::heel_strike_ankle_deg, -20.0, 20.0},
+    StyleKey{"toe_off_heel_rise_deg", &Style::toe_off_heel_rise_deg, 0.0, 60.0},
+    StyleKey{"max_heel_rise_deg", &Style::max_heel_rise_deg, 10.0, 70.0},
+    StyleKey{"hip_retraction_deg", &Style::hip_retraction_deg, 0.0, 15.0},
+    StyleKey{"swing_sole_toes_up_deg", &Style::swing_sole_toes_up_deg, -10.0, 20.0},
+    StyleKey{"contact_split", &Style::contact_split, 0.2, 0.8},
+    StyleKey{"trunk_pitch_deg", &Style::trunk_pitch_deg, -10.0, 20.0},
+    StyleKey{"trunk_pitch_per_grade", &Style::trunk_pitch_per_grade, 0.0, 1.0},
+    StyleKey{"stair_ascent_trunk_deg", &Style::stair_ascent_trunk_deg, 0.0, 20.0},
+};
+
+Diagnostic at_offset(const std::string& file, std::string_view text, std::size_t offset, std::string message) {
+  std::size_t line = 1, column = 1;
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return {file, line, column, std::move(message)};
+}
+
+// Where "key" first appears as a key in the text (good enough for a flat object).
+std::size_t key_offset(std::string_view text, const std::string& key) {
+  const auto at = text.find("\"" + key + "\"");
+  return at == std::string_view::npos ? 0 : at;
+}
+
+std::string format_double(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+}  // namespace
+
+Result<Style> read_style_json(std::string_view text, const std::string& file_name, const Style& defaults) {
+  nlohmann::json root;
+  try {
+    root = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    return Diagnostics{at_offset(file_name, text, e.byte > 0 ? e.byte - 1 : 0,
+                                 std::string("not valid JSON: ") + e.what())};
+  }
+  if (!root.is_object()) {
+    return Diagnostics{at_offset(file_name, text, 0, "expected an object of style parameters, e.g. {\"knee_lift\": 1.2}")};
+  }
+  Style style = defaults;
+  Diagnostics problems;
+  for (const auto& [key, value] : root.items()) {
+    const StyleKey* known = nullptr;
+    for (const auto& k : kStyleKeys) {
+      if (key == k.name) known = &k;
+    }
+    const auto where = key_offset(text, key);
+    if (known == nullptr) {
+      problems.push_back(at_offset(file_name, text, where, "unknown style parameter \"" + key + "\""));
+      continue;
+    }
+    if (!value.is_number()) {
+      problems.push_back(at_offset(file_name, text, where, key + ": expected a number"));
+      continue;
+    }
+    const double v = value.get<double>();
+    if (!std::isfinite(v) || v < known->min || v > known->max) {
+      problems.push_back(at_offset(file_name, text, where,
+                                   key + ": expected " + format_double(known->min) + " to " +
+                                       format_double(known->max) + ", got " + format_double(v)));
+      continue;
+    }
+    style.*(known->member) = v;
+  }
+  if (!problems.empty()) return problems;
+  return style;
+}
+
+Result<Style> read_style_file(const std::filesystem::path& path, const Style& defaults) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Diagnostics{{path.string(), 0, 0, "cannot open the style file"}};
+  std::ostringstream text;
+  text << in.rdbuf();
+  return read_style_json(text.str(), path.string(), defaults);
+}
+
+}  // namespace fuzzygait::gait
