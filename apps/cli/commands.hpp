@@ -6,6 +6,7 @@ namespace fuzzygait::cli {
 
 void add_fuzzy_commands(CLI::App& app);
 void add_walk_commands(CLI::App& app);
+void add_analyze_commands(CLI::App& app);
 void add_learn_commands(CLI::App& app);
 
 }  // namespace fuzzygait::cli
