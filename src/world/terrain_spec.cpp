@@ -43,13 +43,13 @@ Result<SceneDescription> failure(std::string_view spec, const std::string& messa
   return Diagnostics{{"", 0, 0, "terrain \"" + std::string(spec) + "\": " + message}};
 }
 
-// Approach flat, the segment, validated with the same rules as a scene file.
+// Approach flat, the segment, validated with the same rules as a scene file; all problems in one message,
+// since a command line shows one line per bad argument.
 Result<SceneDescription> scene_with(std::string_view spec, const SceneSegment& segment) {
-  Diagnostics problems;
-  for (const auto& p : check_segment(segment)) {
-    problems.push_back({"", 0, 0, "terrain \"" + std::string(spec) + "\": " + p.field + ": " + p.message});
-  }
-  if (!problems.empty()) return problems;
+  std::string message;
+  for (const auto& p : check_segment(segment))
+    message += (message.empty() ? "" : "; ") + p.field + ": " + p.message;
+  if (!message.empty()) return failure(spec, message);
   return SceneDescription{{flat_segment(kSpecApproachM), segment}};
 }
 

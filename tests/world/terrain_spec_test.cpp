@@ -90,13 +90,12 @@ TEST(TerrainSpec, MalformedSpecsSayWhatWasExpected) {
             "stairs:RISE:RUN:COUNT");
 }
 
-TEST(TerrainSpec, TwoBadStairValuesAreBothReported) {
-  const auto scene = parse_terrain_spec("stairs:0:0:20000");
-  ASSERT_FALSE(scene.ok());
-  ASSERT_EQ(scene.errors().size(), 3u);
-  EXPECT_NE(scene.errors()[0].message.find("rise:"), std::string::npos);
-  EXPECT_NE(scene.errors()[1].message.find("run:"), std::string::npos);
-  EXPECT_NE(scene.errors()[2].message.find("count: expected 1 to 10000 steps, got 20000"), std::string::npos);
+TEST(TerrainSpec, EveryBadStairValueIsInTheOneMessage) {
+  EXPECT_EQ(
+      error_of("stairs:0:0:20000"),
+      "terrain \"stairs:0:0:20000\": rise: expected a step height other than 0 and at most 2 m either way (+ "
+      "up, - down), got 0; run: expected a tread depth > 0 m and at most 20 m, got 0; count: expected 1 to "
+      "10000 steps, got 20000");
 }
 
 TEST(TerrainSpec, ACountTooLargeForAnIntIsMalformed) {
