@@ -1,6 +1,10 @@
 # Strict warnings for every project target; fuzzygait_target_defaults() applies them.
 function(fuzzygait_target_defaults target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+  # GCC 12 reports -Wrestrict false positives inside libstdc++'s std::string at -O3 (GCC bug 105329).
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
   if(FUZZYGAIT_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
