@@ -113,7 +113,7 @@ TEST(MotionCsv, RejectsTimeThatDoesNotIncrease) {
 TEST(MotionCsv, RejectsAContactFlagOtherThanZeroOrOne) {
   std::string text = format_motion_csv(two_frame_clip());
   const auto line_end = text.find('\n', text.find('\n') + 1);  // end of the first frame row
-  text.replace(line_end - 1, 1, "2");
+  text[line_end - 1] = '2';
   const auto result = parse_motion_csv(text, "m.csv");
   ASSERT_FALSE(result.ok());
   EXPECT_NE(to_string(result.errors()).find("m.csv:2:"), std::string::npos);
