@@ -6,7 +6,9 @@ namespace fuzzygait::cli {
 
 void add_fuzzy_commands(CLI::App& app);
 void add_walk_commands(CLI::App& app);
-void add_analyze_commands(CLI::App& app);
+void add_plot_commands(CLI::App& app);
+void add_render_commands(CLI::App& app);
 void add_learn_commands(CLI::App& app);
+void add_analyze_commands(CLI::App& app);
 
 }  // namespace fuzzygait::cli

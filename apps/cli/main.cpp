@@ -12,8 +12,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   add_fuzzy_commands(app);
   add_walk_commands(app);
-  add_analyze_commands(app);
+  add_plot_commands(app);
+  add_render_commands(app);
   add_learn_commands(app);
+  add_analyze_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -168,6 +168,7 @@ void draw_legend(cairo_t* cr, const PlotArea& area, const Panel& panel) {
     cairo_set_source_rgba(cr, band.color.r, band.color.g, band.color.b, std::max(0.35, band.opacity));
     cairo_rectangle(cr, left + 6, y - 5, 24, 10);
     cairo_fill(cr);
+    cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
     draw_text(cr, entries[index++].first, {left + 36, y}, 11, Anchor::kLeft);
     y += row_h;
   }
@@ -178,6 +179,7 @@ void draw_legend(cairo_t* cr, const PlotArea& area, const Panel& panel) {
     cairo_line_to(cr, left + 30, y);
     cairo_stroke(cr);
     cairo_set_dash(cr, nullptr, 0, 0.0);
+    cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
     draw_text(cr, entries[index++].first, {left + 36, y}, 11, Anchor::kLeft);
     y += row_h;
   }

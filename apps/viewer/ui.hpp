@@ -1,0 +1,34 @@
+#pragma once
+// The viewer's windows, each a function over the model (Dear ImGui, immediate mode). Layout: the scene
+// across the top left, the controls top right, the membership editor and the joint plots below.
+#include <imgui.h>
+
+#include <string>
+
+#include "viewer_model.hpp"
+
+namespace fuzzygait::viewer {
+
+struct UiState {
+  int controller = 0;        // gait::ControllerId being edited
+  bool edit_output = false;  // its output variable's terms instead of its input's
+  int controller_set = 0;    // index into the built-in set names, for the combo
+  char save_folder[256] = "controllers_edited";
+  std::string status;        // the last save / rebuild message
+};
+
+struct Rect {
+  ImVec2 position, size;
+};
+
+struct Layout {
+  Rect scene, controls, editor, plots;
+};
+Layout layout_for(ImVec2 display);
+
+void draw_scene_window(const ViewerModel& model, const Rect& rect);
+void draw_controls_window(ViewerModel& model, UiState& ui, const Rect& rect);
+void draw_membership_editor(ViewerModel& model, UiState& ui, const Rect& rect);
+void draw_joint_plots(const ViewerModel& model, const Rect& rect);
+
+}  // namespace fuzzygait::viewer

@@ -1,0 +1,118 @@
+// The viewer's model, headless: tuning a membership function changes the walk, and the saved FLL reads
+// back to the same controller.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "fuzzygait/fuzzy/fll.hpp"
+#include "viewer_model.hpp"
+
+namespace fuzzygait::viewer {
+namespace {
+
+namespace fs = std::filesystem;
+
+ViewerModel default_model(WalkChoice walk = {}) {
+  auto controllers = read_controller_descriptions("default");
+  if (!controllers) throw std::runtime_error(to_string(controllers.errors()));
+  walk.steps = 6;
+  auto model = ViewerModel::create(std::move(controllers).value(), walk);
+  if (!model) throw std::runtime_error(to_string(model.errors()));
+  return std::move(model).value();
+}
+
+double max_knee_difference(const motion::Clip& a, const motion::Clip& b) {
+  double worst = 0.0;
+  const std::size_t n = std::min(a.frames.size(), b.frames.size());
+  for (std::size_t i = 0; i < n; ++i)
+    for (int side : {motion::kLeft, motion::kRight})
+      worst = std::max(worst, std::abs(a.frames[i].legs[side].knee_deg - b.frames[i].legs[side].knee_deg));
+  return worst;
+}
+
+TEST(ViewerModel, WalksWithTheDefaultControllers) {
+  const auto model = default_model();
+  ASSERT_GT(model.clip().frames.size(), 60u);
+  EXPECT_EQ(model.footstep_targets().size(), model.clip().frames.size());
+  EXPECT_GT(model.clip().frames.back().root.x, model.clip().frames.front().root.x + 1.0);
+  EXPECT_GE(model.terrain_vertices().size(), 2u);
+}
+
+TEST(ViewerModel, TuningAMembershipFunctionChangesTheWalk) {
+  auto model = default_model();
+  const motion::Clip before = model.clip();
+  // knee_lift: its input term "center" peaks later along the move: the knee folds with a different timing.
+  const auto id = gait::ControllerId::kKneeLift;
+  const auto& terms = model.controllers().engines[static_cast<std::size_t>(id)].inputs[0].terms;
+  std::size_t centre = terms.size();
+  for (std::size_t t = 0; t < terms.size(); ++t)
+    if (terms[t].parameters.size() == 3) centre = t;
+  ASSERT_LT(centre, terms.size());
+  ASSERT_TRUE(model.set_term_parameter(id, false, centre, 1, terms[centre].parameters[1] + 0.3));
+  ASSERT_TRUE(model.rebuild().empty()) << to_string(model.problems());
+  EXPECT_GT(max_knee_difference(before, model.clip()), 0.5);
+}
+
+TEST(ViewerModel, SavedControllersReadBackToTheSameControllers) {
+  auto model = default_model();
+  ASSERT_TRUE(model.set_term_parameter(gait::ControllerId::kHipSwing, false, 0, 0, -0.8765432101234));
+  ASSERT_TRUE(model.rebuild().empty()) << to_string(model.problems());
+  const auto folder = fs::temp_directory_path() / "fuzzygait_test_viewer_saved";
+  fs::remove_all(folder);
+  ASSERT_EQ(model.save_controllers(folder), "");
+  auto again = read_controller_descriptions(folder.string());
+  ASSERT_TRUE(again.ok()) << to_string(again.errors());
+  for (std::size_t k = 0; k < gait::kControllerCount; ++k)
+    EXPECT_EQ(fuzzy::write_fll(again->engines[k]), fuzzy::write_fll(model.controllers().engines[k])) << k;
+  EXPECT_EQ(again->engines[0].inputs[0].terms[0].parameters[0], -0.8765432101234);
+  // And the saved folder walks the same walk.
+  auto reloaded = ViewerModel::create(std::move(again).value(), model.walk_choice());
+  ASSERT_TRUE(reloaded.ok()) << to_string(reloaded.errors());
+  EXPECT_EQ(max_knee_difference(model.clip(), reloaded->clip()), 0.0);
+  fs::remove_all(folder);
+}
+
+TEST(ViewerModel, ABrokenEditKeepsTheLastGoodWalk) {
+  auto model = default_model();
+  const auto frames = model.clip().frames.size();
+  auto& output = model.controllers().engines[0].outputs[0];
+  output.terms.clear();  // no output terms: the set cannot give a speed
+  EXPECT_FALSE(model.rebuild().empty());
+  EXPECT_EQ(model.clip().frames.size(), frames);
+}
+
+TEST(ViewerModel, TerrainAndBodyChoicesReachTheWalk) {
+  WalkChoice walk;
+  walk.terrain.kind = TerrainKind::kStairs;
+  walk.terrain.rise_m = 0.16;
+  walk.height_m = 1.5;
+  auto model = default_model(walk);
+  double highest = -1;
+  for (Vec2 v : model.terrain_vertices()) highest = std::max(highest, v.y);
+  EXPECT_GT(highest, 0.15);
+  EXPECT_NEAR(model.clip().body.leg_length_m(), 1.5 * 0.53, 0.05);
+}
+
+TEST(ViewerModel, PlaybackLoopsStepsAndSeeks) {
+  auto model = default_model();
+  const double duration = model.clip().frames.back().time_s;
+  model.advance(duration + 0.5);
+  EXPECT_NEAR(model.time_s(), 0.5, 1e-9);
+  model.step_frames(3);
+  EXPECT_FALSE(model.playing);
+  EXPECT_EQ(model.current_frame(), 33u);
+  model.seek_frame(100000);
+  EXPECT_EQ(model.current_frame(), model.clip().frames.size() - 1);
+  model.step_frames(-100000);
+  EXPECT_EQ(model.current_frame(), 0u);
+}
+
+TEST(ViewerModel, UnknownControllerSetIsReported) {
+  const auto result = read_controller_descriptions("/nonexistent/controllers");
+  ASSERT_FALSE(result.ok());
+  EXPECT_NE(to_string(result.errors()).find("not a built-in controller set"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace fuzzygait::viewer

@@ -1,0 +1,48 @@
+// The real viewer under Xvfb with Mesa: its screenshot shows the character, the terrain and the panels.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "render/png_probe.hpp"
+#include "support/run_cli.hpp"
+
+namespace fuzzygait {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool have(const char* program) { return std::system((std::string("command -v ") + program + " >/dev/null 2>&1").c_str()) == 0; }
+
+TEST(ViewerScreenshot, ShowsCharacterTerrainAndPanels) {
+  if (!have("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (Debian package xvfb)";
+  const auto png = fs::temp_directory_path() / "fuzzygait_test_viewer.png";
+  fs::remove(png);
+  // Mesa's software renderer, so no GPU is needed.
+  const auto result = testing::run_command("LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a -s '-screen 0 1280x800x24' " +
+                                           std::string(FUZZYGAIT_VIEWER) + " --screenshot " + png.string() +
+                                           " --frames 40 --width 1280 --window-height 800");
+  ASSERT_EQ(result.exit_code, 0) << result.out << result.err;
+  const testing::PngImage image(testing::read_text(png));
+  ASSERT_TRUE(image.ok());
+  ASSERT_EQ(image.width(), 1280);
+  ASSERT_EQ(image.height(), 800);
+  // Layout (ui.hpp): scene 0..819 x 0..431, settings to its right, editor and plots below.
+  // The character: the middle of the scene, where the figure stands, has its colours.
+  EXPECT_GT(image.distinct_colours(300, 60, 560, 330), 30u);
+  // The terrain: the bottom band of the scene is not blank paper.
+  EXPECT_GT(image.distinct_colours(20, 340, 800, 425), 3u);
+  // The panels: settings (text and sliders), editor, plots.
+  EXPECT_GT(image.distinct_colours(830, 30, 1270, 420), 8u);
+  EXPECT_GT(image.distinct_colours(10, 460, 630, 790), 20u);
+  EXPECT_GT(image.distinct_colours(650, 460, 1270, 790), 20u);
+}
+
+TEST(ViewerScreenshot, BadArgumentsExitTwo) {
+  const auto result = testing::run_command(std::string(FUZZYGAIT_VIEWER) + " --terrain hills");
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.err.find("expected flat, slope:DEG or stairs:RISE:RUN:COUNT"), std::string::npos) << result.err;
+}
+
+}  // namespace
+}  // namespace fuzzygait
