@@ -1,0 +1,121 @@
+// Stepping many characters from one structure-of-arrays state.
+#include "fuzzygait/gait/crowd.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace fuzzygait::gait {
+
+Result<Crowd> Crowd::build(CrowdDescription description) {
+  Diagnostics problems;
+  if (!(std::isfinite(description.frame_time_s) && description.frame_time_s > 0.0)) {
+    problems.push_back({"", 0, 0, "frame time: expected a positive number of seconds, got " +
+                                      std::to_string(description.frame_time_s)});
+  }
+  if (description.gaits.size() > UINT32_MAX) problems.push_back({"", 0, 0, "too many gaits (at most 2^32 - 1)"});
+  for (std::size_t i = 0; i < description.members.size(); ++i) {
+    if (description.members[i].gait >= description.gaits.size()) {
+      problems.push_back({"", 0, 0, "members[" + std::to_string(i) + "].gait: expected an index below " +
+                                        std::to_string(description.gaits.size()) + " (the number of gaits), got " +
+                                        std::to_string(description.members[i].gait)});
+    }
+  }
+  if (!problems.empty()) return problems;
+
+  Crowd crowd;
+  crowd.gaits_ = std::move(description.gaits);
+  crowd.frame_time_ = description.frame_time_s;
+  crowd.poses_ = description.poses;
+  // Gaits that share a controller set share its workspace, so a thread needs one per set, not per gait.
+  for (const auto& gait : crowd.gaits_) {
+    const auto* set = &gait.controllers();
+    const auto found = std::find(crowd.sets_.begin(), crowd.sets_.end(), set);
+    crowd.workspace_of_gait_.push_back(static_cast<std::uint32_t>(found - crowd.sets_.begin()));
+    if (found == crowd.sets_.end()) crowd.sets_.push_back(set);
+  }
+  const std::size_t n = description.members.size();
+  crowd.states_.reserve(n);
+  crowd.gait_of_.reserve(n);
+  for (const auto& member : description.members) {
+    crowd.gait_of_.push_back(member.gait);
+    crowd.states_.push_back(crowd.gaits_[member.gait].start(member.start));
+  }
+  if (crowd.poses_) {
+    crowd.angles_.resize(n * kCrowdAngles);
+    crowd.positions_.resize(n * kCrowdPoints * 2);
+    crowd.contacts_.resize(n);
+    crowd.write_poses(0, n);
+  }
+  return crowd;
+}
+
+Crowd::Scratch Crowd::make_scratch() const {
+  Scratch scratch;
+  scratch.workspaces.reserve(sets_.size());
+  for (const auto* set : sets_) scratch.workspaces.push_back(set->make_workspace());
+  return scratch;
+}
+
+void Crowd::ensure_scratch(unsigned parts) {
+  while (scratch_.size() < parts) scratch_.push_back(make_scratch());
+}
+
+// The same loop a single character's walk runs (walk.cpp): step until the character's own clock reaches the
+// frame's time. Each character's arithmetic depends on nothing but its state and its gait.
+void Crowd::step_range(std::size_t begin, std::size_t end, Scratch& scratch) noexcept {
+  const double until = target_time_;
+  for (std::size_t i = begin; i < end; ++i) {
+    const std::uint32_t g = gait_of_[i];
+    const Gait& gait = gaits_[g];
+    auto& workspace = scratch.workspaces[workspace_of_gait_[g]];
+    CharacterState& state = states_[i];
+    while (state.time_s < until) gait.step(state, workspace);
+  }
+  if (poses_) write_poses(begin, end);
+}
+
+void Crowd::write_poses(std::size_t begin, std::size_t end) noexcept {
+  for (std::size_t i = begin; i < end; ++i) {
+    const motion::Frame f = frame(i);
+    double* angles = &angles_[i * kCrowdAngles];
+    double* points = &positions_[i * kCrowdPoints * 2];
+    *angles++ = f.trunk_pitch_deg;
+    *points++ = f.root.x;
+    *points++ = f.root.y;
+    std::uint8_t contact = 0;
+    for (std::size_t side = 0; side < 2; ++side) {
+      const auto& leg = f.legs[side];
+      for (double a : {leg.hip_deg, leg.knee_deg, leg.ankle_deg, leg.ball_deg}) *angles++ = a;
+      for (Vec2 p : {leg.hip, leg.knee, leg.ankle, leg.heel, leg.ball, leg.toe}) {
+        *points++ = p.x;
+        *points++ = p.y;
+      }
+      if (leg.contact) contact = static_cast<std::uint8_t>(contact | (side == 0 ? kLeftContact : kRightContact));
+    }
+    contacts_[i] = contact;
+  }
+}
+
+void Crowd::step_frame() {
+  ensure_scratch(1);
+  ++frame_;
+  target_time_ = time_s();
+  step_range(0, size(), scratch_[0]);
+}
+
+void Crowd::run_part(void* context, unsigned part, unsigned parts) noexcept {
+  auto& crowd = *static_cast<Crowd*>(context);
+  const std::size_t n = crowd.size();
+  const std::size_t begin = n * part / parts, end = n * (part + 1) / parts;
+  crowd.step_range(begin, end, crowd.scratch_[part]);
+}
+
+void Crowd::step_frame(CrowdThreads& threads) {
+  ensure_scratch(threads.workers());
+  ++frame_;
+  target_time_ = time_s();
+  threads.run(&Crowd::run_part, this);
+}
+
+}  // namespace fuzzygait::gait
