@@ -20,7 +20,7 @@ include(cmake/warnings.cmake)
 set(FUZZYGAIT_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared data folder beside the checkout")
 
 # One library per layer (DESIGN.md); a layer joins the build when its folder has a CMakeLists.txt.
-set(FUZZYGAIT_LAYERS fuzzy body world gait motion learn render)
+set(FUZZYGAIT_LAYERS fuzzy body world gait motion learn render capi)
 foreach(layer IN LISTS FUZZYGAIT_LAYERS)
   if(EXISTS "${CMAKE_SOURCE_DIR}/src/${layer}/CMakeLists.txt")
     add_subdirectory(src/${layer})
@@ -31,6 +31,8 @@ add_subdirectory(apps/cli)
 if(EXISTS "${CMAKE_SOURCE_DIR}/apps/viewer/CMakeLists.txt")
   add_subdirectory(apps/viewer)
 endif()
+add_subdirectory(examples)
+include(cmake/install.cmake)
 
 if(FUZZYGAIT_BUILD_TESTS)
   enable_testing()
