@@ -1,0 +1,59 @@
+// Fuzzes the FLL reader. Invariants beyond "no crash, no leak, no undefined behaviour": a failure has
+// at least one diagnostic naming the file; an accepted engine writes canonical FLL that reads back and
+// writes the same text again; a small accepted engine builds and evaluates without trouble.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fuzz_support.hpp"
+#include "fuzzygait/fuzzy/controller.hpp"
+#include "fuzzygait/fuzzy/fll.hpp"
+
+namespace {
+
+using namespace fuzzygait;
+using fuzzing::require;
+
+// Sampled defuzzifiers cost resolution x terms at build time; a fuzzer run is kept to small engines.
+bool small_enough_to_build(const fuzzy::Engine& engine) {
+  long work = 0;
+  for (const auto& output : engine.outputs)
+    work += static_cast<long>(output.defuzzifier.resolution) * static_cast<long>(output.terms.size() + 1);
+  return work <= 100000;
+}
+
+void evaluate_at_mid_range(const fuzzy::Engine& engine) {
+  auto controller = fuzzy::Controller::build(engine);
+  if (!controller) return;
+  require(controller->input_count() == engine.inputs.size(), "input count differs from the engine's");
+  require(controller->output_count() == engine.outputs.size(), "output count differs from the engine's");
+  std::vector<double> inputs;
+  for (const auto& input : engine.inputs) inputs.push_back(0.5 * input.minimum + 0.5 * input.maximum);
+  std::vector<double> outputs(engine.outputs.size(), fuzzy::kNaN);
+  auto workspace = controller->make_workspace();
+  controller->evaluate(inputs, outputs, workspace);
+  controller->evaluate(inputs, outputs, workspace);
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  const auto engine = fuzzy::read_fll(text, "fuzz.fll");
+  if (!engine) {
+    require(!engine.errors().empty(), "a rejected FLL has no diagnostic");
+    for (const auto& d : engine.errors()) require(d.file == "fuzz.fll", "a diagnostic does not name the file");
+    return 0;
+  }
+  const std::string canonical = fuzzy::write_fll(*engine);
+  const auto again = fuzzy::read_fll(canonical, "canonical.fll");
+  if (!again) {
+    std::fprintf(stderr, "%s\n---\n%s", canonical.c_str(), to_string(again.errors()).c_str());
+    fuzzing::finding("the canonical FLL of an accepted engine does not read back");
+  }
+  require(fuzzy::write_fll(*again) == canonical, "canonical FLL is not a fixed point of read and write");
+  if (small_enough_to_build(*engine)) evaluate_at_mid_range(*engine);
+  return 0;
+}
