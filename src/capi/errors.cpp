@@ -21,8 +21,12 @@ void set_error(fg_error* error, fg_status status, const std::string& message) {
 }
 
 void set_error(fg_error* error, fg_status status, const Diagnostics& problems) {
-  std::string text = to_string(problems);
-  if (!text.empty() && text.back() == '\n') text.pop_back();
+  // One problem a line; settings have no file, so theirs start with the setting's name.
+  std::string text;
+  for (const auto& d : problems) {
+    if (!text.empty()) text += '\n';
+    text += d.file.empty() ? d.message : d.to_string();
+  }
   set_error(error, status, text);
 }
 
