@@ -1,7 +1,8 @@
 #pragma once
 // The terrain as an immutable piecewise-linear profile y = h(x), built once from a SceneDescription.
 // Queries are exact, allocation-free (except vertices_between, which makes a polyline for terrain.csv)
-// and O(log n) in the number of features.
+// and O(log n) in the number of features. Immutable after build: any number of characters and threads
+// may query one Terrain at once.
 #include <span>
 #include <vector>
 
