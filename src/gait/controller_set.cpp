@@ -181,6 +181,7 @@ double ControllerSet::speed(ControllerId id, double metric, Workspace& workspace
   const std::size_t k = index(id);
   const auto& cal = calibration_[k];
   const double m = metric < cal.metric_min ? cal.metric_min : (metric > cal.metric_max ? cal.metric_max : metric);
+  if (workspace.source_) return workspace.source_(workspace.source_context_, id, m);
   std::array<double, 1> in{m};
   std::array<double, 1> out{0.0};
   // The sets are checked to have one input and one output, so both indices are 0.

@@ -49,10 +49,20 @@ class ControllerSet {
   class Workspace {
    public:
     Workspace() = default;
+    // Replaces the compiled controllers for every speed() through this workspace: a benchmark peer
+    // evaluates fuzzylite engines on the same FLL files (bench_gait). Null (the default): the compiled
+    // controllers. The source gets the metric already clamped into its domain and must not throw.
+    using SpeedSource = double (*)(void* context, ControllerId id, double metric);
+    void set_speed_source(SpeedSource source, void* context) {
+      source_ = source;
+      source_context_ = context;
+    }
 
    private:
     friend class ControllerSet;
     std::vector<fuzzy::Controller::Workspace> per_controller_;
+    SpeedSource source_ = nullptr;
+    void* source_context_ = nullptr;
   };
 
   // Reads every controller's FLL file and the optional style.json from `directory`, compiles them in the
