@@ -10,8 +10,10 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "fuzzygait/body/anthropometry.hpp"
+#include "fuzzygait/gait/crowd.hpp"
 #include "fuzzygait/gait/walk.hpp"
 #include "fuzzygait/world/terrain_spec.hpp"
 #include "hardening/scratch_dir.hpp"
@@ -158,6 +160,47 @@ TEST(Determinism, InterleavedCharactersMoveAsEachAlone) {
   }
   EXPECT_TRUE(identical(gait.frame(a), gait.frame(alone))) << "after " << steps << " steps";
   EXPECT_EQ(a.steps, alone.steps);
+}
+
+// A crowd's poses, frame after frame, as one byte string: what the crowd writes for the renderer.
+std::string crowd_poses(const gait::Gait& gait, const std::vector<std::uint64_t>& seeds, unsigned threads, int frames) {
+  gait::CrowdDescription description;
+  description.gaits.push_back(gait);
+  for (const auto seed : seeds) description.members.push_back({0, {true, seed}});
+  auto crowd = gait::Crowd::build(std::move(description));
+  EXPECT_TRUE(crowd.ok()) << to_string(crowd.errors());
+  gait::CrowdThreads workers(threads);
+  std::string bytes;
+  for (int f = 0; f < frames; ++f) {
+    crowd->step_frame(workers);
+    const auto positions = crowd->positions_m();
+    bytes.append(reinterpret_cast<const char*>(positions.data()), positions.size_bytes());
+  }
+  return bytes;
+}
+
+// The same characters give the same bytes whatever the crowd's thread count, and a character's bytes are
+// the same in a crowd of seven as in a crowd of one.
+TEST(Determinism, CrowdIsTheSameForAnyThreadCountAndSize) {
+  const auto controllers = gait::ControllerSet::load_builtin("default");
+  ASSERT_TRUE(controllers.ok());
+  const world::Terrain flat;
+  gait::WalkSettings settings;
+  settings.body = body::build_segments_from_height(1.75).value();
+  const auto built = gait::Gait::build(settings, flat, controllers.value());
+  ASSERT_TRUE(built.ok()) << to_string(built.errors());
+  const std::vector<std::uint64_t> seeds{1, 2, 3, 4, 5, 6, 7};
+  const int frames = 240;
+  const auto one_thread = crowd_poses(built.value(), seeds, 1, frames);
+  EXPECT_TRUE(one_thread == crowd_poses(built.value(), seeds, 3, frames)) << "3 threads differ from 1";
+  const std::size_t per_frame = one_thread.size() / frames;
+  const std::size_t per_character = per_frame / seeds.size();
+  const auto alone = crowd_poses(built.value(), {seeds[4]}, 1, frames);
+  ASSERT_EQ(alone.size(), per_character * frames);
+  for (int f = 0; f < frames; ++f) {
+    const auto in_crowd = one_thread.substr(f * per_frame + 4 * per_character, per_character);
+    ASSERT_TRUE(in_crowd == alone.substr(f * per_character, per_character)) << "frame " << f;
+  }
 }
 
 }  // namespace

@@ -50,8 +50,9 @@ LongWalk walk_for(const char* terrain_spec, double seconds, double fps) {
   auto built = gait::Gait::build(settings, result.terrain, controllers.value());
   EXPECT_TRUE(built.ok()) << to_string(built.errors());
   result.body = built->body();
-  // The first steps start from standing and are slower than the period: a few per cent more than needed.
-  const int steps = static_cast<int>(std::ceil(1.03 * seconds / built->step_period_s())) + 2;
+  // The first steps start from standing, and stairs are climbed more slowly than the period: a fifth more
+  // steps than the period says.
+  const int steps = static_cast<int>(std::ceil(1.2 * seconds / built->step_period_s())) + 2;
   result.walk = gait::simulate_walk(built.value(), gait::WalkRun{steps, fps, {}});
   EXPECT_EQ(result.walk.steps_taken, steps);
   return result;
@@ -82,7 +83,10 @@ void expect_sound(const LongWalk& long_walk, double seconds) {
 
   const motion::TerrainPolyline profile(long_walk.terrain.vertices_between(long_walk.walk.min_x - 1.0,
                                                                            long_walk.walk.max_x + 1.0));
-  const auto checks = motion::check_physics(clip, profile);
+  // Grounded means on the surface to the micrometre: a point only near it is not bearing weight.
+  motion::PhysicalCheckSettings exact;
+  exact.grounded_tolerance_m = kExactM;
+  const auto checks = motion::check_physics(clip, profile, exact);
   EXPECT_LT(checks.max_segment_deviation_m, kExactM) << "segments stretched";
   EXPECT_LT(checks.max_penetration_m, kExactM) << "a foot point went into the ground";
   EXPECT_LT(checks.max_support_float_m, kExactM) << "a supporting foot floated";
