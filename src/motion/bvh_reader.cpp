@@ -297,8 +297,8 @@ class MotionParser {
       report(current_line(), 1, "expected 'Frames: N' after MOTION");
       return false;
     }
-    if (count < 1.0 || count != static_cast<double>(static_cast<std::size_t>(count)) ||
-        count > static_cast<double>(limits_.max_frames)) {
+    if (count < 1.0 || count > static_cast<double>(limits_.max_frames) ||
+        count != static_cast<double>(static_cast<std::size_t>(count))) {
       report(current_line(), words_[1].column,
              "expected a frame count from 1 to " + std::to_string(limits_.max_frames) + ", found " +
                  std::string(words_[1].text.substr(0, 40)));
