@@ -9,11 +9,15 @@ add_test(NAME capi.crowd_walk_example_usage COMMAND crowd_walk many)
 set_tests_properties(capi.crowd_walk_example_usage PROPERTIES PASS_REGULAR_EXPRESSION "usage: crowd_walk \\[characters")
 
 # Another project builds against the installed package: install to a temporary prefix, then configure,
-# build and run a consumer that says find_package(fuzzygait).
+# build and run a consumer that says find_package(fuzzygait). A sanitized fuzzygait needs a sanitized consumer.
+set(consumer_flags "")
+if(FUZZYGAIT_SANITIZE)
+  set(consumer_flags "-fsanitize=address,undefined")
+endif()
 add_test(NAME capi.find_package_consumer
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_test
           -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DGENERATOR=${CMAKE_GENERATOR}
-          -DC_COMPILER=${CMAKE_C_COMPILER} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+          -DC_COMPILER=${CMAKE_C_COMPILER} -DCXX_COMPILER=${CMAKE_CXX_COMPILER} "-DFLAGS=${consumer_flags}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
 set_tests_properties(capi.find_package_consumer PROPERTIES TIMEOUT 600
   PASS_REGULAR_EXPRESSION "consumer: C API walked [0-9]+ steps; C\\+\\+ gait walked [0-9]+ steps")
