@@ -144,10 +144,11 @@ def main():
     x, t = train_data[:, :-1], train_data[:, -1]
     xc, tc = check_data[:, :-1], check_data[:, -1]
     net = Anfis(x, 2)
-    start = time.perf_counter()
+    start, start_cpu = time.perf_counter(), time.process_time()
     epoch, e, ec = train(net, x, t, xc, tc, epochs, k)
-    seconds = time.perf_counter() - start
-    print(f"numpy: {epochs} epochs in {seconds:.3f} s; kept epoch {epoch}: training RMSE {e:.6g}, checking RMSE {ec:.6g}")
+    seconds, cpu = time.perf_counter() - start, time.process_time() - start_cpu
+    print(f"numpy: {epochs} epochs in {seconds:.3f} s ({cpu:.3f} s CPU); kept epoch {epoch}: "
+          f"training RMSE {e:.6g}, checking RMSE {ec:.6g}")
 
 
 if __name__ == "__main__":

@@ -51,21 +51,41 @@ void read_inputs(const fuzzy::Engine& engine, NetworkDescription& d, Problems& p
   }
 }
 
-void read_output(const fuzzy::Engine& engine, NetworkDescription& d, Problems& problems) {
-  const auto& output = engine.outputs.front();
-  const std::string where = "output variable " + backticked(output.name);
-  if (!output.enabled) problems.add(output.line, where + " is disabled");
-  if (output.lock_range) problems.add(output.line, where + " has lock-range: the network does not clamp its output");
-  if (output.lock_previous)
-    problems.add(output.line, where + " has lock-previous: the network has no memory of earlier evaluations");
-  const auto& defuzzifier = output.defuzzifier;
-  if (defuzzifier.type != fuzzy::DefuzzifierType::WeightedAverage ||
-      defuzzifier.weighted_type == fuzzy::WeightedType::Tsukamoto)
-    problems.add(output.line, where + " uses the " + std::string(fuzzy::to_string(defuzzifier.type)) +
-                                  " defuzzifier: the network models Takagi-Sugeno outputs (WeightedAverage)");
-  d.default_output = output.default_value;
+// An additive-Mamdani output term: its area and centroid, and how far it may move (its support stays
+// inside the output range, where the area is whole).
+struct OutputShape {
+  bool ok = false;
+  double area = 0.0, centroid = 0.0, left = 0.0, right = 0.0;
+};
+
+OutputShape output_shape(const fuzzy::Term& term) {
+  const auto& p = term.parameters;
+  OutputShape s;
+  switch (term.type) {
+    case fuzzy::TermType::Triangle:
+      s = {p[0] < p[2], 0.5 * (p[2] - p[0]), (p[0] + p[1] + p[2]) / 3.0, p[0], p[2]};
+      break;
+    case fuzzy::TermType::Trapezoid: {
+      const double top = p[2] - p[1], base = p[3] - p[0];
+      const double moment = ((p[3] * p[3] + p[2] * p[3] + p[2] * p[2]) - (p[0] * p[0] + p[0] * p[1] + p[1] * p[1])) / 6.0;
+      s = {base > 0.0, 0.5 * (top + base), moment / (0.5 * (top + base)), p[0], p[3]};
+      break;
+    }
+    case fuzzy::TermType::Rectangle:
+      s = {p[0] < p[1], p[1] - p[0], 0.5 * (p[0] + p[1]), p[0], p[1]};
+      break;
+    default:
+      return s;
+  }
+  s.area *= term.height;
+  s.ok = s.ok && term.height > 0.0;
+  return s;
+}
+
+void read_takagi_sugeno_terms(const fuzzy::Engine& engine, const std::string& where, NetworkDescription& d,
+                              Problems& problems) {
   const std::size_t n = engine.inputs.size();
-  for (const auto& term : output.terms) {
+  for (const auto& term : engine.outputs.front().terms) {
     if (term.type == fuzzy::TermType::Constant) {
       d.consequents.push_back({ConsequentKind::Constant, term.parameters, 1.0});
     } else if (term.type == fuzzy::TermType::Linear && term.parameters.size() == n + 1) {
@@ -77,6 +97,50 @@ void read_output(const fuzzy::Engine& engine, NetworkDescription& d, Problems& p
                                   "the constant)");
     }
   }
+}
+
+// sum_i W_i A_i c_i / sum_i W_i A_i: the consequents are the terms' centroids, moved by shifting the terms.
+void read_additive_terms(const fuzzy::Engine& engine, const std::string& where, NetworkDescription& d,
+                         Problems& problems) {
+  const auto& output = engine.outputs.front();
+  if (output.aggregation != fuzzy::SNorm::UnboundedSum)
+    problems.add(output.line, where + " aggregates with " + std::string(fuzzy::to_string(output.aggregation)) +
+                                  ": the additive Mamdani form the network models needs UnboundedSum");
+  if (engine.rule_blocks.size() == 1 && engine.rule_blocks.front().implication != fuzzy::TNorm::AlgebraicProduct)
+    problems.add(engine.rule_blocks.front().line,
+                 "the implication is " + std::string(fuzzy::to_string(engine.rule_blocks.front().implication)) +
+                     ": the additive Mamdani form the network models needs AlgebraicProduct");
+  for (const auto& term : output.terms) {
+    const auto shape = output_shape(term);
+    if (!shape.ok || shape.left < output.minimum || shape.right > output.maximum) {
+      problems.add(term.line, "term " + backticked(term.name) + " of " + where +
+                                  " must be a Triangle, Trapezoid or Rectangle inside the output range (the network "
+                                  "moves whole terms, whose area it needs)");
+      continue;
+    }
+    d.consequents.push_back({ConsequentKind::Constant, {shape.centroid}, shape.area,
+                             shape.centroid - (shape.left - output.minimum),
+                             shape.centroid + (output.maximum - shape.right)});
+  }
+}
+
+void read_output(const fuzzy::Engine& engine, NetworkDescription& d, Problems& problems) {
+  const auto& output = engine.outputs.front();
+  const std::string where = "output variable " + backticked(output.name);
+  if (!output.enabled) problems.add(output.line, where + " is disabled");
+  if (output.lock_range) problems.add(output.line, where + " has lock-range: the network does not clamp its output");
+  if (output.lock_previous)
+    problems.add(output.line, where + " has lock-previous: the network has no memory of earlier evaluations");
+  d.default_output = output.default_value;
+  const auto& defuzzifier = output.defuzzifier;
+  if (defuzzifier.type == fuzzy::DefuzzifierType::WeightedAverage && defuzzifier.weighted_type != fuzzy::WeightedType::Tsukamoto)
+    read_takagi_sugeno_terms(engine, where, d, problems);
+  else if (defuzzifier.type == fuzzy::DefuzzifierType::Centroid)
+    read_additive_terms(engine, where, d, problems);
+  else
+    problems.add(output.line, where + " uses the " + std::string(fuzzy::to_string(defuzzifier.type)) +
+                                  " defuzzifier: the network models Takagi-Sugeno outputs (WeightedAverage) and additive "
+                                  "Mamdani ones (Centroid)");
 }
 
 void read_rule(const fuzzy::Engine& engine, const fuzzy::Rule& rule, NetworkDescription& d, Problems& problems) {
@@ -217,7 +281,15 @@ void write_parameters(const Network& network, fuzzy::Engine& engine) {
   for (std::size_t j = 0; j < d.inputs.size(); ++j)
     for (std::size_t t = 0; t < d.inputs[j].terms.size(); ++t) engine.inputs[j].terms[t].parameters = d.inputs[j].terms[t].parameters;
   auto& terms = engine.outputs.front().terms;
-  for (std::size_t k = 0; k < d.consequents.size(); ++k) terms[k].parameters = d.consequents[k].coefficients;
+  for (std::size_t k = 0; k < d.consequents.size(); ++k) {
+    auto& term = terms[k];
+    if (term.type == fuzzy::TermType::Constant || term.type == fuzzy::TermType::Linear) {
+      term.parameters = d.consequents[k].coefficients;
+      continue;
+    }
+    const double shift = d.consequents[k].coefficients[0] - output_shape(term).centroid;
+    for (double& v : term.parameters) v += shift;
+  }
 }
 
 }  // namespace fuzzygait::learn

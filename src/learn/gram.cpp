@@ -45,6 +45,11 @@ namespace {
   for (; r < count; ++r) gram_row(rows + r * columns, columns, gram);
 }
 
+[[gnu::target("avx512f")]] void gram_avx512(const double* rows, std::size_t count, std::size_t columns,
+                                            double* gram) noexcept {
+  gram_all(rows, count, columns, gram);
+}
+
 [[gnu::target("avx2")]] void gram_avx2(const double* rows, std::size_t count, std::size_t columns,
                                        double* gram) noexcept {
   gram_all(rows, count, columns, gram);
@@ -57,8 +62,10 @@ void gram_generic(const double* rows, std::size_t count, std::size_t columns, do
 }  // namespace
 
 void add_gram(const double* rows, std::size_t count, std::size_t columns, double* gram) noexcept {
+  static const bool has_avx512 = __builtin_cpu_supports("avx512f");
   static const bool has_avx2 = __builtin_cpu_supports("avx2");
-  if (has_avx2) gram_avx2(rows, count, columns, gram);
+  if (has_avx512) gram_avx512(rows, count, columns, gram);
+  else if (has_avx2) gram_avx2(rows, count, columns, gram);
   else gram_generic(rows, count, columns, gram);
 }
 

@@ -5,7 +5,7 @@
 namespace fuzzygait::learn {
 
 // gram (columns x columns, row-major; only j <= i is written) += sum over the rows of row^T row.
-// rows: count x columns, row-major. Uses AVX2 where the processor has it; the sums are formed in the
+// rows: count x columns, row-major. Uses AVX-512 or AVX2 where the processor has them; the sums are formed in the
 // same order either way, so the result is the same bits on every machine.
 void add_gram(const double* rows, std::size_t count, std::size_t columns, double* gram) noexcept;
 

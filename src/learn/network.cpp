@@ -75,6 +75,7 @@ void check_description(const NetworkDescription& d, Diagnostics& errors) {
                        std::to_string(c.coefficients.size()));
     if (!(c.area > 0.0) || !std::isfinite(c.area))
       fail(errors, "consequent " + std::to_string(k + 1) + ": area must be positive");
+    if (!(c.lowest <= c.highest)) fail(errors, "consequent " + std::to_string(k + 1) + ": bounds must be lowest <= highest");
   }
   if (d.rules.empty()) fail(errors, "the network has no rules");
   for (std::size_t i = 0; i < d.rules.size(); ++i) {
@@ -144,6 +145,8 @@ Result<Network> Network::build(const NetworkDescription& d) {
   for (const auto& c : d.consequents) {
     net.consequent_kind_.push_back(c.kind);
     net.consequent_area_.push_back(c.area);
+    net.consequent_lowest_.push_back(c.lowest);
+    net.consequent_highest_.push_back(c.highest);
     net.parameters_.insert(net.parameters_.end(), c.coefficients.begin(), c.coefficients.end());
     net.consequent_offset_.push_back(net.parameters_.size() - net.premise_count_);
   }
@@ -173,7 +176,8 @@ NetworkDescription Network::describe() const {
   for (std::size_t k = 0; k < consequent_count(); ++k) {
     const double* p = &parameters_[premise_count_ + consequent_offset_[k]];
     const double* end = &parameters_[0] + premise_count_ + consequent_offset_[k + 1];
-    d.consequents.push_back({consequent_kind_[k], {p, end}, consequent_area_[k]});
+    d.consequents.push_back(
+        {consequent_kind_[k], {p, end}, consequent_area_[k], consequent_lowest_[k], consequent_highest_[k]});
   }
   for (std::size_t i = 0; i < rule_count(); ++i) {
     RuleDescription rule{{}, rule_consequent_[i], rule_weight_[i]};
@@ -188,13 +192,19 @@ NetworkDescription Network::describe() const {
 
 void Network::set_parameters(std::span<const double> values) {
   assert(values.size() == parameters_.size());
-  std::copy(values.begin(), values.end(), parameters_.begin());
+  std::copy(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(premise_count_), parameters_.begin());
   constrain_premise();
+  set_consequent_parameters(values.subspan(premise_count_));
 }
 
 void Network::set_consequent_parameters(std::span<const double> values) {
   assert(values.size() == consequent_parameter_count());
   std::copy(values.begin(), values.end(), parameters_.begin() + static_cast<std::ptrdiff_t>(premise_count_));
+  for (std::size_t k = 0; k < consequent_count(); ++k) {
+    if (consequent_kind_[k] != ConsequentKind::Constant) continue;
+    double& c = parameters_[premise_count_ + consequent_offset_[k]];
+    c = std::clamp(c, consequent_lowest_[k], consequent_highest_[k]);
+  }
 }
 
 Network::Workspace Network::make_workspace() const {

@@ -66,10 +66,12 @@ class LeastSquares {
     return {solution_.data(), static_cast<std::size_t>(solution_.size())};
   }
 
-  // Predictions of the solved consequents; rows where no rule fires get the network's default.
-  void predict(double default_output, std::span<double> out) const {
+  // Predictions of the consequents the network took (bounded ones may differ from the solution); rows
+  // where no rule fires get the network's default.
+  void predict(std::span<const double> consequents, double default_output, std::span<double> out) const {
     Eigen::Map<Eigen::VectorXd> y(out.data(), static_cast<Eigen::Index>(out.size()));
-    y.noalias() = design_ * solution_;
+    const Eigen::Map<const Eigen::VectorXd> theta(consequents.data(), static_cast<Eigen::Index>(consequents.size()));
+    y.noalias() = design_ * theta;
     for (std::size_t r = 0; r < out.size(); ++r)
       if (!fired_[r]) out[r] = default_output;
   }
@@ -145,7 +147,7 @@ struct HybridTrainer::State {
 EpochReport HybridTrainer::State::forward(Network& network, std::size_t epoch, double step_size) {
   least_squares.fill(network, training, workspace, membership_cache, membership_gradient_cache);
   network.set_consequent_parameters(least_squares.solve(training.targets));
-  least_squares.predict(network.default_output(), training_predictions);
+  least_squares.predict(network.consequent_parameters(), network.default_output(), training_predictions);
   EpochReport report;
   report.epoch = epoch;
   report.training_rmse = root_mean_square_error(training_predictions, training.targets);
@@ -248,7 +250,7 @@ double solve_consequents(Network& network, const Dataset& data) {
   solver.fill(network, data, ws, {}, {});
   network.set_consequent_parameters(solver.solve(data.targets));
   std::vector<double> out(data.rows());
-  solver.predict(network.default_output(), out);
+  solver.predict(network.consequent_parameters(), network.default_output(), out);
   return root_mean_square_error(out, data.targets);
 }
 

@@ -125,8 +125,7 @@ TEST_F(LearnCommand, UnsupportedControllerSaysWhichAndWhy) {
   const auto run = run_cli("learn --fll " + mamdani + " --train " + (data / "three-input_training.fld").string() +
                            " --out " + path("o.fll"));
   EXPECT_EQ(run.exit_code, 1);
-  EXPECT_NE(run.err.find(mamdani + ":9: output variable `Power` uses the Centroid defuzzifier"), std::string::npos)
-      << run.err;
+  EXPECT_NE(run.err.find(mamdani + ":9: output variable `Power` aggregates with Maximum"), std::string::npos) << run.err;
 }
 
 }  // namespace

@@ -59,16 +59,19 @@ TEST(EngineNetwork, ReproducesFuzzylitesTakagiSugenoDatasets) {
   }
 }
 
-TEST(EngineNetwork, RefusesMamdaniWithTheReason) {
+TEST(EngineNetwork, RefusesMinMaxMamdaniWithTheReason) {
   const auto engine = load(kExamples / "mamdani/SimpleDimmer.fll");
   const auto d = network_from_engine(engine, "SimpleDimmer.fll");
   ASSERT_FALSE(d.ok());
   const std::string text = to_string(d.errors());
-  EXPECT_NE(text.find("SimpleDimmer.fll:9: output variable `Power` uses the Centroid defuzzifier: the network "
-                      "models Takagi-Sugeno outputs (WeightedAverage)"),
+  EXPECT_NE(text.find("SimpleDimmer.fll:9: output variable `Power` aggregates with Maximum: the additive Mamdani "
+                      "form the network models needs UnboundedSum"),
             std::string::npos)
       << text;
-  EXPECT_NE(text.find("term `LOW` of output variable `Power` is Triangle"), std::string::npos) << text;
+  EXPECT_NE(text.find("SimpleDimmer.fll:20: the implication is Minimum: the additive Mamdani form the network models "
+                      "needs AlgebraicProduct"),
+            std::string::npos)
+      << text;
 }
 
 TEST(EngineNetwork, RefusesSeveralOutputsAndUnlearnableTerms) {
@@ -155,6 +158,67 @@ TEST(EngineNetwork, TrainedParametersGoBackWithNamesAndRulesUnchanged) {
     double y[] = {std::nan("")};
     controller.evaluate(data.input_row(r), y, ws);
     EXPECT_NEAR(y[0], predict(trained, data)[r], 1e-12);
+  }
+}
+
+const char* kAdditive = R"(Engine: additive
+InputVariable: a
+  range: 0 1
+  term: lo Triangle -1 0 1
+  term: hi Gaussian 1 0.4
+OutputVariable: y
+  range: 0 2
+  aggregation: UnboundedSum
+  defuzzifier: Centroid 2000
+  default: nan
+  term: small Triangle 0 0.25 0.5
+  term: large Trapezoid 0.5 1 1.2 1.5 0.8
+RuleBlock: rules
+  conjunction: AlgebraicProduct
+  implication: AlgebraicProduct
+  activation: General
+  rule: if a is lo then y is small
+  rule: if a is hi then y is large
+)";
+
+// Additive Mamdani: the network learns the centroids of the output terms and moves the terms whole,
+// inside the output range; the compiled controller's exact form and fuzzylite's sampled centroid agree.
+TEST(EngineNetwork, AdditiveMamdaniLearnsCentroidsAndShiftsTheTerms) {
+  auto engine = fuzzy::read_fll(kAdditive, "additive.fll").value();
+  const auto d = network_from_engine(engine, "additive.fll");
+  ASSERT_TRUE(d.ok()) << to_string(d.errors());
+  EXPECT_NEAR(d->consequents[0].area, 0.25, 1e-15);
+  EXPECT_NEAR(d->consequents[0].coefficients[0], 0.25, 1e-15);
+  EXPECT_NEAR(d->consequents[0].highest, 1.75, 1e-15);   // the triangle may move 1.5 to the right
+  EXPECT_NEAR(d->consequents[1].area, 0.8 * 0.5 * (0.2 + 1.0), 1e-15);
+  auto network = Network::build(d.value()).value();
+
+  Dataset data;
+  data.input_count = 1;
+  for (double a = 0; a <= 1.0; a += 0.05) {
+    const double x[] = {a};
+    data.add_row(x, 0.3 + 1.6 * a * a);  // reaches beyond what the terms can give: the bounds hold
+  }
+  TrainingOptions options;
+  options.epochs = 30;
+  options.step_size = 0.05;
+  ASSERT_TRUE(train(network, data, nullptr, options).ok());
+  write_parameters(network, engine);
+  const auto& terms = engine.outputs[0].terms;
+  EXPECT_EQ(terms[0].name, "small");
+  EXPECT_NEAR(terms[0].parameters[2] - terms[0].parameters[0], 0.5, 1e-12);  // moved, not reshaped
+  EXPECT_GE(terms[0].parameters[0], 0.0);
+  EXPECT_LE(terms[1].parameters[3], 2.0 + 1e-12);
+  EXPECT_NEAR(terms[1].height, 0.8, 0.0);
+
+  const auto controller = fuzzy::Controller::build(engine, {.exact = true}).value();
+  ASSERT_TRUE(controller.exact());
+  auto ws = controller.make_workspace();
+  const auto y = predict(network, data);
+  for (std::size_t r = 0; r < data.rows(); ++r) {
+    double out[] = {std::nan("")};
+    controller.evaluate(data.input_row(r), out, ws);
+    EXPECT_NEAR(out[0], y[r], 1e-12) << "a = " << data.input_row(r)[0];
   }
 }
 

@@ -11,9 +11,11 @@
 
 namespace fuzzygait::learn {
 
-// Accepts a Takagi-Sugeno engine: one output variable, WeightedAverage, Constant or Linear output terms;
-// one rule block whose rules join propositions on input variables with `and` (AlgebraicProduct), without
-// hedges; input terms Bell, Gaussian, Triangle or Trapezoid. Anything else is reported, every problem
+// Accepts a Takagi-Sugeno engine (one output variable, WeightedAverage, Constant or Linear output terms)
+// or an additive Mamdani one (Centroid, UnboundedSum aggregation, AlgebraicProduct implication, output
+// terms Triangle, Trapezoid or Rectangle inside the output range: the network learns their centroids and
+// moves them as a whole); one rule block whose rules join propositions on input variables with `and`
+// (AlgebraicProduct), without hedges; input terms Bell, Gaussian, Triangle or Trapezoid. Anything else is reported, every problem
 // with file:line and the reason the network cannot model it. file_name only names the engine in messages.
 Result<NetworkDescription> network_from_engine(const fuzzy::Engine& engine, std::string_view file_name);
 
@@ -24,8 +26,8 @@ std::string takagi_sugeno_fll(const NetworkDescription& network, std::string_vie
                               std::span<const std::string> input_names, std::string_view output_name,
                               double output_minimum, double output_maximum);
 
-// Copies the network's parameters into the engine it was made from: input-term shapes and output-term
-// coefficients, in the order network_from_engine read them.
+// Copies the network's parameters into the engine it was made from: input-term shapes, Takagi-Sugeno
+// coefficients, additive-Mamdani terms shifted onto their learned centroids.
 void write_parameters(const Network& network, fuzzy::Engine& engine);
 
 }  // namespace fuzzygait::learn

@@ -37,6 +37,10 @@ struct ConsequentDescription {
   ConsequentKind kind = ConsequentKind::Linear;
   std::vector<double> coefficients;  // Constant: {value}; Linear: one per input, then the constant
   double area = 1.0;  // additive Mamdani: the output term's area; Takagi-Sugeno: 1
+  // A Constant consequent stays within these (an additive-Mamdani centroid: where its term still fits
+  // inside the output range, so that its area stays what it was).
+  double lowest = -std::numeric_limits<double>::infinity();
+  double highest = std::numeric_limits<double>::infinity();
 };
 
 constexpr int kAnyTerm = -1;  // a rule that does not name an input
@@ -85,6 +89,7 @@ class Network {
   }
   // Sets every parameter, then moves the premise onto the readable set (see constrain_premise()).
   void set_parameters(std::span<const double> values);
+  // Sets the consequents, Constant ones clamped to their bounds.
   void set_consequent_parameters(std::span<const double> values);
 
   Workspace make_workspace() const;
@@ -142,6 +147,7 @@ class Network {
   // per consequent (consequent_offset_ is relative to premise_count_, with one entry past the end)
   std::vector<ConsequentKind> consequent_kind_;
   std::vector<double> consequent_area_;
+  std::vector<double> consequent_lowest_, consequent_highest_;
   std::vector<std::size_t> consequent_offset_;
 };
 
