@@ -23,7 +23,9 @@ void check_clip(const BvhClip& clip, const BvhLimits& limits) {
     const auto& joint = clip.joints[j];
     require(joint.parent < static_cast<int>(j), "a joint comes before its parent");
     require(joint.channels.size() <= 6, "a joint has more than 6 channels");
-    require(joint.first_channel == channels, "a joint's first channel is not where the row has it");
+    // Without channels (a joint may omit its CHANNELS line) first_channel is never read.
+    if (!joint.channels.empty())
+      require(joint.first_channel == channels, "a joint's first channel is not where the row has it");
     channels += joint.channels.size();
   }
   require(channels == clip.channel_count, "channel count differs from the joints' channels");
