@@ -17,6 +17,7 @@
 #include "fuzzygait/gait/walk.hpp"
 #include "fuzzygait/motion/body_json.hpp"
 #include "fuzzygait/motion/bvh_writer.hpp"
+#include "fuzzygait/motion/gltf_writer.hpp"
 #include "fuzzygait/motion/metrics_json.hpp"
 #include "fuzzygait/motion/motion_csv.hpp"
 #include "fuzzygait/motion/terrain_csv.hpp"
@@ -68,7 +69,7 @@ world::SceneDescription scene_from(const WalkOptions& o, bool terrain_given) {
     return scene.value();
   }
   auto scene = world::parse_terrain_spec(o.terrain);
-  if (!scene) throw UsageError("--terrain " + o.terrain + ": " + scene.errors().front().message);
+  if (!scene) throw UsageError(scene.errors().front().message);
   return scene.value();
 }
 
@@ -151,10 +152,11 @@ void run_walk(const WalkOptions& o, bool terrain_given) {
   write_or_fail(motion::write_terrain_csv(out / "terrain.csv", vertices));
   write_or_fail(motion::write_body_json(out / "body.json", walk.clip.body));
   write_or_fail(motion::write_bvh(out / "motion.bvh", walk.clip));
+  write_or_fail(motion::write_gltf(out / "motion.glb", walk.clip));
   const motion::TerrainPolyline polyline(vertices);
   write_or_fail(motion::write_metrics_json(out / "metrics.json", motion::make_walk_report(walk.clip, &polyline)));
   std::cout << "walked " << walk.steps_taken << " steps in " << walk.clip.frames.size() << " frames; wrote "
-            << out.string() << "/{motion.csv,terrain.csv,body.json,motion.bvh,metrics.json}\n";
+            << out.string() << "/{motion.csv,terrain.csv,body.json,motion.bvh,motion.glb,metrics.json}\n";
   if (walk.stalled) std::cerr << "fuzzygait: warning: a swing foot never found the ground and was put down\n";
   if (walk.steps_taken < o.steps) {
     throw InputError(Diagnostics{{"", 0, 0, "the walk stopped after " + std::to_string(walk.steps_taken) + " of " +

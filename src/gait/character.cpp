@@ -9,7 +9,9 @@ namespace fuzzygait::gait {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kLandingAim = 0.002;  // m
+constexpr double kLandingAim = 0.0005;  // m
+// On time and this near the surface, the foot is down (the pelvis settles by at most this much).
+constexpr double kLandingSnap = 0.0015;  // m
 constexpr double kTrunkRate = 0.35;  // rad/s: the trunk leans in or out over a few steps, never jumps
 
 // splitmix64: a portable, seedable stream for random start poses.
@@ -95,8 +97,12 @@ void Gait::plan_step(CharacterState& s) const noexcept {
   const double share1 = (t_flat - now) / (T - now), share2 = (t_rise - now) / (T - now);
   const Vec2 ankle_flat = body::ankle_from_ball(body_, ball, surface);
   const double knee_now = lead.angles.knee;
-  const double knee1 = std::max(degrees_to_radians(style_.knee_loading_deg), knee_now + (s.plan.trail.knee - knee_now) * share1);
-  const double knee2 = std::max(degrees_to_radians(style_.knee_midstance_deg), knee_now + (s.plan.trail.knee - knee_now) * share2);
+  // Going up, the stance knee straightens early so the pelvis rises before the swing foot must pass the
+  // next nosing; elsewhere the knee follows the key poses of level walking.
+  const bool rising = s.plan.hip.y > s.hip.y + 0.05;
+  const double knee_share1 = rising ? 0.5 : share1, knee_share2 = rising ? 0.9 : share2;
+  const double knee1 = std::max(degrees_to_radians(style_.knee_loading_deg), knee_now + (s.plan.trail.knee - knee_now) * knee_share1);
+  const double knee2 = std::max(degrees_to_radians(style_.knee_midstance_deg), knee_now + (s.plan.trail.knee - knee_now) * knee_share2);
   s.stance_keys = {ankle_for_hip_x(ankle_flat, surface, knee1, x0 + (x3 - x0) * share1, s.trunk_target), knee1,
                    ankle_for_hip_x(ankle_flat, surface, knee2, x0 + (x3 - x0) * share2, s.trunk_target), knee2};
   begin_stance_stage(s, 0);
@@ -171,6 +177,14 @@ void Gait::integrate(CharacterState& s, ControllerSet::Workspace& ws, double dt)
   }
 }
 
+// A touch counts as the landing only near the footstep; elsewhere (a toe against a nosing) the clearance
+// reflex lifts the foot on.
+bool Gait::near_footstep(const CharacterState& s) const noexcept {
+  const auto p = body::leg_points(body_, s.hip, s.trunk_pitch, s.legs[1 - s.lead].angles);
+  const double landing_x = s.target.landing == LandingPoint::kHeel ? p.heel.x : p.ball.x;
+  return landing_x >= s.target.point.x - 0.5 * body_.foot_length_m() || s.step_time_s >= step_period_;
+}
+
 void Gait::step(CharacterState& s, ControllerSet::Workspace& ws) const noexcept {
   s.landed = 0;
   const auto& swing = s.legs[1 - s.lead];
@@ -183,15 +197,15 @@ void Gait::step(CharacterState& s, ControllerSet::Workspace& ws) const noexcept 
   const CharacterState before = s;
   integrate(s, ws, dt_);
   const double depth = landing_depth(s, nullptr);
-  if (depth > 0.0) {
+  if (depth > 0.0 && near_footstep(s)) {
     // Resolve the contact inside the step: redo it for the share of dt that brings the foot to the surface.
     const double height_before = -landing_depth(before, nullptr);
     const double share = height_before > 0.0 ? std::clamp(height_before / (height_before + depth), 0.0, 1.0) : 0.0;
     s = before;
     integrate(s, ws, dt_ * share);
     land(s);
-  } else if (s.step_time_s >= step_period_ && depth > -kLandingAim) {
-    land(s);  // on time and within the aim of the surface: down
+  } else if (s.step_time_s >= step_period_ && depth > -kLandingSnap) {
+    land(s);
   } else if (s.step_time_s > 1.5 * step_period_) {
     s.stalled = 1;  // the foot never reached the ground: put it down where it is
     land(s);
@@ -201,6 +215,8 @@ void Gait::step(CharacterState& s, ControllerSet::Workspace& ws) const noexcept 
 CharacterState Gait::start(const StartPose& pose) const {
   CharacterState s;
   s.trunk_pitch = s.trunk_target = degrees_to_radians(style_.trunk_pitch_deg);
+  // Standing: thighs along the vertical, feet flat.
+  for (auto& leg : s.legs) leg.angles.hip = s.trunk_pitch;
   if (pose.random) {
     SplitMix random{pose.seed};
     for (auto& leg : s.legs) {

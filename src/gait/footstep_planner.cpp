@@ -74,22 +74,24 @@ Footstep plan_footstep(const world::Terrain& terrain, const body::SegmentLengths
   const std::size_t stance_feature = terrain.feature_index_at(stance_heel_x + heel_to_ball_x(body, angle));
   const std::size_t last = terrain.feature_index_at(max_x + body.foot_length_m());
 
+  const bool stance_on_tread = features[stance_feature].type == world::FeatureType::kTread;
   double best = nominal;
   double best_distance = std::numeric_limits<double>::infinity();
   bool onto_tread = false;
   for (std::size_t i = stance_feature; i <= last && i < features.size(); ++i) {
     const auto range = allowed_heel_range(terrain, i, body, rules);
     if (range.empty()) continue;
-    const bool tread = features[i].type == world::FeatureType::kTread;
-    if (tread && i != stance_feature) {
-      // One step per tread: the first tread ahead, the foot in the middle of its usable part.
+    if (features[i].type == world::FeatureType::kTread && i != stance_feature) {
+      // One step per tread: the first tread ahead, the foot in the middle of its usable part. On the
+      // stairs it is the only choice; on the approach, only if it is nearer the requested step.
       const double lo = std::max(range.lo, stance_heel_x + 0.1 * step_length_m);
-      if (lo <= range.hi && lo <= max_x) {
-        best = 0.5 * (lo + range.hi);
+      const double mid = 0.5 * (lo + range.hi);
+      if (lo <= range.hi && mid <= stance_heel_x + 1.1 * step_length_m &&
+          (stance_on_tread || std::abs(mid - nominal) < best_distance)) {
+        best = mid;
         onto_tread = true;
-        break;
       }
-      continue;
+      break;
     }
     const double lo = std::max(range.lo, min_x);
     const double hi = std::min(range.hi, max_x);
@@ -101,7 +103,6 @@ Footstep plan_footstep(const world::Terrain& terrain, const body::SegmentLengths
     }
   }
   // Forefoot first onto a tread and when stepping down off one (Riener 2002).
-  const bool stance_on_tread = features[stance_feature].type == world::FeatureType::kTread;
   auto step = footstep_at(terrain, best, body, onto_tread);
   if (!onto_tread && stance_on_tread && step.point.y < features[stance_feature].y_end - kLevelTolerance) {
     step = footstep_at(terrain, best, body, true);

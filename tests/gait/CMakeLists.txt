@@ -1,1 +1,5 @@
+fuzzygait_add_test(test_gait
+  SOURCES controller_set_test.cpp footstep_planner_test.cpp character_test.cpp walk_matrix_test.cpp winter_test.cpp
+          start_pose_test.cpp walk_cli_test.cpp ../support/allocation_counter.cpp
+  LIBS fuzzygait_gait fuzzygait_motion)
 fuzzygait_add_test(test_gait_crowd SOURCES crowd_test.cpp crowd_speed_source_test.cpp ../support/allocation_counter.cpp LIBS fuzzygait_gait)

@@ -108,6 +108,7 @@ class Gait {
   // character.cpp: the step's events.
   void integrate(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept;
   void land(CharacterState& s) const noexcept;
+  bool near_footstep(const CharacterState& s) const noexcept;
   void toe_off(CharacterState& s) const noexcept;
   void plan_step(CharacterState& s) const noexcept;
   // stance.cpp
@@ -120,6 +121,7 @@ class Gait {
   void begin_swing_stage(CharacterState& s, int dof, int stage) const noexcept;
   void advance_swing(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept;
   void guard_clearance(CharacterState& s, double dt) const noexcept;
+  void reach_for_ground(CharacterState& s, double dt) const noexcept;
   double swing_clearance(const CharacterState& s, double lookahead) const noexcept;
   double landing_depth(const CharacterState& s, int* point) const noexcept;
   // moves

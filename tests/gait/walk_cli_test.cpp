@@ -1,0 +1,89 @@
+// `fuzzygait walk` through the real binary: its files, its defaults and its error messages.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "fuzzygait/motion/motion_csv.hpp"
+#include "fuzzygait/motion/terrain_csv.hpp"
+#include "support/run_cli.hpp"
+
+namespace fuzzygait::testing {
+namespace {
+
+std::filesystem::path out_dir(const std::string& tag) {
+  return std::filesystem::temp_directory_path() / ("fuzzygait_walk_cli_" + tag + std::to_string(::getpid()));
+}
+
+TEST(WalkCli, DefaultWalkWritesEveryFile) {
+  const auto dir = out_dir("default");
+  const auto r = run_cli("walk --steps 6 --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* f : {"motion.csv", "terrain.csv", "body.json", "motion.bvh", "metrics.json"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  }
+  auto clip = motion::read_motion_csv(dir / "motion.csv");
+  ASSERT_TRUE(clip.ok());
+  EXPECT_GT(clip->frames.size(), 100u);
+  EXPECT_NE(read_text(dir / "metrics.json").find("median_step_m"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(WalkCli, EveryOptionIsAccepted) {
+  const auto dir = out_dir("options");
+  const auto r = run_cli("walk --terrain stairs:0.16:0.3:3 --thigh 0.45 --shank 0.42 --foot 0.27 --step 0.65"
+                         " --tempo 100 --steps 5 --fps 30 --controllers heavy --start-pose random:4 --knee-lift 1.1"
+                         " --toe-clearance 0.03 --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto terrain = motion::read_terrain_csv(dir / "terrain.csv");
+  ASSERT_TRUE(terrain.ok());
+  EXPECT_NEAR(terrain->height_at(10.0), 0.48, 1e-9);
+  const auto folder = run_cli("walk --steps 3 --controllers " + (source_dir() / "data/controllers/light").string() +
+                              " --out " + dir.string());
+  EXPECT_EQ(folder.exit_code, 0) << folder.err;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(WalkCli, NonsenseArgumentsExitTwoWithAMessage) {
+  const auto dir = out_dir("bad").string();
+  struct Bad {
+    const char* args;
+    const char* says;
+  };
+  for (const auto& bad : {Bad{"--step 0", "--step"}, Bad{"--step -1", "--step"}, Bad{"--height 0", "--height"},
+                          Bad{"--height 9", "height"}, Bad{"--fps 0", "--fps"}, Bad{"--steps 0", "--steps"},
+                          Bad{"--tempo -5", "--tempo"}, Bad{"--terrain slope:abc", "slope:abc"},
+                          Bad{"--terrain stairs:0.17:0.28", "stairs"}, Bad{"--scene /no/such.json", "/no/such.json"},
+                          Bad{"--controllers /no/such/set", "/no/such/set"}, Bad{"--start-pose random:x", "random:x"},
+                          Bad{"--thigh 0.4", "--shank"}, Bad{"--height 1.7 --thigh 0.4 --shank 0.4 --foot 0.25", "either"}}) {
+    const auto r = run_cli(std::string("walk ") + bad.args + " --out " + dir);
+    EXPECT_EQ(r.exit_code, 2) << bad.args << ": " << r.err;
+    EXPECT_NE(r.err.find(bad.says), std::string::npos) << bad.args << ": " << r.err;
+  }
+}
+
+TEST(WalkCli, MalformedSceneExitsOneNamingFileAndLine) {
+  const auto dir = out_dir("scene");
+  std::filesystem::create_directories(dir);
+  const auto scene = dir / "scene.json";
+  std::ofstream(scene) << "{\n  \"segments\": [\n    {\"type\": \"slope\", \"degrees\": 75, \"length\": 2}\n  ]\n}\n";
+  const auto r = run_cli("walk --scene " + scene.string() + " --out " + dir.string());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("scene.json:3"), std::string::npos) << r.err;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(WalkCli, MalformedControllerExitsOneNamingFileAndLine) {
+  const auto dir = out_dir("fll");
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy(source_dir() / "data/controllers/default", dir / "set");
+  std::ofstream(dir / "set" / "knee_lift.fll") << "Engine: knee_lift\nInputVariable alpha\n";
+  const auto r = run_cli("walk --controllers " + (dir / "set").string() + " --out " + dir.string());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("knee_lift.fll:2"), std::string::npos) << r.err;
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace fuzzygait::testing

@@ -1,0 +1,101 @@
+// The physics of a walk over the space the issue names: bodies from a child to a tall adult and odd
+// proportions, step lengths 0.5 to 1.05 leg lengths, flat ground, slopes up and down to 15 degrees, stairs up
+// and down with risers of 15 to 18 cm, and mixed scenes. Judged from motion.csv and terrain.csv alone.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "support/paths.hpp"
+#include "walk_support.hpp"
+
+namespace fuzzygait::gait::testing {
+namespace {
+
+struct Body {
+  const char* name;
+  body::SegmentLengths lengths;
+};
+
+std::vector<Body> bodies() {
+  auto odd = [](double thigh, double shank, double foot) {
+    return body::build_segments_from_lengths(thigh, shank, foot).value();
+  };
+  return {{"child_1_20", body::from_height(1.20)},      {"adult_1_50", body::from_height(1.50)},
+          {"adult_1_75", body::from_height(1.75)},      {"tall_1_95", body::from_height(1.95)},
+          {"long_thighs", odd(0.50, 0.36, 0.26)},       {"long_shanks", odd(0.36, 0.50, 0.26)}};
+}
+
+struct Terrain {
+  const char* name;
+  world::SceneDescription scene;
+  bool level;  // step accuracy is judged on level ground only
+};
+
+std::vector<Terrain> terrains() {
+  auto mixed = world::read_scene_file(fuzzygait::testing::source_dir() / "tests/world/scenes/mixed.json");
+  std::vector<Terrain> t = {
+      {"flat", spec("flat"), true},
+      {"slope_up_8", spec("slope:8"), false},
+      {"slope_up_15", spec("slope:15"), false},
+      {"slope_down_8", spec("slope:-8"), false},
+      {"slope_down_15", spec("slope:-15"), false},
+      {"stairs_up_15", spec("stairs:0.15:0.30:5"), false},
+      {"stairs_up_18", spec("stairs:0.18:0.28:5"), false},
+      {"stairs_down_15", spec("stairs:-0.15:0.30:5"), false},
+      {"stairs_down_18", spec("stairs:-0.18:0.28:5"), false},
+  };
+  if (mixed.ok()) t.push_back({"mixed_scene", mixed.value(), false});
+  return t;
+}
+
+struct MatrixCase {
+  std::size_t body, terrain;
+  double step;
+};
+
+std::vector<MatrixCase> cases() {
+  std::vector<MatrixCase> all;
+  const auto b = bodies();
+  const auto t = terrains();
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    for (std::size_t j = 0; j < t.size(); ++j) {
+      for (double step : {0.5, 0.7, 0.85, 1.05}) all.push_back({i, j, step});
+    }
+  }
+  return all;
+}
+
+class WalkMatrix : public ::testing::TestWithParam<MatrixCase> {};
+
+TEST_P(WalkMatrix, PhysicsHolds) {
+  const auto& param = GetParam();
+  const auto body = bodies()[param.body];
+  const auto terrain = terrains()[param.terrain];
+  WalkCase c{terrain.name, body.lengths, terrain.scene, param.step};
+  c.steps = 14;
+  const auto judged = run_and_judge(c);
+  const auto& k = judged.checks;
+  EXPECT_FALSE(judged.walk.stalled);
+  EXPECT_EQ(judged.walk.steps_taken, c.steps);
+  EXPECT_LT(k.max_segment_deviation_m, 0.001);
+  EXPECT_LE(k.max_penetration_m, 0.005);
+  EXPECT_LE(k.max_support_float_m, 0.010);
+  EXPECT_LE(k.max_contact_slide_m, 0.005);
+  EXPECT_GE(k.min_swing_toe_clearance_m, 0.005);
+  EXPECT_GT(judged.gait.progress_m, 0.5 * c.steps * judged.requested_step_m * 0.5);
+  if (terrain.level) {
+    EXPECT_NEAR(judged.gait.median_step_m, judged.requested_step_m, 0.05 * judged.requested_step_m);
+  }
+}
+
+std::string case_name(const ::testing::TestParamInfo<MatrixCase>& info) {
+  const auto& p = info.param;
+  return std::string(bodies()[p.body].name) + "_" + terrains()[p.terrain].name + "_step" +
+         std::to_string(static_cast<int>(std::lround(p.step * 100)));
+}
+
+INSTANTIATE_TEST_SUITE_P(BodiesStepsTerrains, WalkMatrix, ::testing::ValuesIn(cases()), case_name);
+
+}  // namespace
+}  // namespace fuzzygait::gait::testing

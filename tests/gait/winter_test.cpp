@@ -1,0 +1,101 @@
+// The default adult walk against Winter's reference stride, and the gait facts the curves must follow
+// when step length, tempo and terrain change (gait_facts.md).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "fuzzygait/motion/cycle.hpp"
+#include "fuzzygait/motion/reference_curves.hpp"
+#include "support/paths.hpp"
+#include "walk_support.hpp"
+
+namespace fuzzygait::gait::testing {
+namespace {
+
+WalkCase adult(const world::SceneDescription& scene = spec("flat")) {
+  return {"adult", body::from_height(1.75), scene};
+}
+
+TEST(Winter, DefaultAdultWalkMatchesTheReferenceStride) {
+  const auto judged = run_and_judge(adult());
+  // Both legs' cycle-normalized mean curves (strides after the first) against the shared table itself.
+  auto reference = motion::read_reference_curves(fuzzygait::testing::shared_dir() / "reference/winter2009_stride.csv");
+  ASSERT_TRUE(reference.ok());
+  const auto events = motion::events_from_contacts(judged.clip);
+  const auto left = motion::strides_of(events.legs[0], 0), right = motion::strides_of(events.legs[1], 1);
+  const auto curves = motion::average(motion::mean_joint_curves(judged.clip, 0, left),
+                                      motion::mean_joint_curves(judged.clip, 1, right));
+  const auto w = motion::compare_joint_curves(curves, reference.value());
+  RecordProperty("hip_rmse_deg", std::to_string(w.hip.rmse_deg));
+  EXPECT_LE(w.hip.rmse_deg, 8.0);
+  EXPECT_GE(w.hip.r, 0.9);
+  EXPECT_LE(w.knee.rmse_deg, 10.0);
+  EXPECT_GE(w.knee.r, 0.9);
+  EXPECT_LE(w.ankle.rmse_deg, 8.0);
+  EXPECT_GE(w.ankle.r, 0.6);
+  for (int side = 0; side < 2; ++side) {
+    EXPECT_GE(judged.gait.stance_fraction[side], 0.55);
+    EXPECT_LE(judged.gait.stance_fraction[side], 0.68);
+    EXPECT_GE(judged.gait.swing_knee_peak_deg[side], 50.0);
+    EXPECT_LE(judged.gait.swing_knee_peak_deg[side], 80.0);
+  }
+}
+
+TEST(GaitFacts, StanceShareFallsAsTheWalkGetsFaster) {
+  auto slow = adult(), fast = adult();
+  slow.tempo = 90.0;
+  fast.tempo = 130.0;
+  const auto a = run_and_judge(slow), b = run_and_judge(fast);
+  EXPECT_GT(a.gait.stance_fraction[0], b.gait.stance_fraction[0]);
+  EXPECT_GT(b.gait.speed_m_per_s, a.gait.speed_m_per_s);
+}
+
+double mean_contact_hip_deg(const JudgedWalk& judged) {
+  const auto events = motion::events_from_contacts(judged.clip);
+  double sum = 0.0;
+  int n = 0;
+  for (int side = 0; side < 2; ++side) {
+    for (std::size_t k = 2; k < events.legs[side].heel_strikes.size(); ++k) {
+      sum += judged.clip.frames[events.legs[side].heel_strikes[k]].legs[side].hip_deg;
+      ++n;
+    }
+  }
+  return n > 0 ? sum / n : 0.0;
+}
+
+TEST(GaitFacts, LongerStepsFlexTheHipMore) {
+  auto short_steps = adult(), long_steps = adult();
+  short_steps.step_leg_lengths = 0.55;
+  long_steps.step_leg_lengths = 0.9;
+  EXPECT_GT(mean_contact_hip_deg(run_and_judge(long_steps)), mean_contact_hip_deg(run_and_judge(short_steps)) + 3.0);
+}
+
+double max_stance_knee_deg(const JudgedWalk& judged, double from_x) {
+  double peak = 0.0;
+  for (const auto& f : judged.clip.frames) {
+    for (const auto& leg : f.legs) {
+      if (leg.contact && leg.ankle.x > from_x) peak = std::max(peak, leg.knee_deg);
+    }
+  }
+  return peak;
+}
+
+TEST(GaitFacts, UphillFlexesTheHipAtContactMore) {
+  EXPECT_GT(mean_contact_hip_deg(run_and_judge(adult(spec("slope:12")))),
+            mean_contact_hip_deg(run_and_judge(adult())) + 3.0);
+}
+
+TEST(GaitFacts, DownhillAndStairsDownBendTheStanceKneeMore) {
+  const double level = max_stance_knee_deg(run_and_judge(adult()), 2.5);
+  EXPECT_GT(max_stance_knee_deg(run_and_judge(adult(spec("slope:-12"))), 2.5), level + 5.0);
+  EXPECT_GT(max_stance_knee_deg(run_and_judge(adult(spec("stairs:-0.17:0.28:5"))), 2.2), level + 10.0);
+}
+
+TEST(GaitFacts, StairsUpFlexTheSwingKneeMore) {
+  auto level = run_and_judge(adult());
+  auto stairs = run_and_judge(adult(spec("stairs:0.17:0.28:6")));
+  EXPECT_GT(stairs.gait.swing_knee_peak_deg[0], level.gait.swing_knee_peak_deg[0] + 5.0);
+}
+
+}  // namespace
+}  // namespace fuzzygait::gait::testing
