@@ -6,6 +6,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
 
 #include "json_locations.hpp"
 
@@ -282,10 +283,19 @@ Result<SceneDescription> read_scene_file(const std::filesystem::path& path) {
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) return Diagnostics{{name, 0, 0, "cannot open for reading"}};
-  std::ostringstream text;
-  text << in.rdbuf();
+  // Read at most one byte past the limit: a pipe or a device such as /dev/zero has no size to check first.
+  std::string text;
+  char chunk[1 << 16];
+  while (text.size() <= kMaxSceneFileBytes && in.read(chunk, sizeof chunk).gcount() > 0) {
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+  }
   if (in.bad()) return Diagnostics{{name, 0, 0, "cannot read"}};
-  return read_scene_json(text.str(), name);
+  if (text.size() > kMaxSceneFileBytes) {
+    return Diagnostics{{name, 0, 0,
+                        "the file is larger than " + std::to_string(kMaxSceneFileBytes / (1024 * 1024)) +
+                            " MiB, the limit for scene files"}};
+  }
+  return read_scene_json(text, name);
 }
 
 }  // namespace fuzzygait::world

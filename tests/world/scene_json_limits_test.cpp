@@ -172,5 +172,19 @@ TEST_F(SceneFile, AFileOverTheLimitIsRefusedBeforeReading) {
   EXPECT_EQ(scene.errors()[0].message, "the file is 16777226 bytes; scene files may be at most 16 MiB");
 }
 
+TEST_F(SceneFile, AnEndlessDeviceIsCutOffAtTheLimit) {
+  if (!std::filesystem::exists("/dev/zero")) GTEST_SKIP() << "no /dev/zero here";
+  const auto scene = read_scene_file("/dev/zero");
+  ASSERT_FALSE(scene.ok());
+  EXPECT_EQ(scene.errors()[0].message, "the file is larger than 16 MiB, the limit for scene files");
+}
+
+TEST_F(SceneFile, AnEmptyFileIsASyntaxErrorAtItsStart) {
+  const auto scene = read_scene_file(write("empty.json", ""));
+  ASSERT_FALSE(scene.ok());
+  EXPECT_EQ(scene.errors()[0].line, 1u);
+  EXPECT_EQ(scene.errors()[0].column, 1u);
+}
+
 }  // namespace
 }  // namespace fuzzygait::world
