@@ -21,14 +21,35 @@ TEST(BodyJson, RoundTripsEveryMeasurementWithUnitsInTheKeys) {
   EXPECT_DOUBLE_EQ(back->leg_length_m(), body.leg_length_m());
 }
 
-TEST(BodyJson, ReportsEveryMissingOrBadMember) {
-  const auto result = parse_body_json(R"({"thigh_m": "long", "shank_m": -1, "ankle_height_m": 0.07})", "b.json");
+TEST(BodyJson, ReportsEveryMissingOrBadMemberAtItsLineAndColumn) {
+  const auto result = parse_body_json("{\"thigh_m\": \"long\",\n \"shank_m\": 0.4, \"ankle_height_m\": 0.07}", "b.json");
   ASSERT_FALSE(result.ok());
   const std::string text = to_string(result.errors());
-  EXPECT_NE(text.find("\"thigh_m\" to be a number"), std::string::npos) << text;
-  EXPECT_NE(text.find("\"shank_m\" between 0 and 100 m, found -1"), std::string::npos) << text;
-  EXPECT_NE(text.find("expected a key \"toe_m\""), std::string::npos) << text;
-  EXPECT_EQ(result.errors().size(), 5u);  // thigh, shank, heel_back, ball_forward, toe
+  EXPECT_NE(text.find("b.json:1:13: expected \"thigh_m\" to be a number"), std::string::npos) << text;
+  EXPECT_NE(text.find("b.json:1:1: expected a key \"toe_m\""), std::string::npos) << text;
+  EXPECT_EQ(result.errors().size(), 4u) << text;  // thigh, heel_back, ball_forward, toe
+}
+
+TEST(BodyJson, ImplausibleLengthsGetTheBodyLayersBoundsAtTheirValue) {
+  body::SegmentLengths body;
+  std::string text = format_body_json(body);
+  text.replace(text.find("0.4305"), 6, "-0.43");
+  const auto result = parse_body_json(text, "walk/body.json");
+  ASSERT_FALSE(result.ok());
+  const Diagnostic& d = result.errors().front();
+  EXPECT_EQ(d.line, 3u);
+  EXPECT_EQ(d.column, 14u);
+  EXPECT_NE(d.message.find("shank_m: expected 0.05 m to 2 m"), std::string::npos) << d.message;
+}
+
+TEST(BodyJson, HugeNumbersAndDeepNestingAreErrorsNotCrashes) {
+  const auto overflow = parse_body_json(R"({"thigh_m": 1e999})", "b.json");
+  ASSERT_FALSE(overflow.ok());
+  EXPECT_EQ(overflow.errors().front().file, "b.json");
+  const auto deep = parse_body_json(std::string(100000, '[') + std::string(100000, ']'), "deep.json");
+  ASSERT_FALSE(deep.ok());
+  EXPECT_NE(deep.errors().front().to_string().find("deep.json:1:65: expected a flat JSON object"), std::string::npos)
+      << deep.errors().front().to_string();
 }
 
 TEST(BodyJson, SyntaxErrorsNameLineAndColumn) {
