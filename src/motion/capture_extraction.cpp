@@ -177,15 +177,17 @@ std::vector<Vec3> headings(const std::vector<CapturePoints>& points, const std::
   overall = overall.length() > 1e-3 ? unit(overall) : fallback;
   std::vector<Vec3> out(n, overall);
   if (stride_directions.empty()) return out;
+  std::sort(stride_directions.begin(), stride_directions.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  // One sweep: the nearest middle only moves forward as the frame does.
+  std::size_t nearest = 0;
   for (std::size_t f = 0; f < n; ++f) {
-    double best = INFINITY;
-    for (const auto& [middle, direction] : stride_directions) {
-      const double d = std::abs(middle - static_cast<double>(f));
-      if (d < best) {
-        best = d;
-        out[f] = direction;
-      }
+    const auto frame = static_cast<double>(f);
+    while (nearest + 1 < stride_directions.size() &&
+           std::abs(stride_directions[nearest + 1].first - frame) <= std::abs(stride_directions[nearest].first - frame)) {
+      ++nearest;
     }
+    out[f] = stride_directions[nearest].second;
   }
   return out;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 
 namespace fuzzygait::motion {
 namespace {
@@ -27,18 +28,33 @@ void merge_short_runs(std::vector<char>& flags, std::size_t min_frames) {
   }
 }
 
+// The lowest height within +-window of each frame, by a monotonic queue: linear in the clip's length.
+std::vector<double> local_ground(std::span<const double> height, std::size_t window) {
+  const std::size_t n = height.size();
+  std::vector<double> ground(n);
+  std::deque<std::size_t> candidates;  // indices with increasing heights
+  std::size_t next = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t hi = std::min(n - 1, i + window);
+    for (; next <= hi; ++next) {
+      while (!candidates.empty() && height[candidates.back()] >= height[next]) candidates.pop_back();
+      candidates.push_back(next);
+    }
+    while (candidates.front() + window < i) candidates.pop_front();
+    ground[i] = height[candidates.front()];
+  }
+  return ground;
+}
+
 // Contact of one foot point: low relative to the local ground (its lowest height nearby) and slow.
 std::vector<char> point_contact(std::span<const double> height, std::span<const double> speed, double fps,
                                 const ContactDetection& s) {
   const std::size_t n = height.size();
   const auto window = static_cast<std::size_t>(std::lround(s.ground_window_s * fps));
+  const std::vector<double> ground = local_ground(height, window);
   std::vector<char> flags(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t lo = i > window ? i - window : 0;
-    const std::size_t hi = std::min(n - 1, i + window);
-    const double ground = *std::min_element(height.begin() + static_cast<std::ptrdiff_t>(lo),
-                                            height.begin() + static_cast<std::ptrdiff_t>(hi) + 1);
-    flags[i] = static_cast<char>(height[i] - ground <= s.height_above_ground_m && speed[i] <= s.speed_m_per_s);
+    flags[i] = static_cast<char>(height[i] - ground[i] <= s.height_above_ground_m && speed[i] <= s.speed_m_per_s);
   }
   return flags;
 }
