@@ -41,6 +41,10 @@ struct Conclusion {
 };
 
 struct CompiledRule {
+  // Most rules are a left-to-right chain of plain input propositions joined by one operator; those skip
+  // the step machine: degree = mu[0] op mu[1] op ... over `operands` (global input term indices).
+  enum class Form : std::uint8_t { Steps, Single, AndChain, OrChain } form = Form::Steps;
+  std::uint32_t first_operand = 0, operand_count = 0;
   std::uint32_t first_step = 0, step_count = 0;
   std::uint32_t first_conclusion = 0, conclusion_count = 0;
   double weight = 1.0;
@@ -68,6 +72,13 @@ struct CompiledOutput {
   std::uint32_t table = 0;      // Sampled: resolution x term_count memberships, term major
   std::uint32_t first_sum = 0;  // Sampled/ExactAdditive: per term, area and first moment (2 per term)
   bool has_dynamic_terms = false;  // Function or Linear terms: computed at evaluation, not tabled
+  // Sampled: where each term's tabled membership is nonzero (begin, end per term), and the sample x's.
+  // Every T-norm gives 0 for a zero membership and a degree in [0, 1], and every S-norm keeps a value
+  // <= 1 against 0, so the samples outside a term's support can be skipped when all memberships are
+  // within [0, 1] (NilpotentMaximum within 1e-6 of 1 aside, where fuzzylite's tolerance rounds up to 1).
+  bool skip_zeros = false;
+  std::uint32_t first_support = 0;
+  std::uint32_t first_position = 0;
 };
 
 struct ControllerData {
@@ -78,12 +89,15 @@ struct ControllerData {
   std::vector<double> parameters;
   std::vector<expression::Program> programs;
   std::vector<Step> steps;
+  std::vector<std::uint32_t> operands;
   std::vector<Conclusion> conclusions;
   std::vector<Hedge> conclusion_hedges;
   std::vector<CompiledRule> rules;
   std::vector<CompiledBlock> blocks;
   std::vector<double> tables;       // sampled output memberships
   std::vector<double> sums;         // additive outputs: area, first moment per term
+  std::vector<std::uint32_t> supports;
+  std::vector<double> positions;
   std::uint32_t input_term_count = 0;
 
   // Workspace layout, reals: [slots: x, inputs, outputs][input memberships][stack][rule degrees]

@@ -142,6 +142,7 @@ class Builder {
       }
     }
     compiled.step_count = u32(data_->steps.size()) - compiled.first_step;
+    classify_chain(compiled);
     compiled.first_conclusion = u32(data_->conclusions.size());
     for (const auto& c : rule.consequent) {
       const std::size_t o = *engine_.output_index(c.variable);
@@ -157,6 +158,29 @@ class Builder {
     }
     compiled.conclusion_count = u32(data_->conclusions.size()) - compiled.first_conclusion;
     data_->rules.push_back(compiled);
+  }
+
+  // A left-deep chain `p p op p op ...` of input propositions without hedges, all with the same operator.
+  void classify_chain(detail::CompiledRule& rule) {
+    using Kind = Step::Kind;
+    const Step* steps = data_->steps.data() + rule.first_step;
+    const std::uint32_t n = rule.step_count;
+    if (n == 0 || steps[0].kind != Kind::InputTerm) return;
+    Kind op = Kind::Zero;
+    std::vector<std::uint32_t> operands{steps[0].index};
+    for (std::uint32_t i = 1; i < n; i += 2) {
+      if (i + 1 >= n || steps[i].kind != Kind::InputTerm) return;
+      const Kind next = steps[i + 1].kind;
+      if ((next != Kind::And && next != Kind::Or) || (op != Kind::Zero && next != op)) return;
+      op = next;
+      operands.push_back(steps[i].index);
+    }
+    rule.form = op == Kind::Zero ? detail::CompiledRule::Form::Single
+                : op == Kind::And ? detail::CompiledRule::Form::AndChain
+                                  : detail::CompiledRule::Form::OrChain;
+    rule.first_operand = u32(data_->operands.size());
+    rule.operand_count = u32(operands.size());
+    data_->operands.insert(data_->operands.end(), operands.begin(), operands.end());
   }
 
   void add_rules() {
@@ -215,9 +239,27 @@ class Builder {
 
   void add_table(detail::CompiledOutput& output, const OutputVariable& source) {
     output.table = u32(data_->tables.size());
-    for (const auto& term : source.terms)
-      for (std::uint32_t k = 0; k < output.resolution; ++k)
-        data_->tables.push_back(is_dynamic(term.type) ? kNaN : shape_membership(term, sample_x(output, k)));
+    output.first_support = u32(data_->supports.size());
+    output.first_position = u32(data_->positions.size());
+    for (std::uint32_t k = 0; k < output.resolution; ++k) data_->positions.push_back(sample_x(output, k));
+    bool within_unit = true;
+    for (const auto& term : source.terms) {
+      std::uint32_t begin = output.resolution, end = 0;
+      for (std::uint32_t k = 0; k < output.resolution; ++k) {
+        const double mu = is_dynamic(term.type) ? kNaN : shape_membership(term, sample_x(output, k));
+        data_->tables.push_back(mu);
+        if (!(mu >= 0.0 && mu <= 1.0)) within_unit = false;
+        if (mu != 0.0) {
+          begin = std::min(begin, k);
+          end = k + 1;
+        }
+      }
+      if (is_dynamic(term.type)) begin = 0, end = output.resolution;
+      if (begin > end) begin = end = 0;
+      data_->supports.push_back(begin);
+      data_->supports.push_back(end);
+    }
+    output.skip_zeros = within_unit && !output.has_dynamic_terms;
   }
 
   void add_sums(detail::CompiledOutput& output, const OutputVariable& source) {

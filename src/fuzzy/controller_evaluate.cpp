@@ -130,23 +130,38 @@ class Evaluation {
     return top == 1 ? stack_[0] : kNaN;
   }
 
+  double chain(const CompiledRule& rule, const CompiledBlock& block) const {
+    const std::uint32_t* operand = d_.operands.data() + rule.first_operand;
+    double degree = memberships_[operand[0]];
+    if (rule.form == CompiledRule::Form::AndChain) {
+      for (std::uint32_t k = 1; k < rule.operand_count; ++k)
+        degree = t_norm(block.conjunction, degree, memberships_[operand[k]]);
+    } else {
+      for (std::uint32_t k = 1; k < rule.operand_count; ++k)
+        degree = s_norm(block.disjunction, degree, memberships_[operand[k]]);
+    }
+    return degree;
+  }
+
   double activation_degree(const CompiledRule& rule, const CompiledBlock& block) {
-    return rule.weight * antecedent(rule, block);
+    return rule.weight * (rule.form == CompiledRule::Form::Steps ? antecedent(rule, block) : chain(rule, block));
   }
 
   // fuzzylite fires a rule only when its degree exceeds its tolerance; consequent hedges modify the
   // degree in place, so a hedge on one conclusion also reaches the conclusions after it.
+  // The entry is always written and only counted when the rule fires: no unpredictable branch.
   void fire(const CompiledRule& rule, double degree, TNorm implication) {
-    if (!ops::is_gt(degree, 0.0)) return;
+    const std::uint32_t fired = ops::is_gt(degree, 0.0) ? 1u : 0u;
     for (std::uint32_t c = rule.first_conclusion; c < rule.first_conclusion + rule.conclusion_count; ++c) {
       const auto& conclusion = d_.conclusions[c];
       for (std::uint32_t h = 0; h < conclusion.hedge_count; ++h)
         degree = hedge(d_.conclusion_hedges[conclusion.first_hedge + h], degree);
       const CompiledOutput& output = d_.outputs[conclusion.output];
-      const std::uint32_t k = output.first_activated + counts_[conclusion.output]++;
+      const std::uint32_t k = output.first_activated + counts_[conclusion.output];
       activated_degrees_[k] = degree;
       activated_terms_[k] = conclusion.term;
       activated_implications_[k] = static_cast<std::uint32_t>(implication);
+      counts_[conclusion.output] += fired;
     }
   }
 
@@ -210,7 +225,8 @@ class Evaluation {
       const double w = activated_degrees_[k];
       const CompiledTerm& term = d_.terms[output.first_term + activated_terms_[k]];
       const std::span<const double> p(d_.parameters.data() + term.first_parameter, term.parameter_count);
-      const double z = output.tsukamoto && is_monotonic(term.type)
+      const double z = term.type == TermType::Constant                 ? p[0]
+                       : output.tsukamoto && is_monotonic(term.type)
                            ? tsukamoto(term.type, p, term.height, w, output.minimum, output.maximum)
                            : term_value(term, w);
       sum += w * z;
@@ -235,17 +251,32 @@ class Evaluation {
     double* aggregate = samples_;
     double* implied = samples_ + d_.max_resolution;
     std::fill(aggregate, aggregate + n, 0.0);
-    const double dx = (output.maximum - output.minimum) / n;
+    const double* x = d_.positions.data() + output.first_position;
+    std::uint32_t lowest = n, highest = 0;  // the samples any term touched
     for (std::uint32_t k = output.first_activated; k < output.first_activated + counts_[o]; ++k) {
       const std::uint32_t t = activated_terms_[k];
       const double* row = d_.tables.data() + output.table + std::size_t{t} * n;
       const CompiledTerm& term = d_.terms[output.first_term + t];
-      if (term.type == TermType::Function || term.type == TermType::Linear) {
-        for (std::uint32_t i = 0; i < n; ++i) implied[i] = term_value(term, output.minimum + (i + 0.5) * dx);
+      std::uint32_t begin = 0, end = n;
+      const double degree = activated_degrees_[k];
+      // A degree outside [0, 1] (NaN after a hedge, above 1 after an unbounded sum) can make T(0, w)
+      // nonzero (BoundedDifference, NaN propagation), so such a term gets the whole range.
+      if (output.skip_zeros && degree >= 0.0 && degree <= 1.0) {
+        begin = d_.supports[output.first_support + 2 * t];
+        end = d_.supports[output.first_support + 2 * t + 1];
+      } else if (term.type == TermType::Function || term.type == TermType::Linear) {
+        for (std::uint32_t i = 0; i < n; ++i) implied[i] = term_value(term, x[i]);
         row = implied;
       }
-      sampled::implicate(static_cast<TNorm>(activated_implications_[k]), row, activated_degrees_[k], implied, n);
-      sampled::aggregate(output.aggregation, implied, aggregate, n);
+      sampled::implicate_aggregate(static_cast<TNorm>(activated_implications_[k]), output.aggregation, row, degree,
+                                   aggregate, implied, begin, end, output.skip_zeros);
+      lowest = std::min(lowest, begin);
+      highest = std::max(highest, end);
+    }
+    if (output.defuzzifier == DefuzzifierType::Centroid) {
+      // Samples no term touched are zero and add nothing to either sum.
+      if (lowest >= highest) return kNaN;
+      return sampled::centroid(aggregate, x, lowest, highest);
     }
     return sampled::defuzzify(output.defuzzifier, aggregate, n, output.minimum, output.maximum);
   }

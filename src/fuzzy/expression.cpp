@@ -133,14 +133,25 @@ class Parser {
       emit(op, 2, 1);
     }
   }
+  // Recursion is bounded: deeper nesting could not be evaluated with the fixed stack anyway, and an
+  // unbounded one would overflow the parser's own stack on hostile input.
+  bool enter() {
+    if (++nesting_ <= static_cast<int>(kMaxStackDepth)) return true;
+    fail("formula nests deeper than " + std::to_string(kMaxStackDepth) + " levels");
+    return false;
+  }
+  void leave() { --nesting_; }
   void parse_power() {
+    if (!enter()) return;
     parse_unary();
     if (!failed_ && take('^')) {
       parse_power();
       emit(Op::Power, 2, 1);
     }
+    leave();
   }
   void parse_unary() {
+    if (!enter()) return;
     if (take('~')) {
       parse_unary();
       emit(Op::Negate, 1, 1);
@@ -150,15 +161,18 @@ class Parser {
     } else {
       parse_primary();
     }
+    leave();
   }
   void parse_primary() {
     skip_space();
     if (failed_) return;
     const char c = peek();
     if (c == '(') {
+      if (!enter()) return;
       ++pos_;
       parse_or();
       if (!failed_ && !take(')')) fail("expected `)`");
+      leave();
     } else if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') {
       parse_number();
     } else if (is_identifier_start(c)) {
@@ -234,6 +248,7 @@ class Parser {
   std::vector<ParseError>& errors_;
   std::size_t pos_ = 0;
   bool failed_ = false;
+  int nesting_ = 0;
   long depth_ = 0;
   std::size_t max_depth_ = 0;
   Program program_;

@@ -67,6 +67,12 @@ Result<Dataset> read_fld(std::string_view text, std::string_view file_name) {
     dataset.rows.push_back(std::move(values));
   }
   if (!have_header) problems.push_back({file, 0, 0, "expected a header line of variable names, found an empty file"});
+  constexpr std::size_t kMaxReported = 100;
+  if (problems.size() > kMaxReported) {
+    const std::size_t more = problems.size() - kMaxReported;
+    problems.resize(kMaxReported);
+    problems.push_back({file, 0, 0, "... and " + std::to_string(more) + " more problems"});
+  }
   if (!problems.empty()) return problems;
   return dataset;
 }

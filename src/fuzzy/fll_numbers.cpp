@@ -21,14 +21,7 @@ std::optional<double> parse_number(std::string_view text) {
   if (text.empty()) return std::nullopt;
   double value = 0.0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (ec == std::errc::result_out_of_range) {
-    // Overflow reads as infinity and underflow as zero, as strtod does.
-    const bool negative = text.front() == '-';
-    const bool tiny = text.find_first_of("eE") != std::string_view::npos &&
-                      text.find("e-") != std::string_view::npos;
-    if (end != text.data() + text.size()) return std::nullopt;
-    return tiny ? 0.0 : (negative ? -kInf : kInf);
-  }
+  // A literal beyond the doubles (1e999, 1e-999) is refused: whoever means infinity writes `inf`.
   if (ec != std::errc{} || end != text.data() + text.size()) return std::nullopt;
   return value;
 }

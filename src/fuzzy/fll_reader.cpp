@@ -56,14 +56,28 @@ class Reader {
       std::size_t end = text_.find('\n', start);
       if (end == std::string_view::npos) end = text_.size();
       ++line_number;
-      read_line(text_.substr(start, end - start), line_number);
+      if (end - start > kMaxLineLength) {
+        error(line_number, kMaxLineLength + 1, "line too long (at most " + std::to_string(kMaxLineLength) +
+                                                   " characters)");
+      } else {
+        read_line(text_.substr(start, end - start), line_number);
+      }
       start = end + 1;
     }
+    if (!seen_engine_)
+      error(1, 1, "expected `Engine: NAME` to begin the file, found " +
+                      std::string(text_.find_first_not_of(" \t\r\n") == std::string_view::npos ? "an empty file"
+                                                                                             : "no engine"));
     // A line the reader already complained about is not reported again by the semantic checks.
     std::vector<std::size_t> reported;
     for (const auto& d : diagnostics_) reported.push_back(d.line);
     for (auto& d : check_engine(engine_, file_))
       if (std::find(reported.begin(), reported.end(), d.line) == reported.end()) diagnostics_.push_back(std::move(d));
+    if (diagnostics_.size() > kMaxReported) {
+      const std::size_t more = diagnostics_.size() - kMaxReported;
+      diagnostics_.resize(kMaxReported);
+      diagnostics_.push_back({std::string(file_), 0, 0, "... and " + std::to_string(more) + " more problems"});
+    }
     if (!diagnostics_.empty()) return diagnostics_;
     return std::move(engine_);
   }
@@ -75,6 +89,13 @@ class Reader {
 
   void read_line(std::string_view raw, std::size_t line) {
     if (!raw.empty() && raw.back() == '\r') raw.remove_suffix(1);
+    for (std::size_t i = 0; i < raw.size(); ++i) {
+      const auto c = static_cast<unsigned char>(raw[i]);
+      if ((c < 0x20 && c != '\t') || c == 0x7f) {
+        error(line, i + 1, "unexpected control character (code " + std::to_string(c) + "); FLL is text");
+        return;
+      }
+    }
     const std::size_t hash = raw.find('#');
     if (hash != std::string_view::npos) raw = raw.substr(0, hash);
     std::size_t indent = 0;
@@ -95,9 +116,16 @@ class Reader {
   void read_pair(std::string_view key, std::string_view value, std::size_t line, std::size_t key_column,
                  std::size_t value_column) {
     if (key == "Engine") {
+      if (seen_engine_) error(line, key_column, "expected one `Engine:` per file, found a second");
+      seen_engine_ = true;
       section_ = Section::Engine;
       engine_.name = std::string(value);
       return;
+    }
+    const bool section = key == "InputVariable" || key == "OutputVariable" || key == "RuleBlock";
+    if (section && !seen_engine_) {
+      error(line, key_column, "expected `Engine: NAME` before `" + std::string(key) + ":`");
+      seen_engine_ = true;  // reported once
     }
     if (key == "InputVariable" || key == "OutputVariable") {
       if (!check_name(value, line, value_column, "a variable name")) value = "";
@@ -438,8 +466,11 @@ class Reader {
     block.activation = activation;
   }
 
+  static constexpr std::size_t kMaxLineLength = 65536;
+  static constexpr std::size_t kMaxReported = 100;  // then "... and N more"
   std::string_view text_;
   std::string_view file_;
+  bool seen_engine_ = false;
   Engine engine_;
   Section section_ = Section::None;
   Diagnostics diagnostics_;

@@ -104,8 +104,14 @@ class RuleParser {
   void parse_primary() {
     if (failed_) return;
     if (take("(")) {
+      // Bounded so that hostile nesting cannot overflow the parser's stack.
+      if (++nesting_ > kMaxNesting) {
+        fail("expected at most " + std::to_string(kMaxNesting) + " nested parentheses");
+        return;
+      }
       parse_or();
       if (!failed_ && !take(")")) fail("expected `)`");
+      --nesting_;
       return;
     }
     auto proposition = parse_proposition(true);
@@ -154,8 +160,10 @@ class RuleParser {
   std::size_t end_column_;
   Diagnostics& diagnostics_;
   std::vector<Token> tokens_;
+  static constexpr int kMaxNesting = 256;
   std::size_t pos_ = 0;
   bool failed_ = false;
+  int nesting_ = 0;
   Rule rule_;
 };
 

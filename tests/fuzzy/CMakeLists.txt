@@ -4,9 +4,6 @@ fuzzygait_add_test(test_fuzzy
   LIBS fuzzygait_fuzzy)
 # Its own binary: it replaces the global operator new to count allocations.
 fuzzygait_add_test(test_fuzzy_allocation SOURCES allocation_test.cpp LIBS fuzzygait_fuzzy)
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  target_compile_options(test_fuzzy PRIVATE -Wno-restrict)  # GCC bug 105329, see src/fuzzy/CMakeLists.txt
-endif()
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # The replaced operator new/delete pair malloc and free; GCC cannot see that they match once inlined.
   target_compile_options(test_fuzzy_allocation PRIVATE -Wno-mismatched-new-delete)

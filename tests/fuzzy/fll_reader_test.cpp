@@ -140,7 +140,7 @@ TEST(FllReader, ChecksRulesAgainstTheEngine) {
   ASSERT_FALSE(result.ok());
   const std::string all = to_string(result.errors());
   EXPECT_NE(all.find("rules.fll:10: rule uses `and` but its rule block has `conjunction: none`"), std::string::npos) << all;
-  EXPECT_NE(all.find("rules.fll:10:26: variable `x` has no term `hi`"), std::string::npos) << all;
+  EXPECT_NE(all.find("rules.fll:10:24: variable `x` has no term `hi`"), std::string::npos) << all;
   EXPECT_NE(all.find("rules.fll:10:37: rule concludes on `y` (Centroid) but its rule block has `implication: none`"),
             std::string::npos) << all;
   EXPECT_NE(all.find("rules.fll:10:37: rule concludes on `y` (Centroid) which has `aggregation: none`"),
@@ -204,7 +204,68 @@ TEST(FllNumbers, ShortestRoundTrip) {
   EXPECT_FALSE(parse_number("1.0.0"));
   EXPECT_FALSE(parse_number("12abc"));
   EXPECT_FALSE(parse_number(""));
-  EXPECT_EQ(parse_number("1e999"), kInf);
+  EXPECT_FALSE(parse_number("1e999")) << "out of range: whoever means infinity writes inf";
+  EXPECT_FALSE(parse_number("-1e999"));
+  EXPECT_EQ(parse_number("+inf"), kInf);
+}
+
+}  // namespace
+}  // namespace fuzzygait::fuzzy
+
+namespace fuzzygait::fuzzy {
+namespace {
+
+std::string engine_with(std::string_view formula_or_rule_line, bool is_rule) {
+  std::string text =
+      "Engine: hostile\nInputVariable: x\n  range: 0 1\n  term: t Ramp 0 1\n"
+      "OutputVariable: y\n  range: 0 1\n  defuzzifier: WeightedAverage\n";
+  if (is_rule) return text + "  term: c Constant 1\nRuleBlock: r\n  rule: " + std::string(formula_or_rule_line) + "\n";
+  return text + "  term: c Function " + std::string(formula_or_rule_line) + "\n";
+}
+
+std::string all_messages(std::string_view text) {
+  auto result = read_fll(text, "hostile.fll");
+  EXPECT_FALSE(result.ok());
+  return to_string(result.errors());
+}
+
+TEST(FllReaderHostile, DeepNestingIsRefusedNotACrash) {
+  const std::string deep_rule = "if " + std::string(20000, '(') + "x is t" + std::string(20000, ')') + " then y is c";
+  EXPECT_NE(all_messages(engine_with(deep_rule, true)).find("hostile.fll:10:"), std::string::npos);
+  const std::string parens = std::string(30000, '(') + "x" + std::string(30000, ')');
+  EXPECT_NE(all_messages(engine_with(parens, false)).find("nests deeper than"), std::string::npos);
+  EXPECT_NE(all_messages(engine_with(std::string(60000, '~') + "x", false)).find("nests deeper than"),
+            std::string::npos);
+  std::string powers = "x";
+  for (int i = 0; i < 5000; ++i) powers += "^x";
+  EXPECT_NE(all_messages(engine_with(powers, false)).find("nests deeper than"), std::string::npos);
+  // Nesting within the limit still works.
+  auto fine = read_fll(engine_with("if ((x is t)) then y is c", true), "fine.fll");
+  EXPECT_TRUE(fine.ok()) << to_string(fine.errors());
+}
+
+TEST(FllReaderHostile, LongLinesEmptyFilesControlCharactersAndHugeNumbers) {
+  EXPECT_NE(all_messages("Engine: e\ndescription: " + std::string(100000, 'a') + "\n")
+                .find("hostile.fll:2:65537: line too long (at most 65536 characters)"),
+            std::string::npos);
+  EXPECT_NE(all_messages("").find("hostile.fll:1:1: expected `Engine: NAME` to begin the file, found an empty file"),
+            std::string::npos);
+  EXPECT_NE(all_messages("InputVariable: x\n  range: 0 1\n").find("hostile.fll:1:1: expected `Engine: NAME` before"),
+            std::string::npos);
+  EXPECT_NE(all_messages(std::string("Engine: h\0ip\n", 12)).find("hostile.fll:1:10: unexpected control character (code 0)"),
+            std::string::npos);
+  EXPECT_NE(all_messages("Engine: e\nInputVariable: x\n  range: -1e999 1\n")
+                .find("hostile.fll:3:10: expected the range minimum (a number), found `-1e999`"),
+            std::string::npos);
+}
+
+TEST(FllReaderHostile, ReportsAtMostAHundredProblemsThenACount) {
+  std::string text = "Engine: e\n";
+  for (int i = 0; i < 300000; ++i) text += "bad line\n";
+  auto result = read_fll(text, "many.fll");
+  ASSERT_FALSE(result.ok());
+  ASSERT_EQ(result.errors().size(), 101u);
+  EXPECT_EQ(result.errors().back().message, "... and 299900 more problems");
 }
 
 }  // namespace

@@ -23,7 +23,8 @@ Diagnostics check_engine(const Engine& engine, std::string_view file_name);
 
 // Numbers as FLL spells them: shortest round-trip decimal, `nan`, `inf`, `-inf`.
 std::string format_number(double value);
-// Accepts what fuzzylite reads: decimal or scientific, `nan`, `inf`, `+inf`, `-inf`.
+// Accepts what fuzzylite reads: decimal or scientific, `nan`, `inf`, `+inf`, `-inf`; refuses literals
+// beyond the range of doubles (1e999) rather than rounding them to infinity or zero.
 std::optional<double> parse_number(std::string_view text);
 
 // A rule's text from its parsed form (canonical spacing, parentheses only where needed).

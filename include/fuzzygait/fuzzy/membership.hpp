@@ -14,13 +14,14 @@ namespace fuzzygait::fuzzy {
 
 namespace ops {
 inline constexpr double kEpsilon = 1e-6;  // fuzzylite's "machine epsilon" for comparisons
+// Bitwise rather than short-circuit operators, so that these compile to flags, not jumps.
 inline bool is_eq(double a, double b) {
-  return a == b || std::abs(a - b) < kEpsilon || (std::isnan(a) && std::isnan(b));
+  return (a == b) | (std::abs(a - b) < kEpsilon) | ((a != a) & (b != b));
 }
-inline bool is_lt(double a, double b) { return !is_eq(a, b) && a < b; }
-inline bool is_gt(double a, double b) { return !is_eq(a, b) && a > b; }
-inline bool is_le(double a, double b) { return is_eq(a, b) || a < b; }
-inline bool is_ge(double a, double b) { return is_eq(a, b) || a > b; }
+inline bool is_lt(double a, double b) { return !is_eq(a, b) & (a < b); }
+inline bool is_gt(double a, double b) { return !is_eq(a, b) & (a > b); }
+inline bool is_le(double a, double b) { return is_eq(a, b) | (a < b); }
+inline bool is_ge(double a, double b) { return is_eq(a, b) | (a > b); }
 // fuzzylite's min and max ignore a NaN operand.
 inline double min(double a, double b) { return std::isnan(a) ? b : (std::isnan(b) ? a : (a < b ? a : b)); }
 inline double max(double a, double b) { return std::isnan(a) ? b : (std::isnan(b) ? a : (a > b ? a : b)); }
@@ -47,29 +48,37 @@ inline double z_shape(double x, double start, double end) {
   if (ops::is_lt(x, end)) return 2.0 * ((x - end) / d) * ((x - end) / d);
   return 0.0;
 }
+// Triangle, trapezoid and ramp are written as selects over differences rather than branches: the same
+// fuzzylite semantics (edges tolerant by kEpsilon, infinite vertices), but no unpredictable jumps. For a
+// finite x, is_lt(x, b) is exactly b - x >= kEpsilon, is_le(x, b) is x - b < kEpsilon, and so on.
+inline double select(bool condition, double if_true, double if_false) { return condition ? if_true : if_false; }
+inline bool lt(double x, double b) { return b - x >= ops::kEpsilon; }
+inline bool gt(double x, double b) { return x - b >= ops::kEpsilon; }
+inline bool le(double x, double b) { return x - b < ops::kEpsilon; }
+inline bool ge(double x, double b) { return b - x < ops::kEpsilon; }
+inline bool eq(double x, double b) { return std::abs(x - b) < ops::kEpsilon; }
 inline double triangle(double x, double a, double b, double c) {
-  if (ops::is_lt(x, a) || ops::is_gt(x, c)) return 0.0;
-  if (ops::is_eq(x, b)) return 1.0;
-  if (ops::is_lt(x, b)) return a == -kInf ? 1.0 : (x - a) / (b - a);
-  return c == kInf ? 1.0 : (c - x) / (c - b);
+  const double rise = select(a == -kInf, 1.0, (x - a) / (b - a));
+  const double fall = select(c == kInf, 1.0, (c - x) / (c - b));
+  double v = select(lt(x, b), rise, fall);
+  v = select(eq(x, b), 1.0, v);
+  return select(lt(x, a) | gt(x, c), 0.0, v);
 }
 inline double trapezoid(double x, double a, double b, double c, double d) {
-  if (ops::is_lt(x, a) || ops::is_gt(x, d)) return 0.0;
-  if (ops::is_lt(x, b)) return a == -kInf ? 1.0 : std::min(1.0, (x - a) / (b - a));
-  if (ops::is_le(x, c)) return 1.0;
-  if (ops::is_lt(x, d)) return d == kInf ? 1.0 : (d - x) / (d - c);
-  return d == kInf ? 1.0 : 0.0;
+  const double rise = select(a == -kInf, 1.0, std::min(1.0, (x - a) / (b - a)));
+  const double fall = select(d == kInf, 1.0, (d - x) / (d - c));
+  double v = select(d == kInf, 1.0, 0.0);
+  v = select(lt(x, d), fall, v);
+  v = select(le(x, c), 1.0, v);
+  v = select(lt(x, b), rise, v);
+  return select(lt(x, a) | gt(x, d), 0.0, v);
 }
 inline double ramp(double x, double start, double end) {
-  if (ops::is_eq(start, end)) return 0.0;
-  if (ops::is_lt(start, end)) {
-    if (ops::is_le(x, start)) return 0.0;
-    if (ops::is_ge(x, end)) return 1.0;
-    return (x - start) / (end - start);
-  }
-  if (ops::is_ge(x, start)) return 0.0;
-  if (ops::is_le(x, end)) return 1.0;
-  return (start - x) / (start - end);
+  const bool rising = ops::is_lt(start, end);
+  const double up = select(ge(x, end), 1.0, (x - start) / (end - start));
+  const double down = select(le(x, end), 1.0, (start - x) / (start - end));
+  const double v = rising ? select(le(x, start), 0.0, up) : select(ge(x, start), 0.0, down);
+  return select(ops::is_eq(start, end), 0.0, v);
 }
 inline double concave(double x, double inflection, double end) {
   if (ops::is_le(inflection, end)) {
@@ -106,7 +115,14 @@ inline double discrete(double x, std::span<const double> xy) {
 
 // The membership of x in a term whose value depends on x alone (every type but Linear and Function,
 // which read the engine's variables; they return NaN here). `p` holds the shape parameters.
-inline double shape_membership(TermType type, std::span<const double> p, double height, double x) {
+// Inlined into the evaluator's loops on purpose (GCC would otherwise call it for every term).
+#if defined(__GNUC__)
+#define FUZZYGAIT_HOT_INLINE [[gnu::always_inline]] inline
+#else
+#define FUZZYGAIT_HOT_INLINE inline
+#endif
+
+FUZZYGAIT_HOT_INLINE double shape_membership(TermType type, std::span<const double> p, double height, double x) {
   if (std::isnan(x)) return kNaN;
   switch (type) {
     case TermType::Bell: return height / (1.0 + std::pow(std::abs((x - p[0]) / p[1]), 2.0 * p[2]));
@@ -159,7 +175,7 @@ inline bool is_monotonic(TermType type) {
 double tsukamoto(TermType type, std::span<const double> p, double height, double w, double minimum,
                  double maximum);
 
-inline double hedge(Hedge h, double x) {
+FUZZYGAIT_HOT_INLINE double hedge(Hedge h, double x) {
   switch (h) {
     case Hedge::Any: return 1.0;
     case Hedge::Not: return 1.0 - x;
@@ -171,7 +187,7 @@ inline double hedge(Hedge h, double x) {
   return x;
 }
 
-inline double t_norm(TNorm norm, double a, double b) {
+FUZZYGAIT_HOT_INLINE double t_norm(TNorm norm, double a, double b) {
   switch (norm) {
     case TNorm::Minimum: return ops::min(a, b);
     case TNorm::AlgebraicProduct: return a * b;
@@ -185,7 +201,7 @@ inline double t_norm(TNorm norm, double a, double b) {
   return kNaN;
 }
 
-inline double s_norm(SNorm norm, double a, double b) {
+FUZZYGAIT_HOT_INLINE double s_norm(SNorm norm, double a, double b) {
   switch (norm) {
     case SNorm::Maximum: return ops::max(a, b);
     case SNorm::AlgebraicSum: return a + b - a * b;

@@ -1,0 +1,169 @@
+// bench_fuzzy: nanoseconds per evaluation, fuzzylite 6 against fuzzygait, on the same FLL text (integral
+// defuzzifiers set to resolution 100 in both), the same pseudo-random inputs over the input ranges.
+//   fuzzylite/<stem>        fl::Engine::process on the file
+//   fuzzygait/<stem>        Controller::evaluate, same semantics (sampled where fuzzylite samples)
+//   fuzzygait_exact/<stem>  Controller built with exact = true, registered only where every output has
+//                           a closed form (Takagi-Sugeno, the additive Mamdani form)
+#include <benchmark/benchmark.h>
+#include <fl/Headers.h>
+
+#include <cstdio>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "fuzzygait/fuzzy/controller.hpp"
+#include "fuzzygait/fuzzy/fll.hpp"
+
+namespace {
+
+using namespace fuzzygait::fuzzy;
+
+// A first walk-style controller in the additive form (product implication, unbounded sum, centroid):
+// how fast the swinging hip flexes as a function of how far it still has to go (alpha, normalized).
+constexpr const char* kAdditiveSwing = R"(Engine: additive_swing
+InputVariable: alpha
+  range: -1 1
+  term: start Trapezoid -1.5 -1 -0.6 -0.2
+  term: center Triangle -0.6 0 0.6
+  term: end Triangle 0.2 0.8 1.4
+InputVariable: delta
+  range: -1 1
+  term: behind Ramp 0 -1
+  term: aligned Gaussian 0 0.3
+  term: ahead Ramp 0 1
+OutputVariable: velocity
+  range: -50 400
+  aggregation: UnboundedSum
+  defuzzifier: Centroid 100
+  term: stay Triangle -50 0 50
+  term: slow Trapezoid 20 60 100 160
+  term: fast Gaussian 260 50
+  term: burst Rectangle 300 400
+RuleBlock: timing
+  conjunction: AlgebraicProduct
+  disjunction: AlgebraicSum
+  implication: AlgebraicProduct
+  rule: if alpha is start then velocity is slow
+  rule: if alpha is center and delta is not ahead then velocity is fast
+  rule: if alpha is end then velocity is stay
+  rule: if alpha is center and delta is behind then velocity is burst with 0.5
+  rule: if alpha is very end or delta is ahead then velocity is stay with 0.7
+)";
+
+struct Subject {
+  std::string stem;
+  std::string fll;  // the exact text both libraries read
+  Engine engine;
+  std::vector<std::vector<double>> inputs;
+};
+
+constexpr int kResolution = 100;
+constexpr std::size_t kInputSets = 1024;
+
+std::string read_file(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return {};
+  std::string text;
+  char buffer[4096];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, f)) > 0;) text.append(buffer, n);
+  std::fclose(f);
+  return text;
+}
+
+std::unique_ptr<Subject> make_subject(std::string stem, const std::string& original, int resolution) {
+  auto engine = read_fll(original, stem);
+  if (!engine) {
+    std::fprintf(stderr, "%s: %s", stem.c_str(), to_string(engine.errors()).c_str());
+    return nullptr;
+  }
+  auto subject = std::make_unique<Subject>();
+  subject->stem = std::move(stem);
+  for (auto& output : engine->outputs)
+    if (output.defuzzifier.is_integral()) output.defuzzifier.resolution = resolution;
+  subject->engine = *engine;
+  subject->fll = write_fll(subject->engine);
+  std::mt19937 random(2012);
+  for (std::size_t i = 0; i < kInputSets; ++i) {
+    std::vector<double> row;
+    for (const auto& input : subject->engine.inputs) {
+      const double lo = std::isfinite(input.minimum) ? input.minimum : -1.0;
+      const double hi = std::isfinite(input.maximum) ? input.maximum : 1.0;
+      row.push_back(std::uniform_real_distribution<double>(lo, hi)(random));
+    }
+    subject->inputs.push_back(std::move(row));
+  }
+  return subject;
+}
+
+void run_fuzzylite(benchmark::State& state, const Subject* subject) {
+  std::unique_ptr<fl::Engine> engine(fl::FllImporter().fromString(subject->fll));
+  std::vector<fl::InputVariable*> inputs;
+  for (std::size_t i = 0; i < engine->numberOfInputVariables(); ++i) inputs.push_back(engine->getInputVariable(i));
+  std::size_t next = 0;
+  double sink = 0.0;
+  for (auto _ : state) {
+    const auto& row = subject->inputs[next++ % kInputSets];
+    for (std::size_t i = 0; i < inputs.size(); ++i) inputs[i]->setValue(row[i]);
+    engine->process();
+    sink += engine->getOutputVariable(0)->getValue();
+  }
+  benchmark::DoNotOptimize(sink);
+}
+
+void run_fuzzygait(benchmark::State& state, const Subject* subject, bool exact) {
+  auto controller = Controller::build(subject->engine, BuildOptions{exact});
+  if (!controller) {
+    state.SkipWithError(to_string(controller.errors()).c_str());
+    return;
+  }
+  auto ws = controller->make_workspace();
+  std::vector<double> outputs(controller->output_count(), kNaN);
+  std::size_t next = 0;
+  double sink = 0.0;
+  for (auto _ : state) {
+    controller->evaluate(subject->inputs[next++ % kInputSets], outputs, ws);
+    sink += outputs[0];
+  }
+  benchmark::DoNotOptimize(sink);
+}
+
+std::vector<std::unique_ptr<Subject>>& subjects() {
+  static std::vector<std::unique_ptr<Subject>> all;
+  return all;
+}
+
+void register_subject(std::unique_ptr<Subject> subject, const std::string& suffix = "") {
+  if (!subject) return;
+  const Subject* s = subject.get();
+  const std::string name = s->stem + suffix;
+  benchmark::RegisterBenchmark(("fuzzylite/" + name).c_str(), run_fuzzylite, s);
+  benchmark::RegisterBenchmark(("fuzzygait/" + name).c_str(), run_fuzzygait, s, false);
+  auto exact = Controller::build(s->engine, BuildOptions{true});
+  if (exact && exact->exact()) benchmark::RegisterBenchmark(("fuzzygait_exact/" + name).c_str(), run_fuzzygait, s, true);
+  subjects().push_back(std::move(subject));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string examples = FUZZYLITE_EXAMPLES;
+  const std::vector<std::pair<std::string, std::string>> shipped{
+      {"SimpleDimmer", "/mamdani/SimpleDimmer.fll"},
+      {"approximation", "/takagi-sugeno/approximation.fll"},
+      {"investment_portfolio", "/mamdani/octave/investment_portfolio.fll"},
+      {"heart_disease_risk", "/takagi-sugeno/octave/heart_disease_risk.fll"},  // Takagi-Sugeno, constants
+      {"tipper", "/hybrid/tipper.fll"},                                        // Mamdani + Takagi-Sugeno
+      {"AllTerms", "/mamdani/AllTerms.fll"},
+      {"Laundry", "/mamdani/Laundry.fll"},
+      {"tsukamoto", "/tsukamoto/tsukamoto.fll"},
+  };
+  for (const auto& [stem, path] : shipped) register_subject(make_subject(stem, read_file(examples + path), kResolution));
+  register_subject(make_subject("SimpleDimmer", read_file(examples + "/mamdani/SimpleDimmer.fll"), 200), "@200");
+  register_subject(make_subject("additive_swing", kAdditiveSwing, kResolution));
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
