@@ -1,10 +1,12 @@
 #pragma once
 // The boxes that make the glTF character visible (private to the glTF writer): one per bone, in the bind
-// pose, every vertex skinned fully to its bone. Three groups so that left, right and trunk can be coloured.
+// pose (all rotations zero), every vertex skinned fully to its bone. Three groups so that left, right and
+// trunk can be coloured.
+#include <array>
 #include <cstdint>
 #include <vector>
 
-#include "gltf_skeleton.hpp"
+#include "fuzzygait/motion/skeleton3d.hpp"
 
 namespace fuzzygait::motion::gltf {
 
@@ -18,6 +20,10 @@ struct MeshGroup {
 
 enum MeshGroupIndex { kTrunkGroup = 0, kLeftGroup = 1, kRightGroup = 2 };
 
-std::array<MeshGroup, 3> humanoid_boxes(const Skeleton& skeleton, const body::SegmentLengths& body);
+// Where each joint is at rest, summed along the hierarchy from the root at `root` (the bind pose stands on
+// the ground: the root a leg length up).
+std::vector<Vec3> rest_positions(const std::vector<SkeletonJoint>& joints, Vec3 root);
+
+std::array<MeshGroup, 3> humanoid_boxes(const AnimatedSkeleton& skeleton, const body::SegmentLengths& body);
 
 }  // namespace fuzzygait::motion::gltf

@@ -9,7 +9,7 @@
 
 #include "fuzzygait/io/atomic_file.hpp"
 #include "gltf_mesh.hpp"
-#include "gltf_skeleton.hpp"
+#include "fuzzygait/motion/skeleton3d.hpp"
 
 // tinygltf's implementation is compiled here (header-only upstream); image support is not needed.
 #pragma GCC diagnostic push
@@ -29,9 +29,16 @@
 #pragma GCC diagnostic pop
 
 namespace fuzzygait::motion {
+
+ArmSwing arm_swing(double same_side_hip_deg) {
+  ArmSwing swing;
+  swing.shoulder_flexion_deg = -0.5 * (same_side_hip_deg - 5.0);
+  swing.elbow_flexion_deg = 15.0 + 0.4 * std::max(0.0, swing.shoulder_flexion_deg);
+  return swing;
+}
+
 namespace {
 
-using gltf::Vec3;
 
 // Appends raw values to the one buffer and makes a view and an accessor over them.
 class BufferBuilder {
@@ -75,25 +82,30 @@ class BufferBuilder {
   tinygltf::Model& model_;
 };
 
-std::vector<double> quaternion_about_x(double angle_rad) {
-  return {std::sin(angle_rad / 2), 0.0, 0.0, std::cos(angle_rad / 2)};
-}
+// skeleton3d's Quat is (w, x, y, z); glTF stores (x, y, z, w).
+std::vector<double> gltf_rotation(const Quat& q) { return {q.x, q.y, q.z, q.w}; }
 
-void add_skeleton_nodes(tinygltf::Model& model, const gltf::Skeleton& skeleton, const gltf::Pose& first) {
-  for (std::size_t j = 0; j < skeleton.size(); ++j) {
+void add_skeleton_nodes(tinygltf::Model& model, const AnimatedSkeleton& skeleton) {
+  for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
+    const auto& joint = skeleton.joints[j];
     tinygltf::Node node;
-    node.name = std::string(kHumanoidJointNames[j]);
-    const Vec3 t = j == gltf::kHips ? first.hips_translation : skeleton[j].offset;
+    node.name = joint.name;
+    const Vec3 t = joint.parent < 0 ? skeleton.root_position_m.front() : joint.offset_m;
     node.translation = {t.x, t.y, t.z};
-    node.rotation = quaternion_about_x(first.rotation_x_rad[j]);
+    node.rotation = gltf_rotation(skeleton.rotation(0, j));
     model.nodes.push_back(node);
   }
-  for (std::size_t j = 1; j < skeleton.size(); ++j) model.nodes[skeleton[j].parent].children.push_back(static_cast<int>(j));
+  for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
+    const int parent = skeleton.joints[j].parent;
+    if (parent >= 0) model.nodes[static_cast<std::size_t>(parent)].children.push_back(static_cast<int>(j));
+  }
 }
 
-void add_skin(tinygltf::Model& model, BufferBuilder& buffer, const gltf::Skeleton& skeleton) {
-  // Rest rotations are all identity, so a joint's inverse bind matrix is a translation by minus its rest position.
-  const auto rest = gltf::rest_positions(skeleton);
+void add_skin(tinygltf::Model& model, BufferBuilder& buffer, const AnimatedSkeleton& skeleton,
+              const body::SegmentLengths& body) {
+  // Rest rotations are all identity, so a joint's inverse bind matrix is a translation by minus its rest
+  // position (the same bind pose as the mesh's, gltf_mesh.hpp).
+  const auto rest = gltf::rest_positions(skeleton.joints, {0.0, body.leg_length_m(), 0.0});
   std::vector<float> matrices;
   for (const Vec3& p : rest) {
     const float m[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, static_cast<float>(-p.x), static_cast<float>(-p.y),
@@ -102,8 +114,8 @@ void add_skin(tinygltf::Model& model, BufferBuilder& buffer, const gltf::Skeleto
   }
   tinygltf::Skin skin;
   skin.name = "humanoid";
-  skin.skeleton = gltf::kHips;
-  for (std::size_t j = 0; j < skeleton.size(); ++j) skin.joints.push_back(static_cast<int>(j));
+  skin.skeleton = 0;
+  for (std::size_t j = 0; j < skeleton.joints.size(); ++j) skin.joints.push_back(static_cast<int>(j));
   skin.inverseBindMatrices = buffer.add(matrices, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_MAT4, 16);
   model.skins.push_back(skin);
 }
@@ -121,7 +133,7 @@ void add_materials(tinygltf::Model& model) {
   }
 }
 
-void add_mesh(tinygltf::Model& model, BufferBuilder& buffer, const gltf::Skeleton& skeleton,
+void add_mesh(tinygltf::Model& model, BufferBuilder& buffer, const AnimatedSkeleton& skeleton,
               const body::SegmentLengths& body) {
   add_materials(model);
   tinygltf::Mesh mesh;
@@ -154,26 +166,17 @@ void add_mesh(tinygltf::Model& model, BufferBuilder& buffer, const gltf::Skeleto
   model.nodes.push_back(node);
 }
 
-// Joints that move: the hips (translation and pitch), the arms and the legs. The others stay at rest.
-bool is_animated(std::size_t joint) {
-  using namespace gltf;
-  return joint == kHips || (joint >= kLeftArm && joint <= kLeftForeArm) ||
-         (joint >= kRightArm && joint <= kRightForeArm) || joint >= kLeftUpLeg;
-}
-
-void add_animation(tinygltf::Model& model, BufferBuilder& buffer, const Clip& clip) {
+void add_animation(tinygltf::Model& model, BufferBuilder& buffer, const Clip& clip, const AnimatedSkeleton& skeleton) {
   std::vector<float> times;
   std::vector<float> translations;
-  std::vector<std::vector<float>> rotations(kHumanoidJointCount);
-  for (const Frame& frame : clip.frames) {
-    times.push_back(static_cast<float>(frame.time_s - clip.frames.front().time_s));
-    const gltf::Pose pose = gltf::humanoid_pose(frame);
-    translations.insert(translations.end(), {static_cast<float>(pose.hips_translation.x),
-                                             static_cast<float>(pose.hips_translation.y),
-                                             static_cast<float>(pose.hips_translation.z)});
-    for (std::size_t j = 0; j < kHumanoidJointCount; ++j) {
-      for (double q : quaternion_about_x(pose.rotation_x_rad[j])) rotations[j].push_back(static_cast<float>(q));
-    }
+  std::vector<std::vector<float>> rotations(skeleton.joints.size());
+  for (std::size_t f = 0; f < skeleton.frame_count(); ++f) {
+    times.push_back(static_cast<float>(clip.frames[f].time_s - clip.frames.front().time_s));
+    const Vec3 root = skeleton.root_position_m[f];
+    translations.insert(translations.end(),
+                        {static_cast<float>(root.x), static_cast<float>(root.y), static_cast<float>(root.z)});
+    for (std::size_t j = 0; j < skeleton.joints.size(); ++j)
+      for (double q : gltf_rotation(skeleton.rotation(f, j))) rotations[j].push_back(static_cast<float>(q));
   }
   tinygltf::Animation animation;
   animation.name = "walk";
@@ -191,9 +194,12 @@ void add_animation(tinygltf::Model& model, BufferBuilder& buffer, const Clip& cl
     channel.target_path = path;
     animation.channels.push_back(channel);
   };
-  add_channel(gltf::kHips, "translation", buffer.add(translations, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3));
-  for (std::size_t j = 0; j < kHumanoidJointCount; ++j) {
-    if (!is_animated(j)) continue;
+  add_channel(0, "translation", buffer.add(translations, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, 3));
+  for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
+    // Joints that never turn (spine, neck, head, shoulders, hands) keep their node rotation: no channel.
+    bool moves = false;
+    for (std::size_t i = 4; i < rotations[j].size() && !moves; ++i) moves = rotations[j][i] != rotations[j][i % 4];
+    if (!moves) continue;
     add_channel(static_cast<int>(j), "rotation",
                 buffer.add(rotations[j], TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC4, 4));
   }
@@ -205,17 +211,17 @@ tinygltf::Model build_model(const Clip& clip, const GltfSettings& settings) {
   model.asset.version = "2.0";
   model.asset.generator = "fuzzygait";
   BufferBuilder buffer(model);
-  const gltf::Skeleton skeleton = gltf::humanoid_skeleton(clip.body);
-  add_skeleton_nodes(model, skeleton, gltf::humanoid_pose(clip.frames.front()));
-  add_skin(model, buffer, skeleton);
+  const AnimatedSkeleton skeleton = build_animated_skeleton(clip);
+  add_skeleton_nodes(model, skeleton);
+  add_skin(model, buffer, skeleton, clip.body);
   tinygltf::Scene scene;
   scene.name = "walk";
-  scene.nodes.push_back(gltf::kHips);
+  scene.nodes.push_back(0);  // Hips, the root of the hierarchy
   if (settings.meshes) {
     add_mesh(model, buffer, skeleton, clip.body);
     scene.nodes.push_back(static_cast<int>(model.nodes.size() - 1));
   }
-  add_animation(model, buffer, clip);
+  add_animation(model, buffer, clip, skeleton);
   model.buffers[0].name = "walk";
   model.scenes.push_back(scene);
   model.defaultScene = 0;

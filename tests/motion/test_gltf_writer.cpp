@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "fuzzygait/motion/gltf_writer.hpp"
+#include "fuzzygait/motion/skeleton3d.hpp"
 #include "render/synthetic_walk.hpp"
 #include "support/run_cli.hpp"
 
@@ -90,16 +91,37 @@ TEST(GltfWriter, HumanoidSkeletonWithTheBvhJointNames) {
   const auto clip = testing::synthetic_walk(1.0);
   const LoadedGltf file(format_glb(clip));
   ASSERT_TRUE(file.ok()) << file.error();
-  for (auto name : kHumanoidJointNames) EXPECT_GE(file.node(name), 0) << name;
+  const auto skeleton = build_animated_skeleton(clip);
+  for (const auto& joint : skeleton.joints) EXPECT_GE(file.node(joint.name), 0) << joint.name;
+  for (const char* name : {"Hips", "LeftUpLeg", "LeftLeg", "LeftFoot", "LeftToeBase", "RightToeBase", "Spine", "Head",
+                           "LeftArm", "RightForeArm"})
+    EXPECT_GE(file.node(name), 0) << name;
   EXPECT_EQ(file.parent(file.node("LeftLeg")), file.node("LeftUpLeg"));
   EXPECT_EQ(file.parent(file.node("RightToeBase")), file.node("RightFoot"));
   EXPECT_EQ(file.parent(file.node("Hips")), -1);
   ASSERT_EQ(file.model().skins.size(), 1u);
-  EXPECT_EQ(file.model().skins[0].joints.size(), kHumanoidJointCount);
+  EXPECT_EQ(file.model().skins[0].joints.size(), skeleton.joints.size());
   ASSERT_EQ(file.model().animations.size(), 1u);
   const auto& times = file.model().accessors[file.model().animations[0].samplers[0].input];
   EXPECT_EQ(times.count, clip.frames.size());
   EXPECT_NEAR(times.maxValues.at(0), clip.frames.back().time_s, 1e-6);
+}
+
+TEST(GltfWriter, RotationsAreTheBvhSkeletons) {
+  const auto clip = testing::synthetic_walk(0.5);
+  const LoadedGltf file(format_glb(clip));
+  ASSERT_TRUE(file.ok());
+  const auto skeleton = build_animated_skeleton(clip);
+  for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
+    const int node = file.node(skeleton.joints[j].name);
+    for (std::size_t key = 0; key < clip.frames.size(); key += 6) {
+      auto q = file.channel_value(node, "rotation", key);
+      if (q.empty()) q.assign(file.model().nodes[node].rotation.begin(), file.model().nodes[node].rotation.end());
+      const Quat& expected = skeleton.rotation(key, j);
+      EXPECT_NEAR(q[0], expected.x, 1e-6);
+      EXPECT_NEAR(q[3], expected.w, 1e-6);
+    }
+  }
 }
 
 TEST(GltfWriter, EveryRotationIsAboutTheLateralAxis) {

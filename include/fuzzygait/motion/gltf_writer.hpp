@@ -1,24 +1,15 @@
 #pragma once
-// glTF 2.0 export of a walk (motion.glb): a skinned humanoid skeleton with the BVH's joint names, its
-// animation (one rotation per joint and frame, the hip translation), and one box per bone so the character
-// is visible when opened. Axes: Y up, the walk along +Z, the character's left on +X, metres (glTF's own
-// conventions: +Z is a model's front). Sagittal angles become rotations about X, so a joint's angle in the
-// file is exactly the clip's.
-#include <array>
+// glTF 2.0 export of a walk (motion.glb): the skinned humanoid of skeleton3d.hpp (the BVH's skeleton: same
+// joint names, offsets and rotations), its animation (one rotation per joint and frame, the hip
+// translation), and one box per bone so the character is visible when opened. Axes: Y up, the walk along
+// +Z, the character's left on +X, metres (glTF's own conventions: +Z is a model's front). Sagittal angles
+// are rotations about X, so a joint's angle in the file is exactly the clip's.
 #include <filesystem>
 #include <string>
-#include <string_view>
 
 #include "fuzzygait/motion/clip.hpp"
 
 namespace fuzzygait::motion {
-
-// The joints in the order they are written (parents before children); the names of the BVH writer.
-inline constexpr std::size_t kHumanoidJointCount = 20;
-inline constexpr std::array<std::string_view, kHumanoidJointCount> kHumanoidJointNames{
-    "Hips",         "Spine",       "Neck",         "Head",      "LeftShoulder", "LeftArm",    "LeftForeArm",
-    "LeftHand",     "RightShoulder", "RightArm",   "RightForeArm", "RightHand", "LeftUpLeg",  "LeftLeg",
-    "LeftFoot",     "LeftToeBase", "RightUpLeg",   "RightLeg",  "RightFoot",    "RightToeBase"};
 
 struct GltfSettings {
   bool meshes = true;  // a box per bone, skinned to it

@@ -1,0 +1,101 @@
+// Blender's own importers open motion.bvh and motion.glb, and the knees of the imported skeleton match
+// motion.csv within 2 degrees on every frame. Needs `blender` on PATH (Debian package blender, not in the
+// project's packages: it is large); reported as skipped, not passed, without it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include "fuzzygait/motion/body_json.hpp"
+#include "fuzzygait/motion/gltf_writer.hpp"
+#include "fuzzygait/motion/motion_csv.hpp"
+#include "support/run_cli.hpp"
+
+namespace fuzzygait {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool blender_available() { return std::system("command -v blender >/dev/null 2>&1") == 0; }
+
+struct KneeRow {
+  double left, right;
+};
+
+std::vector<KneeRow> read_knees(const fs::path& csv) {
+  std::istringstream in(testing::read_text(csv));
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<KneeRow> rows;
+  while (std::getline(in, line)) {
+    int frame = 0;
+    KneeRow row{};
+    if (std::sscanf(line.c_str(), "%d,%lf,%lf", &frame, &row.left, &row.right) == 3) rows.push_back(row);
+  }
+  return rows;
+}
+
+class BlenderImport : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    if (!blender_available()) return;
+    folder_ = fs::temp_directory_path() / "fuzzygait_test_blender";
+    fs::remove_all(folder_);
+    const auto walk = testing::run_cli("walk --steps 4 --out " + folder_.string());
+    ASSERT_EQ(walk.exit_code, 0) << walk.err;
+    auto clip = motion::read_motion_csv(folder_ / "motion.csv");
+    ASSERT_TRUE(clip.ok()) << to_string(clip.errors());
+    auto body = motion::read_body_json(folder_ / "body.json");
+    ASSERT_TRUE(body.ok()) << to_string(body.errors());
+    clip->body = *body;
+    // `fuzzygait walk` writes motion.glb; write it here if this build's walk does not yet.
+    if (!fs::exists(folder_ / "motion.glb")) {
+      ASSERT_EQ(motion::write_gltf(folder_ / "motion.glb", *clip), "");
+    }
+    clip_ = std::move(clip).value();
+  }
+
+  // Imports `file` in Blender and returns the largest knee difference from motion.csv, in degrees.
+  static double max_knee_error(const std::string& file) {
+    const auto out = folder_ / (file + ".knees.csv");
+    const auto run = testing::run_command("blender -b --factory-startup --python-exit-code 1 -P " +
+                                          std::string(FUZZYGAIT_SOURCE_DIR) + "/tests/blender/blender_knees.py -- " +
+                                          (folder_ / file).string() + " " + std::to_string(clip_.fps) + " " +
+                                          out.string());
+    EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
+    const auto knees = read_knees(out);
+    EXPECT_EQ(knees.size(), clip_.frames.size()) << file;
+    double worst = 0.0;
+    for (std::size_t i = 0; i < std::min(knees.size(), clip_.frames.size()); ++i) {
+      worst = std::max(worst, std::abs(knees[i].left - clip_.frames[i].legs[motion::kLeft].knee_deg));
+      worst = std::max(worst, std::abs(knees[i].right - clip_.frames[i].legs[motion::kRight].knee_deg));
+    }
+    return worst;
+  }
+
+  static inline fs::path folder_;
+  static inline motion::Clip clip_;
+};
+
+TEST_F(BlenderImport, BvhKneesMatchMotionCsv) {
+  if (!blender_available()) GTEST_SKIP() << "blender is not on PATH (apt-get install blender to run this test)";
+  const double worst = max_knee_error("motion.bvh");
+  RecordProperty("max_knee_error_deg", std::to_string(worst));
+  std::printf("motion.bvh: largest knee difference from motion.csv over %zu frames: %.4f deg\n",
+              clip_.frames.size(), worst);
+  EXPECT_LT(worst, 2.0);
+}
+
+TEST_F(BlenderImport, GlbKneesMatchMotionCsv) {
+  if (!blender_available()) GTEST_SKIP() << "blender is not on PATH (apt-get install blender to run this test)";
+  const double worst = max_knee_error("motion.glb");
+  RecordProperty("max_knee_error_deg", std::to_string(worst));
+  std::printf("motion.glb: largest knee difference from motion.csv over %zu frames: %.4f deg\n",
+              clip_.frames.size(), worst);
+  EXPECT_LT(worst, 2.0);
+}
+
+}  // namespace
+}  // namespace fuzzygait
