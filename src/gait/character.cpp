@@ -9,7 +9,6 @@ namespace fuzzygait::gait {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kLandingAim = 0.0005;  // m
 // On time and this near the surface, the foot is down (the pelvis settles by at most this much).
 constexpr double kLandingSnap = 0.0015;  // m
 constexpr double kTrunkRate = 0.35;  // rad/s: the trunk leans in or out over a few steps, never jumps
@@ -77,8 +76,7 @@ void Gait::plan_step(CharacterState& s) const noexcept {
                    (ascending_stairs ? degrees_to_radians(style_.stair_ascent_trunk_deg) : 0.0);
   ContactPoseRequest request;
   request.lead = s.target;
-  // Aim the landing a little below the surface so the foot meets it on its way down, not asymptotically.
-  request.lead.point.y -= kLandingAim;
+  request.lead.point.y -= kLandingAimM;
   request.trail_ball = ball;
   request.trail_surface_angle = surface;
   request.trunk_pitch = s.trunk_target;
@@ -120,7 +118,7 @@ void Gait::toe_off(CharacterState& s) const noexcept {
   auto& trail = s.legs[1 - s.lead];
   trail.phase = LegPhase::kSwing;
   s.toe_off_time_s = s.step_time_s;
-  for (int dof = 0; dof < 4; ++dof) begin_swing_stage(s, dof, 0);
+  begin_swing(s);
 }
 
 void Gait::land(CharacterState& s) const noexcept {

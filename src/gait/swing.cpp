@@ -1,6 +1,9 @@
-// The swinging leg: hangs from the hip, its joints moving through the key poses of swing (knee lift,
-// toes up for clearance, reach for the footstep) toward the planned contact pose, with a clearance reflex
-// that lifts the foot when it comes too near the ground on its way.
+// The swinging leg hangs from the hip and carries its foot from where it left the ground to its footstep.
+// The controllers decide the timing and spacing of four degrees of freedom: progress along the way (hip
+// controller), the lift above the straight line (knee lift, then knee reach), the sole's pitch (ankle) and
+// the toes (ball). Geometry decides the rest: the lift is high enough to keep the toe clearance over the
+// ground on the way (stairs: over the nosing), and the leg's angles follow by IK from the hip, so the foot
+// lands on its footstep at the tempo's time, coming down onto it rather than skimming the ground.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -11,77 +14,108 @@ namespace fuzzygait::gait {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr int kPathSamples = 24;
 
-double lerp(double a, double b, double t) { return a + (b - a) * std::clamp(t, 0.0, 1.0); }
+// How much of its peak the lift still has at path progress p (the reach down is spread over the second half).
+double lift_share(double p) { return p <= 0.5 ? 1.0 : std::max(0.0, (1.0 - p) / 0.5); }
+
+Vec2 lerp(Vec2 a, Vec2 b, double t) { return a + (b - a) * t; }
 
 }  // namespace
 
+// The lift needed above the straight path so that heel, ball and toe stay toe_clearance over the ground,
+// for a foot pitched between its lift-off and landing pitch.
+double Gait::lift_for_clearance(const CharacterState& s) const noexcept {
+  double needed = degrees_to_radians(0.0);
+  const double level = s.target.surface_angle_rad;
+  for (int i = 1; i < kPathSamples; ++i) {
+    const double p = static_cast<double>(i) / kPathSamples;
+    if (p > 0.97) break;
+    const Vec2 base = lerp(s.swing_from, s.swing_to, p);
+    const double pitch = p < 0.5 ? s.swing_value[kSwingPitch] + (level - s.swing_value[kSwingPitch]) * (2.0 * p) : level;
+    // The foot's points relative to the ankle at that pitch (toes in line with the sole).
+    const Vec2 d{std::cos(pitch), std::sin(pitch)}, n{-std::sin(pitch), std::cos(pitch)};
+    const Vec2 sole = n * (-body_.ankle_height_m);
+    const std::array<Vec2, 3> points{sole - d * body_.heel_back_m, sole + d * body_.ball_forward_m,
+                                     sole + d * (body_.ball_forward_m + body_.toe_m)};
+    double need = -1e9;
+    for (const Vec2 q : points) {
+      const double x = base.x + q.x;
+      const double ground = std::max({terrain_->height_at(x), terrain_->height_at(x + 0.03), terrain_->height_at(x - 0.03)});
+      need = std::max(need, ground + toe_clearance_ - (base.y + q.y));
+    }
+    needed = std::max(needed, need / std::max(lift_share(p), 0.15));
+  }
+  return needed;
+}
+
 void Gait::begin_swing_stage(CharacterState& s, int dof, int stage) const noexcept {
-  const auto& leg = s.legs[1 - s.lead];
   const double T = step_period_;
   const double now = s.step_time_s;
   const double t0 = s.toe_off_time_s;
   const double swing_time = std::max(T - t0, 0.2 * T);
-  // Going up stairs the foot must rise over the nosing early: the knee lifts higher (its end position for
-  // ascent is the contact knee plus the lift) and the thigh reaches forward sooner.
-  const bool ascent = s.target.landing == LandingPoint::kBall && s.target.point.y > leg.pivot.y + 0.05;
-  const double t_hip = t0 + (ascent ? 0.45 : style_.hip_peak_share) * swing_time;
-  const double t_knee = t0 + style_.knee_peak_share * swing_time;
-  const double t_ankle = t0 + style_.ankle_clear_share * swing_time;
+  const double t_lift = t0 + style_.knee_peak_share * swing_time;
+  const double t_pitch = t0 + style_.ankle_clear_share * swing_time;
   const double t_ball = t0 + 0.3 * swing_time;
-  const double retraction = degrees_to_radians(ascent ? 12.0 : style_.hip_retraction_deg);
-  const double knee_peak = std::min(
-      limits_.max.knee, std::max(degrees_to_radians(style_.knee_swing_peak_deg) * knee_lift_,
-                                 s.plan.lead.knee + degrees_to_radians(ascent ? 30.0 : 15.0) * knee_lift_));
+  const auto value = [&](int k) { return s.swing_value[static_cast<std::size_t>(k)]; };
   Move m;
   switch (dof) {
-    case kSwingHip:
-      m = stage == 0 ? make_move(ControllerId::kHipSwing, leg.angles.hip, s.plan.lead.hip + retraction, now, t_hip, 0.0)
-                     : make_move(ControllerId::kHipSwing, leg.angles.hip, s.plan.lead.hip, now, T, kNaN);
+    case kSwingProgress:
+      m = make_move(ControllerId::kHipSwing, value(kSwingProgress), 1.0, now, T, kNaN);
       break;
-    case kSwingKnee:
-      m = stage == 0 ? make_move(ControllerId::kKneeLift, leg.angles.knee, knee_peak, now, t_knee, kNaN)
-                     : make_move(ControllerId::kKneeReach, leg.angles.knee, s.plan.lead.knee, now, T, kNaN);
+    case kSwingLift:
+      m = stage == 0 ? make_move(ControllerId::kKneeLift, value(kSwingLift), s.swing_lift_peak, now, t_lift, kNaN)
+                     : make_move(ControllerId::kKneeReach, value(kSwingLift), 0.0, now, T, kNaN);
       break;
-    case kSwingAnkle: {
-      if (stage == 0) {
-        // Level the sole (toes a little up) for the middle of the swing, from the pose expected then.
-        const double hip_then = lerp(leg.angles.hip, s.plan.lead.hip + retraction, (t_ankle - t0) / (t_hip - t0));
-        const double knee_then = lerp(knee_peak, s.plan.lead.knee, (t_ankle - t_knee) / (T - t_knee));
-        const double shank_then = hip_then - s.trunk_pitch - knee_then;
-        const double surface = s.target.surface_angle_rad;
-        const double ankle = surface + degrees_to_radians(style_.swing_sole_toes_up_deg) - shank_then;
-        m = make_move(ControllerId::kAnkleSwing, leg.angles.ankle, std::clamp(ankle, limits_.min.ankle, limits_.max.ankle),
-                      now, t_ankle, kNaN);
-      } else {
-        m = make_move(ControllerId::kAnkleSwing, leg.angles.ankle, s.plan.lead.ankle, now, T, kNaN);
-      }
+    case kSwingPitch:
+      m = stage == 0 ? make_move(ControllerId::kAnkleSwing, value(kSwingPitch),
+                                 s.target.surface_angle_rad + degrees_to_radians(style_.swing_sole_toes_up_deg), now,
+                                 t_pitch, kNaN)
+                     : make_move(ControllerId::kAnkleSwing, value(kSwingPitch), s.plan.lead_sole_pitch, now, T, kNaN);
       break;
-    }
     default:
-      m = stage == 0 ? make_move(ControllerId::kBallSwing, leg.angles.ball, 0.0, now, t_ball, kNaN)
-                     : make_move(ControllerId::kBallSwing, leg.angles.ball, s.plan.lead.ball, now, T, kNaN);
+      m = stage == 0 ? make_move(ControllerId::kBallSwing, s.legs[1 - s.lead].angles.ball, 0.0, now, t_ball, kNaN)
+                     : make_move(ControllerId::kBallSwing, s.legs[1 - s.lead].angles.ball, s.plan.lead.ball, now, T, kNaN);
       break;
   }
   m.stage = static_cast<std::uint8_t>(stage);
+  if (dof == kSwingProgress) m.stage = 1;  // one move, lift-off to landing
   s.swing[static_cast<std::size_t>(dof)] = m;
 }
 
+void Gait::begin_swing(CharacterState& s) const noexcept {
+  auto& leg = s.legs[1 - s.lead];
+  const auto p = body::leg_points(body_, s.hip, s.trunk_pitch, leg.angles);
+  s.swing_from = p.ankle;
+  s.swing_to = s.target.landing == LandingPoint::kHeel
+                   ? body::ankle_from_heel(body_, {s.target.point.x, s.target.point.y - kLandingAimM}, s.plan.lead_sole_pitch)
+                   : body::ankle_from_ball(body_, {s.target.point.x, s.target.point.y - kLandingAimM}, s.plan.lead_sole_pitch);
+  s.swing_value = {0.0, 0.0, body::sole_pitch(s.trunk_pitch, leg.angles)};
+  const double style_lift = 0.03 * body_.leg_length_m() * knee_lift_;
+  s.swing_lift_peak = std::max(style_lift, lift_for_clearance(s));
+  for (int dof = 0; dof < 4; ++dof) begin_swing_stage(s, dof, 0);
+}
+
+void Gait::place_swing_leg(CharacterState& s) const noexcept {
+  auto& leg = s.legs[1 - s.lead];
+  const double progress = s.swing_value[kSwingProgress];
+  Vec2 ankle = lerp(s.swing_from, s.swing_to, progress);
+  ankle.y += s.swing_value[kSwingLift];
+  const auto ik = body::solve_leg_ik(body_, s.hip, s.trunk_pitch, ankle, s.swing_value[kSwingPitch], leg.angles.ball);
+  leg.angles = body::clamp_to_limits(ik.angles, limits_);
+}
+
 void Gait::advance_swing(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept {
-  auto& a = s.legs[1 - s.lead].angles;
-  for (int dof = 0; dof < 4; ++dof) {
+  for (int dof = 1; dof < 4; ++dof) {
     auto& m = s.swing[static_cast<std::size_t>(dof)];
     if (m.stage == 0 && s.step_time_s >= m.key_time) begin_swing_stage(s, dof, 1);
   }
-  a.hip = std::clamp(advance_move(s.swing[kSwingHip], a.hip, ws, dt), limits_.min.hip, limits_.max.hip);
-  a.knee = std::clamp(advance_move(s.swing[kSwingKnee], a.knee, ws, dt), limits_.min.knee, limits_.max.knee);
-  a.ankle = std::clamp(advance_move(s.swing[kSwingAnkle], a.ankle, ws, dt), limits_.min.ankle, limits_.max.ankle);
-  a.ball = std::clamp(advance_move(s.swing[kSwingBall], a.ball, ws, dt), limits_.min.ball, limits_.max.ball);
-  if (s.step_time_s > step_period_) {
-    reach_for_ground(s, dt);
-  } else {
-    guard_clearance(s, dt);
-  }
+  for (std::size_t k = 0; k < 3; ++k) s.swing_value[k] = advance_move(s.swing[k], s.swing_value[k], ws, dt);
+  auto& ball = s.legs[1 - s.lead].angles.ball;
+  ball = std::clamp(advance_move(s.swing[kSwingBall], ball, ws, dt), limits_.min.ball, limits_.max.ball);
+  if (s.step_time_s > step_period_) reach_for_ground(s, dt);
+  place_swing_leg(s);
+  guard_clearance(s, dt);
 }
 
 // Lowest clearance of the swing foot's heel, ball, toe and ankle over the ground under them; a riser just
@@ -99,57 +133,24 @@ double Gait::swing_clearance(const CharacterState& s, double lookahead) const no
 }
 
 // The clearance reflex: while the foot is on its way, keep its lowest point toe_clearance above the
-// ground, tapering off over the last part of the swing (in time and in distance) so that it can land.
+// ground by lifting it more, tapering off near the footstep so that it can land.
 void Gait::guard_clearance(CharacterState& s, double dt) const noexcept {
-  auto& a = s.legs[1 - s.lead].angles;
-  const auto p = body::leg_points(body_, s.hip, s.trunk_pitch, a);
-  const double landing_x = s.target.landing == LandingPoint::kHeel ? p.heel.x : p.ball.x;
-  const double distance_to_go = s.target.point.x - landing_x;
-  const double swing_time = std::max(step_period_ - s.toe_off_time_s, 0.2 * step_period_);
-  const double time_to_go = (step_period_ - s.step_time_s) / swing_time;
-  const double taper = std::min(std::clamp(distance_to_go / (0.25 * step_length_), 0.0, 1.0),
-                                std::clamp((time_to_go - 0.1) / 0.15, 0.0, 1.0));
-  const double wanted = toe_clearance_ * taper;
+  const double progress = s.swing_value[kSwingProgress];
+  const double wanted = toe_clearance_ * std::clamp((0.92 - progress) / 0.12, 0.0, 1.0);
   if (wanted <= 0.0) return;
-  constexpr double kLookahead = 0.08;
+  constexpr double kLookahead = 0.05;
   const double clearance = swing_clearance(s, kLookahead);
   if (clearance >= wanted) return;
-  // Move hip, knee and ankle along the gradient of the clearance, as fast as the deficit asks.
-  constexpr double kProbe = 1e-3;
-  constexpr double kMaxRate = 12.0;  // rad/s
-  std::array<double, 3> gradient{};
-  double norm = 0.0;
-  for (std::size_t j = 0; j < 3; ++j) {
-    CharacterState probe = s;
-    auto& b = probe.legs[1 - s.lead].angles;
-    (j == 0 ? b.hip : j == 1 ? b.knee : b.ankle) += kProbe;
-    gradient[j] = (swing_clearance(probe, kLookahead) - clearance) / kProbe;
-    norm += gradient[j] * gradient[j];
-  }
-  norm = std::sqrt(norm);
-  if (norm < 1e-9) return;
-  const double rate = kMaxRate * std::min(1.0, (wanted - clearance) / wanted);
-  a.hip = std::clamp(a.hip + rate * dt * gradient[0] / norm, limits_.min.hip, limits_.max.hip);
-  a.knee = std::clamp(a.knee + rate * dt * gradient[1] / norm, limits_.min.knee, limits_.max.knee);
-  a.ankle = std::clamp(a.ankle + rate * dt * gradient[2] / norm, limits_.min.ankle, limits_.max.ankle);
+  constexpr double kLiftRate = 1.5;  // m/s at the full deficit
+  s.swing_value[kSwingLift] += kLiftRate * dt * std::min(1.0, (wanted - clearance) / wanted);
+  place_swing_leg(s);
 }
 
-// Late for the landing (the tempo's time is up): reach down for the footstep, a little below it, so the
-// foot finds the ground within a few steps.
+// Late for the landing (the tempo's time is up): keep reaching down until the foot finds the ground.
 void Gait::reach_for_ground(CharacterState& s, double dt) const noexcept {
-  auto& leg = s.legs[1 - s.lead];
-  const double pitch = body::sole_pitch(s.trunk_pitch, leg.angles);
-  Vec2 goal = s.target.point;
-  goal.y -= 0.02;
-  const Vec2 ankle = s.target.landing == LandingPoint::kHeel ? body::ankle_from_heel(body_, goal, pitch)
-                                                             : body::ankle_from_ball(body_, goal, pitch);
-  const auto ik = body::solve_leg_ik(body_, s.hip, s.trunk_pitch, ankle, pitch, leg.angles.ball);
-  constexpr double kRate = 3.0;  // rad/s
-  auto toward = [&](double& angle, double goal_angle) { angle += std::clamp(goal_angle - angle, -kRate * dt, kRate * dt); };
-  toward(leg.angles.hip, ik.angles.hip);
-  toward(leg.angles.knee, ik.angles.knee);
-  toward(leg.angles.ankle, ik.angles.ankle);
-  leg.angles = body::clamp_to_limits(leg.angles, limits_);
+  constexpr double kReachSpeed = 0.3;  // m/s
+  s.swing_value[kSwingLift] -= kReachSpeed * dt;
+  s.swing_value[kSwingProgress] = 1.0;
 }
 
 // How deep the swing foot's lowest point (heel, ball or toe) is below the surface; `point` gets

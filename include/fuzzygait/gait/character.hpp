@@ -21,6 +21,9 @@
 
 namespace fuzzygait::gait {
 
+// The swing aims its landing this far below the surface, so the foot meets it on the way down.
+inline constexpr double kLandingAimM = 0.0005;
+
 // What an animator sets for one walk. Zero means "the controller set's style default".
 struct WalkSettings {
   body::SegmentLengths body;
@@ -54,7 +57,9 @@ struct LegState {
 };
 
 enum StanceDof : std::uint8_t { kSolePitch = 0, kStanceAnkle = 1, kStanceKnee = 2 };
-enum SwingDof : std::uint8_t { kSwingHip = 0, kSwingKnee = 1, kSwingAnkle = 2, kSwingBall = 3 };
+// The swing foot travels a path from where it left the ground to its footstep: progress along it (the hip
+// controller), a lift above the straight line (knee lift up, knee reach down), the sole's pitch and the toes.
+enum SwingDof : std::uint8_t { kSwingProgress = 0, kSwingLift = 1, kSwingPitch = 2, kSwingBall = 3 };
 
 struct CharacterState {
   double time_s = 0.0;
@@ -74,6 +79,9 @@ struct CharacterState {
   std::array<double, 4> stance_keys{};  // ankle, knee at the end of loading; ankle, knee at heel rise
   std::array<Move, 3> stance;  // StanceDof
   std::array<Move, 4> swing;   // SwingDof
+  std::array<double, 3> swing_value{};  // progress (0..1), lift (m), sole pitch (rad)
+  Vec2 swing_from, swing_to;   // the swing ankle's path ends, world
+  double swing_lift_peak = 0.0;  // m: the lift that keeps toe_clearance over the ground on the way
   Move trail_rise;             // pre-swing: the trailing heel rises toward toe off
 };
 static_assert(sizeof(CharacterState) < 1024, "a character's state stays a small plain struct");
@@ -119,9 +127,12 @@ class Gait {
   double ankle_for_hip_x(Vec2 ankle, double surface, double knee, double hip_x, double trunk) const noexcept;
   // swing.cpp
   void begin_swing_stage(CharacterState& s, int dof, int stage) const noexcept;
+  void begin_swing(CharacterState& s) const noexcept;
   void advance_swing(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept;
   void guard_clearance(CharacterState& s, double dt) const noexcept;
   void reach_for_ground(CharacterState& s, double dt) const noexcept;
+  void place_swing_leg(CharacterState& s) const noexcept;
+  double lift_for_clearance(const CharacterState& s) const noexcept;
   double swing_clearance(const CharacterState& s, double lookahead) const noexcept;
   double landing_depth(const CharacterState& s, int* point) const noexcept;
   // moves
