@@ -22,12 +22,7 @@ class Problems {
   Diagnostics list_;
 };
 
-std::string backticked(std::string_view name) {
-  std::string text(1, '`');  // appended piecewise: GCC 12 warns falsely (-Wrestrict) on "literal" + string
-  text += name;
-  text += '`';
-  return text;
-}
+std::string backticked(std::string_view name) { return "`" + std::string(name) + "`"; }
 
 void read_inputs(const fuzzy::Engine& engine, NetworkDescription& d, Problems& problems) {
   for (const auto& variable : engine.inputs) {
@@ -236,10 +231,7 @@ std::string takagi_sugeno_fll(const NetworkDescription& d, std::string_view engi
   assert(input_names.size() == d.inputs.size());
   auto numbers = [](const std::vector<double>& values) {
     std::string text;
-    for (double v : values) {
-      text += ' ';
-      text += fuzzy::format_number(v);
-    }
+    for (double v : values) text += " " + fuzzy::format_number(v);
     return text;
   };
   std::string fll = "Engine: " + std::string(engine_name) + "\n";

@@ -320,18 +320,16 @@ double Network::add_gradient_from(std::span<const double> x, std::span<const dou
     } else {
       g[0] += share;
     }
-    // dy/dmu_t = dy/dW_i dW_i/dmu_t = A_k (f_k - y) / total * W_i / mu_t. W_i > 0 here (the rule fired),
-    // so none of its memberships is zero.
+    // dy/dmu_t = dy/dW_i dW_i/dmu_t = A_k (f_k - y) / total * W_i / mu_t: summed here over the rules
+    // that read t, divided by mu_t once below. W_i > 0 (the rule fired), so none of its memberships is 0.
     const double dy_dlog_mu = (ws.consequent_value[k] - y) * ws.strength[i] / total;
     const int* antecedent = &rule_antecedent_[i * input_count_];
-    for (std::size_t j = 0; j < input_count_; ++j) {
-      if (antecedent[j] == kAnyTerm) continue;
-      const auto t = static_cast<std::size_t>(antecedent[j]);
-      ws.output_by_membership[t] += dy_dlog_mu / mu[t];
-    }
+    for (std::size_t j = 0; j < input_count_; ++j)
+      if (antecedent[j] != kAnyTerm) ws.output_by_membership[static_cast<std::size_t>(antecedent[j])] += dy_dlog_mu;
   }
   for (std::size_t t = 0; t < term_count(); ++t) {
-    const double d = scale * ws.output_by_membership[t];
+    if (ws.output_by_membership[t] == 0.0) continue;  // no fired rule reads t (mu_t may be 0)
+    const double d = scale * ws.output_by_membership[t] / mu[t];
     const std::size_t offset = term_offset_[t];
     for (std::size_t p = 0; p < learnable_parameter_count(term_shape_[t]); ++p)
       gradient[offset + p] += d * mu_gradient[offset + p];
