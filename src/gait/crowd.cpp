@@ -10,15 +10,18 @@ namespace fuzzygait::gait {
 Result<Crowd> Crowd::build(CrowdDescription description) {
   Diagnostics problems;
   if (!(std::isfinite(description.frame_time_s) && description.frame_time_s > 0.0)) {
-    problems.push_back({"", 0, 0, "frame time: expected a positive number of seconds, got " +
-                                      std::to_string(description.frame_time_s)});
+    problems.push_back({"", 0, 0,
+                        "frame time: expected a positive number of seconds, got " +
+                            std::to_string(description.frame_time_s)});
   }
-  if (description.gaits.size() > UINT32_MAX) problems.push_back({"", 0, 0, "too many gaits (at most 2^32 - 1)"});
+  if (description.gaits.size() > UINT32_MAX)
+    problems.push_back({"", 0, 0, "too many gaits (at most 2^32 - 1)"});
   for (std::size_t i = 0; i < description.members.size(); ++i) {
     if (description.members[i].gait >= description.gaits.size()) {
-      problems.push_back({"", 0, 0, "members[" + std::to_string(i) + "].gait: expected an index below " +
-                                        std::to_string(description.gaits.size()) + " (the number of gaits), got " +
-                                        std::to_string(description.members[i].gait)});
+      problems.push_back({"", 0, 0,
+                          "members[" + std::to_string(i) + "].gait: expected an index below " +
+                              std::to_string(description.gaits.size()) + " (the number of gaits), got " +
+                              std::to_string(description.members[i].gait)});
     }
   }
   if (!problems.empty()) return problems;
@@ -91,7 +94,8 @@ void Crowd::write_poses(std::size_t begin, std::size_t end) noexcept {
         *points++ = p.x;
         *points++ = p.y;
       }
-      if (leg.contact) contact = static_cast<std::uint8_t>(contact | (side == 0 ? kLeftContact : kRightContact));
+      if (leg.contact)
+        contact = static_cast<std::uint8_t>(contact | (side == 0 ? kLeftContact : kRightContact));
     }
     contacts_[i] = contact;
   }

@@ -1,7 +1,7 @@
 // The crowd's worker threads: one job per frame, split into fixed parts by index.
-#include "fuzzygait/gait/crowd.hpp"
-
 #include <algorithm>
+
+#include "fuzzygait/gait/crowd.hpp"
 
 namespace fuzzygait::gait {
 

@@ -68,6 +68,8 @@ Footstep plan_footstep(const world::Terrain& terrain, const body::SegmentLengths
                        double step_length_m, const FootstepRules& rules) {
   const auto features = terrain.features();
   const double angle = terrain.surface_angle_at(stance_heel_x + 0.5 * step_length_m);
+  // Downhill, walkers shorten their steps (about 0.45 L at 15-17 degrees, gait_facts.md).
+  if (angle < 0.0) step_length_m *= std::max(0.6, 1.0 + 1.5 * angle);
   const double nominal = stance_heel_x + step_length_m * std::cos(angle);
   const double min_x = stance_heel_x + rules.min_step_share * step_length_m;
   const double max_x = stance_heel_x + rules.max_step_share * step_length_m;
@@ -86,8 +88,12 @@ Footstep plan_footstep(const world::Terrain& terrain, const body::SegmentLengths
       // stairs it is the only choice; on the approach, only if it is nearer the requested step.
       const double lo = std::max(range.lo, stance_heel_x + 0.1 * step_length_m);
       const double mid = 0.5 * (lo + range.hi);
+      // Onto stairs going down, stop at the edge first unless that step would be very short: the first
+      // tread is then one short step down rather than a long stride into the drop.
+      const bool down = features[i].y_begin < features[i - 1].y_end;
+      const bool edge_is_fine = std::isfinite(best_distance) && best - stance_heel_x >= 0.45 * step_length_m;
       if (lo <= range.hi && mid <= stance_heel_x + 1.1 * step_length_m &&
-          (stance_on_tread || std::abs(mid - nominal) < best_distance)) {
+          (stance_on_tread || (down ? !edge_is_fine : std::abs(mid - nominal) < best_distance))) {
         best = mid;
         onto_tread = true;
       }
