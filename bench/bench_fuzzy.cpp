@@ -20,7 +20,7 @@ namespace {
 
 using namespace fuzzygait::fuzzy;
 
-// A first walk-style controller in the additive form (product implication, unbounded sum, centroid):
+// A walk-style controller of our own in the additive form (product implication, unbounded sum, centroid):
 // how fast the swinging hip flexes as a function of how far it still has to go (alpha, normalized).
 constexpr const char* kAdditiveSwing = R"(Engine: additive_swing
 InputVariable: alpha
@@ -162,6 +162,11 @@ int main(int argc, char** argv) {
   for (const auto& [stem, path] : shipped) register_subject(make_subject(stem, read_file(examples + path), kResolution));
   register_subject(make_subject("SimpleDimmer", read_file(examples + "/mamdani/SimpleDimmer.fll"), 200), "@200");
   register_subject(make_subject("additive_swing", kAdditiveSwing, kResolution));
+  // The walk's own controllers, when present (data/controllers/default, written by the gait layer).
+  for (const char* stem : {"hip_swing", "knee_lift"}) {
+    const std::string text = read_file(std::string(FUZZYGAIT_CONTROLLERS) + "/" + stem + ".fll");
+    if (!text.empty()) register_subject(make_subject(stem, text, kResolution));
+  }
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

@@ -79,11 +79,25 @@ void run_eval(const EvalOptions& options) {
   emit(write_fld(*result, options.decimals), options.output);
 }
 
+std::string_view method_name(OutputMethod method) {
+  switch (method) {
+    case OutputMethod::Weighted: return "weighted average (exact)";
+    case OutputMethod::Sampled: return "sampled";
+    case OutputMethod::SampledAdditive: return "additive, sampled";
+    case OutputMethod::ExactAdditive: return "additive (exact with --exact)";
+  }
+  return "?";
+}
+
 void run_check(const std::string& path) {
   auto engine = read_fll(read_text_file(path), path);
   if (!engine) throw InputError(engine.errors());
+  auto controller = Controller::build(*engine, BuildOptions{true});
+  if (!controller) throw InputError(controller.errors());
   std::cout << path << ": ok (" << engine->inputs.size() << " inputs, " << engine->outputs.size() << " outputs, "
             << engine->rule_blocks.size() << " rule blocks)\n";
+  for (std::size_t o = 0; o < engine->outputs.size(); ++o)
+    std::cout << "  output " << engine->outputs[o].name << ": " << method_name(controller->output_method(o)) << "\n";
 }
 
 }  // namespace
