@@ -17,7 +17,8 @@ using namespace fuzzygait;
 
 // Four walks of the default set on flat ground (bodies 1.55 .. 1.85 m, their own tempos), so that the
 // characters' steps drift out of phase as a crowd's would; every fifth starts from a random pose.
-gait::Crowd make_crowd(std::size_t count, double frame_time_s, bool poses = true, double time_step_s = 1.0 / 480.0) {
+gait::Crowd make_crowd(std::size_t count, double frame_time_s, bool poses = true,
+                       double time_step_s = 1.0 / 480.0) {
   const auto& walk = bench::BenchWalk::get();
   gait::CrowdDescription d;
   for (int k = 0; k < 4; ++k) {
@@ -27,7 +28,8 @@ gait::Crowd make_crowd(std::size_t count, double frame_time_s, bool poses = true
     settings.time_step_s = time_step_s;
     d.gaits.push_back(*gait::Gait::build(settings, *walk.terrain, *walk.set));
   }
-  for (std::size_t i = 0; i < count; ++i) d.members.push_back({static_cast<std::uint32_t>(i % 4), {i % 5 == 4, i}});
+  for (std::size_t i = 0; i < count; ++i)
+    d.members.push_back({static_cast<std::uint32_t>(i % 4), {i % 5 == 4, i}});
   d.frame_time_s = frame_time_s;
   d.poses = poses;
   auto crowd = gait::Crowd::build(std::move(d));
@@ -37,9 +39,9 @@ gait::Crowd make_crowd(std::size_t count, double frame_time_s, bool poses = true
 
 void report(benchmark::State& state, std::size_t characters) {
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(characters));
-  state.counters["ns_per_character"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * static_cast<double>(characters),
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_character"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * static_cast<double>(characters),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["state_bytes_per_character"] = static_cast<double>(gait::Crowd::kStateBytes);
   state.counters["pose_bytes_per_character"] = static_cast<double>(gait::Crowd::kPoseBytes);
 }

@@ -73,7 +73,8 @@ void character_step_fuzzylite(benchmark::State& state, gait::ControllerSet::Work
   state.counters["heel_strikes"] = static_cast<double>(character.steps - steps_before);
   if (character.stalled || !std::isfinite(character.hip.x)) state.SkipWithError("the fuzzylite walk stalled");
 }
-BENCHMARK_CAPTURE(character_step_fuzzylite, by_name, &FuzzyliteSet::speed_by_name)->Name("character_step/fuzzylite");
+BENCHMARK_CAPTURE(character_step_fuzzylite, by_name, &FuzzyliteSet::speed_by_name)
+    ->Name("character_step/fuzzylite");
 BENCHMARK_CAPTURE(character_step_fuzzylite, direct, &FuzzyliteSet::speed_direct)
     ->Name("character_step/fuzzylite_direct");
 

@@ -2,8 +2,8 @@
 // The walk every bench_gait benchmark steps, so that character_step/fuzzygait and character_step/fuzzylite
 // measure the same gait side by side: the built-in "default" set, flat ground, a 1.75 m adult, the set's
 // step length and tempo, the internal step 1/480 s, warmed up past its first steps.
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 
 #include "fuzzygait/body/anthropometry.hpp"

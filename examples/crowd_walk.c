@@ -26,7 +26,8 @@ static int fail(const char* what, const fg_error* error) {
 int main(int argc, char** argv) {
   long characters = 100, frames = 120, threads = 1;
   if (argc > 4 || (argc > 1 && !parse_count(argv[1], 1, 1000000, &characters)) ||
-      (argc > 2 && !parse_count(argv[2], 1, 100000, &frames)) || (argc > 3 && !parse_count(argv[3], 0, 256, &threads))) {
+      (argc > 2 && !parse_count(argv[2], 1, 100000, &frames)) ||
+      (argc > 3 && !parse_count(argv[3], 0, 256, &threads))) {
     fprintf(stderr, "usage: crowd_walk [characters 1..1000000] [frames 1..100000] [threads 0..256]\n");
     return 2;
   }
@@ -49,8 +50,8 @@ int main(int argc, char** argv) {
     fg_crowd_member m = fg_default_crowd_member();
     m.set = sets[i % 3];
     m.terrain = i % 4 == 3 ? stairs : flat;
-    m.walk.body_height_m = 1.2 + 0.2 * (double)(i % 5);              /* 1.2 .. 2.0 m */
-    m.walk.tempo_steps_per_min = 100.0 + 5.0 * (double)(i % 7);      /* 100 .. 130 steps/min */
+    m.walk.body_height_m = 1.2 + 0.2 * (double)(i % 5);         /* 1.2 .. 2.0 m */
+    m.walk.tempo_steps_per_min = 100.0 + 5.0 * (double)(i % 7); /* 100 .. 130 steps/min */
     members[i] = m;
   }
   fg_crowd_settings settings = fg_default_crowd_settings();
@@ -97,13 +98,14 @@ int main(int argc, char** argv) {
   }
   fg_pose first;
   fg_crowd_pose(crowd, 0, &first);
-  printf("fuzzygait %s: %zu characters, %ld frames, %.3f s\n", fg_version(), n, frames, fg_crowd_time_s(crowd));
-  printf("root x: mean %.3f m (from %.3f m), min %.3f m, max %.3f m\n", x_sum / (double)n, start_x_sum / (double)n,
-         x_min, x_max);
+  printf("fuzzygait %s: %zu characters, %ld frames, %.3f s\n", fg_version(), n, frames,
+         fg_crowd_time_s(crowd));
+  printf("root x: mean %.3f m (from %.3f m), min %.3f m, max %.3f m\n", x_sum / (double)n,
+         start_x_sum / (double)n, x_min, x_max);
   printf("heel strikes: %lu in all, %.2f per character\n", heel_strikes, (double)heel_strikes / (double)n);
   printf("feet on the ground now: %lu of %zu characters\n", supported, n);
-  printf("character 0: hip %.1f deg, knee %.1f deg, ankle %.1f deg (left), root (%.3f, %.3f) m\n", first.left.hip_deg,
-         first.left.knee_deg, first.left.ankle_deg, first.root.x_m, first.root.y_m);
+  printf("character 0: hip %.1f deg, knee %.1f deg, ankle %.1f deg (left), root (%.3f, %.3f) m\n",
+         first.left.hip_deg, first.left.knee_deg, first.left.ankle_deg, first.root.x_m, first.root.y_m);
   printf("walked: %zu of %zu\n", walked, n);
   fg_crowd_destroy(crowd);
   free(start_x);

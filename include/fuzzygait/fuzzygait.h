@@ -59,7 +59,8 @@ FG_API fg_controller_set* fg_controller_set_builtin(const char* name, fg_error* 
 FG_API void fg_controller_set_destroy(fg_controller_set* set);
 
 /* ---- terrain: a profile y = h(x) ---- */
-/* "flat", "slope:DEG" (2 m flat, then DEG degrees, + up) or "stairs:RISE:RUN:COUNT" (metres; - rise goes down). */
+/* "flat", "slope:DEG" (2 m flat, then DEG degrees, + up) or "stairs:RISE:RUN:COUNT" (metres; - rise goes
+ * down). */
 FG_API fg_terrain* fg_terrain_from_spec(const char* spec, fg_error* error);
 /* A scene file: {"segments": [{"type": "flat", "length": 2}, {"type": "stairs", ...}, ...]}. */
 FG_API fg_terrain* fg_terrain_load_scene(const char* path, fg_error* error);
@@ -69,14 +70,14 @@ FG_API void fg_terrain_destroy(fg_terrain* terrain);
 
 /* ---- one walk's settings ---- */
 typedef struct fg_walk_settings {
-  double body_height_m;        /* segment lengths from height by Winter's ratios (0.5 .. 3 m) */
-  double thigh_m, shank_m, foot_m; /* all three > 0: measured lengths instead (0.05 .. 2 m each) */
-  double step_length_m;        /* 0: the controller set's style */
-  double tempo_steps_per_min;  /* 0: the controller set's style */
-  double knee_lift;            /* scales the swing knee's peak flexion; 0: the style's */
-  double toe_clearance_m;      /* lowest foot point above the ground in mid swing; 0: the style's */
-  double time_step_s;          /* the fixed internal step (1/480 s; 1/10000 .. 1/30 s) */
-  int random_start;            /* 0: standing on both feet; 1: random joint angles within the limits */
+  double body_height_m;            /* segment lengths from height by Winter's ratios (0.5 .. 3 m) */
+  double thigh_m, shank_m, foot_m; /* any nonzero: all three measured (0.05 .. 2 m each), not from height */
+  double step_length_m;            /* 0: the controller set's style */
+  double tempo_steps_per_min;      /* 0: the controller set's style */
+  double knee_lift;                /* scales the swing knee's peak flexion; 0: the style's */
+  double toe_clearance_m;          /* lowest foot point above the ground in mid swing; 0: the style's */
+  double time_step_s;              /* the fixed internal step (1/480 s; 1/10000 .. 1/30 s) */
+  int random_start;                /* 0: standing on both feet; 1: random joint angles within the limits */
   uint64_t random_seed;
 } fg_walk_settings;
 FG_API fg_walk_settings fg_default_walk_settings(void);
@@ -93,8 +94,8 @@ typedef struct fg_leg_pose {
 } fg_leg_pose;
 
 typedef struct fg_pose {
-  double time_s;       /* the character's clock */
-  fg_point root;       /* hip joint centre */
+  double time_s; /* the character's clock */
+  fg_point root; /* hip joint centre */
   double trunk_pitch_deg;
   fg_leg_pose left, right;
   uint32_t heel_strikes; /* steps taken so far */
@@ -113,7 +114,7 @@ FG_API void fg_character_destroy(fg_character* character);
 typedef struct fg_crowd_member {
   const fg_controller_set* set; /* shared by any number of members */
   const fg_terrain* terrain;
-  fg_walk_settings walk;        /* members with equal settings, set and terrain share one gait */
+  fg_walk_settings walk; /* members with equal settings, set and terrain share one gait */
 } fg_crowd_member;
 FG_API fg_crowd_member fg_default_crowd_member(void); /* set and terrain NULL, default walk */
 
@@ -124,8 +125,8 @@ typedef struct fg_crowd_settings {
 } fg_crowd_settings;
 FG_API fg_crowd_settings fg_default_crowd_settings(void);
 
-FG_API fg_crowd* fg_crowd_create(const fg_crowd_settings* settings, const fg_crowd_member* members, size_t count,
-                                 fg_error* error);
+FG_API fg_crowd* fg_crowd_create(const fg_crowd_settings* settings, const fg_crowd_member* members,
+                                 size_t count, fg_error* error);
 /* One frame: every character advanced by frame_time_s, then the pose arrays written. No allocation after
  * the first call. */
 FG_API fg_status fg_crowd_step(fg_crowd* crowd);

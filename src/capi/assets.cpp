@@ -46,7 +46,8 @@ fg_controller_set* fg_controller_set_load(const char* folder, fg_error* error) {
     }
     std::error_code ec;
     if (!std::filesystem::is_directory(folder, ec)) {
-      set_error(error, FG_NOT_FOUND, std::string(folder) + ": no such folder (expected one holding hip_swing.fll, ...)");
+      set_error(error, FG_NOT_FOUND,
+                std::string(folder) + ": no such folder (expected one holding hip_swing.fll, ...)");
       return nullptr;
     }
     return wrap(gait::ControllerSet::load(folder), error);
@@ -64,7 +65,8 @@ fg_controller_set* fg_controller_set_builtin(const char* name, fg_error* error) 
       return nullptr;
     }
     if (!gait::ControllerSet::is_builtin(name)) {
-      set_error(error, FG_NOT_FOUND, std::string(name) + ": no such built-in controller set (default, light, heavy)");
+      set_error(error, FG_NOT_FOUND,
+                std::string(name) + ": no such built-in controller set (default, light, heavy)");
       return nullptr;
     }
     return wrap(gait::ControllerSet::load_builtin(name), error);
@@ -74,7 +76,9 @@ fg_controller_set* fg_controller_set_builtin(const char* name, fg_error* error) 
   }
 }
 
-void fg_controller_set_destroy(fg_controller_set* set) { delete set; }
+void fg_controller_set_destroy(fg_controller_set* set) {
+  delete set;
+}
 
 fg_terrain* fg_terrain_from_spec(const char* spec, fg_error* error) {
   capi::clear_error(error);
@@ -114,6 +118,8 @@ double fg_terrain_height_at(const fg_terrain* terrain, double x_m) {
   return terrain->terrain->height_at(x_m);
 }
 
-void fg_terrain_destroy(fg_terrain* terrain) { delete terrain; }
+void fg_terrain_destroy(fg_terrain* terrain) {
+  delete terrain;
+}
 
 }  // extern "C"

@@ -19,9 +19,10 @@ using GaitKey = std::tuple<const void*, const void*, std::array<double, 9>>;
 
 GaitKey key_of(const fg_crowd_member& m) {
   const auto& w = m.walk;
-  return {m.set, m.terrain,
-          {w.body_height_m, w.thigh_m, w.shank_m, w.foot_m, w.step_length_m, w.tempo_steps_per_min, w.knee_lift,
-           w.toe_clearance_m, w.time_step_s}};
+  return {m.set,
+          m.terrain,
+          {w.body_height_m, w.thigh_m, w.shank_m, w.foot_m, w.step_length_m, w.tempo_steps_per_min,
+           w.knee_lift, w.toe_clearance_m, w.time_step_s}};
 }
 
 void add_problems(Diagnostics& all, const Diagnostics& found, std::size_t member) {
@@ -95,16 +96,19 @@ fg_crowd* fg_crowd_create(const fg_crowd_settings* settings, const fg_crowd_memb
     }
     Diagnostics problems;
     if (!(settings->frame_time_s > 0.0 && settings->frame_time_s <= kMaxFrameTimeS)) {
-      problems.push_back({"", 0, 0, "frame_time_s: expected more than 0 and at most 1 s, got " +
-                                        std::to_string(settings->frame_time_s)});
+      problems.push_back({"", 0, 0,
+                          "frame_time_s: expected more than 0 and at most 1 s, got " +
+                              std::to_string(settings->frame_time_s)});
     }
     if (settings->threads > kMaxThreads) {
-      problems.push_back({"", 0, 0, "threads: expected 0 (all hardware threads) to 256, got " +
-                                        std::to_string(settings->threads)});
+      problems.push_back(
+          {"", 0, 0,
+           "threads: expected 0 (all hardware threads) to 256, got " + std::to_string(settings->threads)});
     }
     auto out = std::make_unique<fg_crowd>();
     auto description = describe(*out, members, count);
-    if (!description) problems.insert(problems.end(), description.errors().begin(), description.errors().end());
+    if (!description)
+      problems.insert(problems.end(), description.errors().begin(), description.errors().end());
     if (!problems.empty()) {
       capi::set_error(error, FG_INVALID_ARGUMENT, problems);
       return nullptr;
@@ -139,9 +143,13 @@ fg_status fg_crowd_step(fg_crowd* crowd) {
   return FG_OK;
 }
 
-size_t fg_crowd_size(const fg_crowd* crowd) { return crowd ? crowd->crowd->size() : 0; }
+size_t fg_crowd_size(const fg_crowd* crowd) {
+  return crowd ? crowd->crowd->size() : 0;
+}
 
-double fg_crowd_time_s(const fg_crowd* crowd) { return crowd ? crowd->crowd->time_s() : 0.0; }
+double fg_crowd_time_s(const fg_crowd* crowd) {
+  return crowd ? crowd->crowd->time_s() : 0.0;
+}
 
 fg_status fg_crowd_pose(const fg_crowd* crowd, size_t character, fg_pose* out_pose) {
   if (!crowd || !out_pose || character >= crowd->crowd->size()) return FG_INVALID_ARGUMENT;
@@ -150,7 +158,8 @@ fg_status fg_crowd_pose(const fg_crowd* crowd, size_t character, fg_pose* out_po
 }
 
 const double* fg_crowd_joint_angles_deg(const fg_crowd* crowd) {
-  return crowd && !crowd->crowd->joint_angles_deg().empty() ? crowd->crowd->joint_angles_deg().data() : nullptr;
+  return crowd && !crowd->crowd->joint_angles_deg().empty() ? crowd->crowd->joint_angles_deg().data()
+                                                            : nullptr;
 }
 
 const double* fg_crowd_positions_m(const fg_crowd* crowd) {
@@ -161,6 +170,8 @@ const uint8_t* fg_crowd_contacts(const fg_crowd* crowd) {
   return crowd && !crowd->crowd->contacts().empty() ? crowd->crowd->contacts().data() : nullptr;
 }
 
-void fg_crowd_destroy(fg_crowd* crowd) { delete crowd; }
+void fg_crowd_destroy(fg_crowd* crowd) {
+  delete crowd;
+}
 
 }  // extern "C"

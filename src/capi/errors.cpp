@@ -48,16 +48,24 @@ extern "C" {
 
 const char* fg_status_name(fg_status status) {
   switch (status) {
-    case FG_OK: return "FG_OK";
-    case FG_INVALID_ARGUMENT: return "FG_INVALID_ARGUMENT";
-    case FG_NOT_FOUND: return "FG_NOT_FOUND";
-    case FG_MALFORMED_INPUT: return "FG_MALFORMED_INPUT";
-    case FG_OUT_OF_MEMORY: return "FG_OUT_OF_MEMORY";
-    case FG_INTERNAL_ERROR: return "FG_INTERNAL_ERROR";
+    case FG_OK:
+      return "FG_OK";
+    case FG_INVALID_ARGUMENT:
+      return "FG_INVALID_ARGUMENT";
+    case FG_NOT_FOUND:
+      return "FG_NOT_FOUND";
+    case FG_MALFORMED_INPUT:
+      return "FG_MALFORMED_INPUT";
+    case FG_OUT_OF_MEMORY:
+      return "FG_OUT_OF_MEMORY";
+    case FG_INTERNAL_ERROR:
+      return "FG_INTERNAL_ERROR";
   }
   return "FG_UNKNOWN_STATUS";
 }
 
-const char* fg_version(void) { return FUZZYGAIT_VERSION; }
+const char* fg_version(void) {
+  return FUZZYGAIT_VERSION;
+}
 
 }  // extern "C"

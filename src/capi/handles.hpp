@@ -32,7 +32,7 @@ struct fg_character {
 struct fg_crowd {
   std::vector<std::shared_ptr<const fuzzygait::gait::ControllerSet>> sets;
   std::vector<std::shared_ptr<const fuzzygait::world::Terrain>> terrains;
-  std::optional<fuzzygait::gait::Crowd> crowd;  // set once built
+  std::optional<fuzzygait::gait::Crowd> crowd;             // set once built
   std::unique_ptr<fuzzygait::gait::CrowdThreads> threads;  // null: the caller's thread alone
 };
 

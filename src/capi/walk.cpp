@@ -9,13 +9,14 @@ namespace fuzzygait::capi {
 namespace {
 
 constexpr double kMinTimeStepS = 1.0 / 10000.0;  // below this a frame would take too many steps
-constexpr double kMaxTimeStepS = 1.0 / 30.0;     // above this a swing is a handful of steps: no contact is exact
+constexpr double kMaxTimeStepS = 1.0 / 30.0;  // above this a swing is a handful of steps: no contact is exact
 constexpr double kMaxAdvanceS = 60.0;
 
 void optional_positive(double value, const char* name, Diagnostics& problems) {
   if (!(std::isfinite(value) && value >= 0.0)) {
-    problems.push_back({"", 0, 0, std::string(name) + ": expected 0 (the style's) or a positive number, got " +
-                                      std::to_string(value)});
+    problems.push_back({"", 0, 0,
+                        std::string(name) + ": expected 0 (the style's) or a positive number, got " +
+                            std::to_string(value)});
   }
 }
 
@@ -37,7 +38,8 @@ Result<gait::WalkSettings> walk_settings(const fg_walk_settings& in) {
   optional_positive(in.knee_lift, "knee_lift", problems);
   optional_positive(in.toe_clearance_m, "toe_clearance_m", problems);
   if (!(in.time_step_s >= kMinTimeStepS && in.time_step_s <= kMaxTimeStepS)) {
-    problems.push_back({"", 0, 0, "time_step_s: expected 1/10000 to 1/30 s, got " + std::to_string(in.time_step_s)});
+    problems.push_back(
+        {"", 0, 0, "time_step_s: expected 1/10000 to 1/30 s, got " + std::to_string(in.time_step_s)});
   }
   if (!problems.empty()) return problems;
   out.step_length_m = in.step_length_m;
@@ -91,7 +93,8 @@ fg_character* fg_character_create(const fg_controller_set* set, const fg_terrain
   capi::clear_error(error);
   try {
     if (!set || !terrain || !settings) {
-      capi::set_error(error, FG_INVALID_ARGUMENT, "fg_character_create: set, terrain and settings must not be NULL");
+      capi::set_error(error, FG_INVALID_ARGUMENT,
+                      "fg_character_create: set, terrain and settings must not be NULL");
       return nullptr;
     }
     auto walk = capi::walk_settings(*settings);
@@ -106,7 +109,8 @@ fg_character* fg_character_create(const fg_controller_set* set, const fg_terrain
     }
     auto workspace = set->set->make_workspace();
     auto state = gait->start(capi::start_pose(*settings));
-    return new fg_character{set->set, terrain->terrain, std::move(gait).value(), std::move(workspace), state, 0.0};
+    return new fg_character{set->set, terrain->terrain, std::move(gait).value(), std::move(workspace), state,
+                            0.0};
   } catch (...) {
     capi::set_error_from_exception(error);
     return nullptr;
@@ -116,7 +120,8 @@ fg_character* fg_character_create(const fg_controller_set* set, const fg_terrain
 fg_status fg_character_advance(fg_character* character, double seconds) {
   if (!character || !(seconds > 0.0 && seconds <= fuzzygait::capi::kMaxAdvanceS)) return FG_INVALID_ARGUMENT;
   character->until_s += seconds;
-  while (character->state.time_s < character->until_s) character->gait.step(character->state, character->workspace);
+  while (character->state.time_s < character->until_s)
+    character->gait.step(character->state, character->workspace);
   return FG_OK;
 }
 
@@ -126,6 +131,8 @@ fg_status fg_character_pose(const fg_character* character, fg_pose* out_pose) {
   return FG_OK;
 }
 
-void fg_character_destroy(fg_character* character) { delete character; }
+void fg_character_destroy(fg_character* character) {
+  delete character;
+}
 
 }  // extern "C"

@@ -1,6 +1,4 @@
 // The C API: handles, defaults, every error a plugin can meet, and the same motion as the C++ library.
-#include "fuzzygait/fuzzygait.h"
-
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -12,6 +10,7 @@
 #include <vector>
 
 #include "fuzzygait/body/anthropometry.hpp"
+#include "fuzzygait/fuzzygait.h"
 #include "fuzzygait/gait/character.hpp"
 #include "fuzzygait/world/terrain_spec.hpp"
 #include "support/allocation_counter.hpp"
@@ -19,17 +18,22 @@
 
 namespace {
 
-std::string message(const fg_error& e) { return e.message; }
+std::string message(const fg_error& e) {
+  return e.message;
+}
 
 void expect_same_bits(const fg_pose& a, const fg_pose& b) {
   // fg_pose has no padding between doubles; compare the fields that can differ, as bits.
-  auto same = [](double x, double y) { return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y); };
+  auto same = [](double x, double y) {
+    return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y);
+  };
   EXPECT_TRUE(same(a.root.x_m, b.root.x_m) && same(a.root.y_m, b.root.y_m));
   EXPECT_TRUE(same(a.trunk_pitch_deg, b.trunk_pitch_deg));
   for (auto [p, q] : {std::pair{&a.left, &b.left}, {&a.right, &b.right}}) {
-    EXPECT_TRUE(same(p->hip_deg, q->hip_deg) && same(p->knee_deg, q->knee_deg) && same(p->ankle_deg, q->ankle_deg) &&
-                same(p->ball_deg, q->ball_deg));
-    EXPECT_TRUE(same(p->toe.x_m, q->toe.x_m) && same(p->toe.y_m, q->toe.y_m) && same(p->heel.x_m, q->heel.x_m));
+    EXPECT_TRUE(same(p->hip_deg, q->hip_deg) && same(p->knee_deg, q->knee_deg) &&
+                same(p->ankle_deg, q->ankle_deg) && same(p->ball_deg, q->ball_deg));
+    EXPECT_TRUE(same(p->toe.x_m, q->toe.x_m) && same(p->toe.y_m, q->toe.y_m) &&
+                same(p->heel.x_m, q->heel.x_m));
     EXPECT_EQ(p->contact, q->contact);
   }
   EXPECT_EQ(a.heel_strikes, b.heel_strikes);
@@ -103,7 +107,8 @@ TEST(CApi, AControllerFolderWithAMalformedFileIsMalformedInput) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const auto builtin = fuzzygait::testing::source_dir() / "data/controllers/default";
-  for (const auto& f : std::filesystem::directory_iterator(builtin)) std::filesystem::copy(f.path(), dir / f.path().filename());
+  for (const auto& f : std::filesystem::directory_iterator(builtin))
+    std::filesystem::copy(f.path(), dir / f.path().filename());
   fg_error e;
   fg_controller_set* good = fg_controller_set_load(dir.c_str(), &e);
   ASSERT_NE(good, nullptr) << message(e);
@@ -127,7 +132,8 @@ TEST(CApi, BadWalkSettingsListEveryProblem) {
   EXPECT_EQ(e.status, FG_INVALID_ARGUMENT);
   const std::string text = message(e);
   EXPECT_NE(text.find("body height"), std::string::npos) << text;
-  EXPECT_NE(text.find("step_length_m: expected 0 (the style's) or a positive number"), std::string::npos) << text;
+  EXPECT_NE(text.find("step_length_m: expected 0 (the style's) or a positive number"), std::string::npos)
+      << text;
   EXPECT_NE(text.find("time_step_s: expected 1/10000 to 1/30 s"), std::string::npos) << text;
   w = fg_default_walk_settings();
   w.thigh_m = 0.4;  // one length without the others
@@ -167,7 +173,8 @@ TEST(CApi, ACharacterWalksAsTheLibrarysGait) {
   ASSERT_EQ(fg_character_pose(c, &pose), FG_OK);
   const auto f = g->frame(s);
   EXPECT_EQ(std::bit_cast<std::uint64_t>(pose.root.x_m), std::bit_cast<std::uint64_t>(f.root.x));
-  EXPECT_EQ(std::bit_cast<std::uint64_t>(pose.right.knee_deg), std::bit_cast<std::uint64_t>(f.legs[1].knee_deg));
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(pose.right.knee_deg),
+            std::bit_cast<std::uint64_t>(f.legs[1].knee_deg));
   EXPECT_EQ(std::bit_cast<std::uint64_t>(pose.left.toe.y_m), std::bit_cast<std::uint64_t>(f.legs[0].toe.y));
   EXPECT_EQ(pose.heel_strikes, s.steps);
   EXPECT_GE(pose.heel_strikes, 4u);

@@ -34,7 +34,8 @@ TEST(SpeedSource, ReplacesTheControllersWithTheMetricClamped) {
   EXPECT_EQ(set->speed(ControllerId::kKneeLift, 0.3, ws), 0.75);
   Recorder r{&set.value(), set->make_workspace(), {}, 0};
   ws.set_speed_source(&Recorder::speed, &r);
-  EXPECT_EQ(set->speed(ControllerId::kHipSwing, -7.0, ws), set->speed(ControllerId::kHipSwing, -1.0, r.inner));
+  EXPECT_EQ(set->speed(ControllerId::kHipSwing, -7.0, ws),
+            set->speed(ControllerId::kHipSwing, -1.0, r.inner));
   ASSERT_EQ(r.metrics.size(), 1u);
   EXPECT_EQ(r.metrics[0], -1.0);  // hip_swing's delta lives in [-1, 1]
   ws.set_speed_source(nullptr, nullptr);

@@ -17,7 +17,8 @@ namespace {
 
 // Equal as bits, so that -0.0 vs 0.0 or a different rounding shows.
 void expect_same(double a, double b, const char* what, std::size_t character) {
-  EXPECT_EQ(std::bit_cast<std::uint64_t>(a), std::bit_cast<std::uint64_t>(b)) << what << " of character " << character;
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(a), std::bit_cast<std::uint64_t>(b))
+      << what << " of character " << character;
 }
 
 void expect_same_pose(const motion::Frame& a, const motion::Frame& b, std::size_t character) {
@@ -31,8 +32,12 @@ void expect_same_pose(const motion::Frame& a, const motion::Frame& b, std::size_
     expect_same(p.knee_deg, q.knee_deg, "knee", character);
     expect_same(p.ankle_deg, q.ankle_deg, "ankle", character);
     expect_same(p.ball_deg, q.ball_deg, "ball", character);
-    for (auto [u, v] : {std::pair{p.hip, q.hip}, {p.knee, q.knee}, {p.ankle, q.ankle}, {p.heel, q.heel},
-                        {p.ball, q.ball}, {p.toe, q.toe}}) {
+    for (auto [u, v] : {std::pair{p.hip, q.hip},
+                        {p.knee, q.knee},
+                        {p.ankle, q.ankle},
+                        {p.heel, q.heel},
+                        {p.ball, q.ball},
+                        {p.toe, q.toe}}) {
       expect_same(u.x, v.x, "point x", character);
       expect_same(u.y, v.y, "point y", character);
     }
@@ -63,8 +68,11 @@ struct World {
     const struct {
       double height_m, step_m, tempo;
       int set, terrain;
-    } walks[] = {{1.75, 0.0, 0.0, 0, 0}, {1.2, 0.45, 130.0, 1, 0}, {2.0, 0.85, 95.0, 2, 0},
-                 {1.75, 0.0, 0.0, 0, 1}, {1.6, 0.6, 110.0, 1, 2}};
+    } walks[] = {{1.75, 0.0, 0.0, 0, 0},
+                 {1.2, 0.45, 130.0, 1, 0},
+                 {2.0, 0.85, 95.0, 2, 0},
+                 {1.75, 0.0, 0.0, 0, 1},
+                 {1.6, 0.6, 110.0, 1, 2}};
     for (const auto& w : walks) {
       WalkSettings settings;
       settings.body = body::from_height(w.height_m);
@@ -160,7 +168,8 @@ TEST(Crowd, ThreadsGiveTheSameBits) {
     EXPECT_EQ(0, std::memcmp(crowd->joint_angles_deg().data(), reference->joint_angles_deg().data(),
                              reference->joint_angles_deg().size_bytes()))
         << threads << " threads";
-    EXPECT_EQ(0, std::memcmp(crowd->contacts().data(), reference->contacts().data(), reference->contacts().size()));
+    EXPECT_EQ(
+        0, std::memcmp(crowd->contacts().data(), reference->contacts().data(), reference->contacts().size()));
   }
 }
 
@@ -194,7 +203,7 @@ TEST(Crowd, PoseArraysMatchTheFrames) {
     EXPECT_EQ(angles[0], f.trunk_pitch_deg);
     EXPECT_EQ(points[0], f.root.x);
     EXPECT_EQ(points[1], f.root.y);
-    EXPECT_EQ(angles[1 + 4 + 1], f.legs[1].knee_deg);  // right knee
+    EXPECT_EQ(angles[1 + 4 + 1], f.legs[1].knee_deg);     // right knee
     EXPECT_EQ(points[2 * (1 + 6 + 5)], f.legs[1].toe.x);  // right toe
     EXPECT_EQ(points[2 * (1 + 6 + 5) + 1], f.legs[1].toe.y);
     EXPECT_EQ(points[2 * (1 + 3)], f.legs[0].heel.x);  // left heel
@@ -232,8 +241,10 @@ TEST(Crowd, RejectsABadDescriptionWithEveryProblem) {
   auto crowd = Crowd::build(std::move(d));
   ASSERT_FALSE(crowd.ok());
   ASSERT_EQ(crowd.errors().size(), 2u);
-  EXPECT_NE(crowd.errors()[0].message.find("frame time: expected a positive number of seconds"), std::string::npos);
-  EXPECT_EQ(crowd.errors()[1].message, "members[1].gait: expected an index below 5 (the number of gaits), got 9");
+  EXPECT_NE(crowd.errors()[0].message.find("frame time: expected a positive number of seconds"),
+            std::string::npos);
+  EXPECT_EQ(crowd.errors()[1].message,
+            "members[1].gait: expected an index below 5 (the number of gaits), got 9");
 }
 
 TEST(Crowd, AnEmptyCrowdSteps) {

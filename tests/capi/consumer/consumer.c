@@ -1,7 +1,6 @@
 /* Walks one character for two seconds through the installed libfuzzygait.so. */
-#include <stdio.h>
-
 #include <fuzzygait/fuzzygait.h>
+#include <stdio.h>
 
 int main(void) {
   fg_error error;

@@ -1,6 +1,5 @@
 // Walks one character for two seconds with the installed static C++ layers.
 #include <cstdio>
-
 #include <fuzzygait/body/anthropometry.hpp>
 #include <fuzzygait/gait/walk.hpp>
 
