@@ -21,3 +21,10 @@ add_test(NAME capi.find_package_consumer
           -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
 set_tests_properties(capi.find_package_consumer PROPERTIES TIMEOUT 600
   PASS_REGULAR_EXPRESSION "consumer: C API walked [0-9]+ steps; C\\+\\+ gait walked [0-9]+ steps")
+
+# The shared library's symbol table is the header's declarations, nothing more.
+add_test(NAME capi.exports_only_the_c_api
+  COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:fuzzygait_shared>
+          -DHEADER=${PROJECT_SOURCE_DIR}/include/fuzzygait/fuzzygait.h -DNM=${CMAKE_NM}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/exports_test.cmake)
+set_tests_properties(capi.exports_only_the_c_api PROPERTIES PASS_REGULAR_EXPRESSION "exports: [0-9]+ fg_ functions")
