@@ -65,19 +65,21 @@ struct World {
       EXPECT_TRUE(terrain.ok()) << spec;
       terrains.push_back(std::make_unique<world::Terrain>(std::move(terrain).value()));
     }
+    // The last two step at their own internal rates: a crowd frame is a time, not a number of steps.
     const struct {
       double height_m, step_m, tempo;
       int set, terrain;
-    } walks[] = {{1.75, 0.0, 0.0, 0, 0},
-                 {1.2, 0.45, 130.0, 1, 0},
-                 {2.0, 0.85, 95.0, 2, 0},
-                 {1.75, 0.0, 0.0, 0, 1},
-                 {1.6, 0.6, 110.0, 1, 2}};
+      double time_step_s;
+    } walks[] = {{1.75, 0.0, 0.0, 0, 0, 1.0 / 480.0},   {1.2, 0.45, 130.0, 1, 0, 1.0 / 480.0},
+                 {2.0, 0.85, 95.0, 2, 0, 1.0 / 480.0},  {1.75, 0.0, 0.0, 0, 1, 1.0 / 480.0},
+                 {1.6, 0.6, 110.0, 1, 2, 1.0 / 480.0},  {1.9, 0.0, 105.0, 2, 0, 1.0 / 200.0},
+                 {1.45, 0.0, 120.0, 0, 1, 1.0 / 1000.0}};
     for (const auto& w : walks) {
       WalkSettings settings;
       settings.body = body::from_height(w.height_m);
       settings.step_length_m = w.step_m;
       settings.tempo_steps_per_min = w.tempo;
+      settings.time_step_s = w.time_step_s;
       auto gait = Gait::build(settings, *terrains[static_cast<std::size_t>(w.terrain)],
                               *sets[static_cast<std::size_t>(w.set)]);
       EXPECT_TRUE(gait.ok()) << to_string(gait.errors());
@@ -244,7 +246,7 @@ TEST(Crowd, RejectsABadDescriptionWithEveryProblem) {
   EXPECT_NE(crowd.errors()[0].message.find("frame time: expected a positive number of seconds"),
             std::string::npos);
   EXPECT_EQ(crowd.errors()[1].message,
-            "members[1].gait: expected an index below 5 (the number of gaits), got 9");
+            "members[1].gait: expected an index below 7 (the number of gaits), got 9");
 }
 
 TEST(Crowd, AnEmptyCrowdSteps) {
