@@ -1,7 +1,6 @@
 // `fuzzygait analyze FILE.bvh --out DIR`: a captured walk's sagittal clip, cycle-normalized curves, gait
 // events, metrics and actor measurements, in the same files and units as a synthesized walk.
 #include <CLI/CLI.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -55,7 +54,8 @@ std::string figure(double value, const char* format) {
 
 void run_analyze(const AnalyzeOptions& options) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(options.input, ec)) throw UsageError(options.input + ": no such file");
+  if (!std::filesystem::is_regular_file(options.input, ec))
+    throw UsageError(options.input + ": no such file");
   if (options.unit_m < 0.0 || !std::isfinite(options.unit_m)) {
     throw UsageError("--unit-m: expected metres per file unit (e.g. 0.01 for centimetres), got " +
                      std::to_string(options.unit_m));
@@ -103,12 +103,14 @@ void run_analyze(const AnalyzeOptions& options) {
 void add_analyze_commands(CLI::App& app) {
   auto options = std::make_shared<AnalyzeOptions>();
   CLI::App* analyze = app.add_subcommand(
-      "analyze", "Extract a captured walk (BVH) onto the sagittal rig: motion.csv, curves.csv, events.csv, "
-                 "metrics.json, body.json");
+      "analyze",
+      "Extract a captured walk (BVH) onto the sagittal rig: motion.csv, curves.csv, events.csv, "
+      "metrics.json, body.json");
   analyze->add_option("file", options->input, "The capture, a BVH file")->required();
   analyze->add_option("--out", options->out_dir, "Folder for the files (created if missing)")->required();
-  analyze->add_option("--unit-m", options->unit_m,
-                      "Metres per file unit (0.01 for cm, 0.056444 for CMU); guessed from the leg length if omitted");
+  analyze->add_option(
+      "--unit-m", options->unit_m,
+      "Metres per file unit (0.01 for cm, 0.056444 for CMU); guessed from the leg length if omitted");
   analyze->add_option("--map", options->mapping,
                       "ROLE=JOINT: the joint playing a role (hips, trunk, left_hip, left_knee, left_ankle, "
                       "left_ball, right_...), overriding the naming rules; repeatable");

@@ -1,8 +1,8 @@
 #include "fuzzygait/motion/body_json.hpp"
 
 #include <array>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <utility>
 
 #include "fuzzygait/body/anthropometry.hpp"
@@ -38,12 +38,14 @@ Diagnostic at_byte(const std::string& file, std::string_view text, std::size_t b
 }
 
 // Where a key's value starts ("thigh_m": 0.4 -> the 0), for diagnostics; the object's start when absent.
-Diagnostic at_key(const std::string& file, std::string_view text, const std::string& key, std::string message) {
+Diagnostic at_key(const std::string& file, std::string_view text, const std::string& key,
+                  std::string message) {
   const std::string quoted = "\"" + key + "\"";
   std::size_t at = text.find(quoted);
   if (at == std::string_view::npos) return at_byte(file, text, text.find('{'), std::move(message));
   at += quoted.size();
-  while (at < text.size() && (text[at] == ' ' || text[at] == '\t' || text[at] == '\n' || text[at] == '\r' || text[at] == ':')) {
+  while (at < text.size() &&
+         (text[at] == ' ' || text[at] == '\t' || text[at] == '\n' || text[at] == '\r' || text[at] == ':')) {
     ++at;
   }
   return at_byte(file, text, at, std::move(message));
@@ -57,8 +59,10 @@ std::optional<std::size_t> too_deep_at(std::string_view text) {
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     if (in_string) {
-      if (c == '\\') ++i;
-      else if (c == '"') in_string = false;
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        in_string = false;
     } else if (c == '"') {
       in_string = true;
     } else if (c == '[' || c == '{') {
@@ -86,7 +90,8 @@ std::string write_body_json(const std::filesystem::path& path, const body::Segme
 
 Result<body::SegmentLengths> parse_body_json(std::string_view text, const std::string& file_name) {
   if (const auto deep = too_deep_at(text)) {
-    return Diagnostics{at_byte(file_name, text, *deep, "expected a flat JSON object (nesting deeper than 64 levels)")};
+    return Diagnostics{
+        at_byte(file_name, text, *deep, "expected a flat JSON object (nesting deeper than 64 levels)")};
   }
   nlohmann::json json;
   try {
@@ -96,17 +101,21 @@ Result<body::SegmentLengths> parse_body_json(std::string_view text, const std::s
     const std::size_t byte = e.byte > 0 ? e.byte - 1 : 0;
     return Diagnostics{at_byte(file_name, text, byte, "expected valid JSON (" + std::string(e.what()) + ")")};
   } catch (const nlohmann::json::exception& e) {  // e.g. a number too large for a double
-    return Diagnostics{{file_name, 1, 1, "expected a JSON object of finite numbers (" + std::string(e.what()) + ")"}};
+    return Diagnostics{
+        {file_name, 1, 1, "expected a JSON object of finite numbers (" + std::string(e.what()) + ")"}};
   }
-  if (!json.is_object()) return Diagnostics{at_byte(file_name, text, 0, "expected a JSON object of segment lengths")};
+  if (!json.is_object())
+    return Diagnostics{at_byte(file_name, text, 0, "expected a JSON object of segment lengths")};
   Diagnostics errors;
   body::SegmentLengths body;
   for (const auto& [name, member] : kMembers) {
     const auto it = json.find(name);
     if (it == json.end()) {
-      errors.push_back(at_key(file_name, text, name, std::string("expected a key \"") + name + "\" (metres)"));
+      errors.push_back(
+          at_key(file_name, text, name, std::string("expected a key \"") + name + "\" (metres)"));
     } else if (!it->is_number()) {
-      errors.push_back(at_key(file_name, text, name, std::string("expected \"") + name + "\" to be a number (metres)"));
+      errors.push_back(
+          at_key(file_name, text, name, std::string("expected \"") + name + "\" to be a number (metres)"));
     } else {
       body.*member = it->get<double>();
     }

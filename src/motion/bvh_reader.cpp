@@ -39,8 +39,8 @@ std::optional<BvhChannel> channel_named(std::string_view name) {
 // The hierarchy as tokens; braces are tokens of their own even when glued to a word.
 class HierarchyParser {
  public:
-  HierarchyParser(const std::vector<detail::TextLine>& lines, const std::string& file, const BvhLimits& limits,
-                  Diagnostics& errors)
+  HierarchyParser(const std::vector<detail::TextLine>& lines, const std::string& file,
+                  const BvhLimits& limits, Diagnostics& errors)
       : lines_(lines), file_(file), limits_(limits), errors_(errors) {}
 
   // Parses from the first line to MOTION; returns the index of the line after MOTION, or nullopt.
@@ -82,8 +82,9 @@ class HierarchyParser {
     for (; line_ < lines_.size(); ++line_) {
       if (lines_[line_].text.size() > limits_.max_line_length) {
         index_ = tokens_.size();
-        errors_.push_back({file_, lines_[line_].number, 0, "line too long (at most " +
-                                                              std::to_string(limits_.max_line_length) + " characters expected)"});
+        errors_.push_back(
+            {file_, lines_[line_].number, 0,
+             "line too long (at most " + std::to_string(limits_.max_line_length) + " characters expected)"});
         return false;
       }
       tokenize(lines_[line_]);
@@ -151,13 +152,14 @@ class HierarchyParser {
 
   bool take_offset(Vec3& offset) {
     advance();  // OFFSET
-    return take_number(offset.x, "OFFSET x") && take_number(offset.y, "OFFSET y") && take_number(offset.z, "OFFSET z");
+    return take_number(offset.x, "OFFSET x") && take_number(offset.y, "OFFSET y") &&
+           take_number(offset.z, "OFFSET z");
   }
 
   bool take_channels(BvhClip& clip, BvhJoint& joint) {
     advance();  // CHANNELS
     double count = 0.0;
-    if (!take_number(count, "the channel count") ) return false;
+    if (!take_number(count, "the channel count")) return false;
     if (count < 0.0 || count > 6.0 || count != static_cast<double>(static_cast<int>(count))) {
       --index_;
       fail("expected a channel count from 0 to 6");
@@ -244,13 +246,17 @@ class HierarchyParser {
   std::vector<detail::TextField> words_;
 };
 
-
 // "Frames: N" and "Frame Time: t", then one row of channel_count numbers per frame.
 class MotionParser {
  public:
   MotionParser(const std::vector<detail::TextLine>& lines, std::size_t first, std::size_t remaining_bytes,
                const std::string& file, const BvhLimits& limits, Diagnostics& errors)
-      : lines_(lines), line_(first), remaining_bytes_(remaining_bytes), file_(file), limits_(limits), errors_(errors) {}
+      : lines_(lines),
+        line_(first),
+        remaining_bytes_(remaining_bytes),
+        file_(file),
+        limits_(limits),
+        errors_(errors) {}
 
   bool parse(BvhClip& clip) {
     if (!parse_frame_count(clip) || !parse_frame_time(clip)) return false;
@@ -261,15 +267,16 @@ class MotionParser {
       detail::split_words(line.text, words_);
       if (words_.empty()) continue;
       if (rows == clip.frame_count) {
-        report(line.number, words_.front().column, "expected no more rows than 'Frames: " +
-                                                       std::to_string(clip.frame_count) + "'");
+        report(line.number, words_.front().column,
+               "expected no more rows than 'Frames: " + std::to_string(clip.frame_count) + "'");
         break;
       }
       read_row(line, clip, rows++);
     }
     if (rows < clip.frame_count) {
       report(lines_.empty() ? 0 : lines_.back().number, 0,
-             "expected " + std::to_string(clip.frame_count) + " frame rows as 'Frames:' says, found " + std::to_string(rows));
+             "expected " + std::to_string(clip.frame_count) + " frame rows as 'Frames:' says, found " +
+                 std::to_string(rows));
     }
     return errors_.empty();
   }
@@ -335,18 +342,21 @@ class MotionParser {
 
   void read_row(const detail::TextLine& line, BvhClip& clip, std::size_t row) {
     if (line.text.size() > limits_.max_line_length) {
-      report(line.number, 0, "line too long (at most " + std::to_string(limits_.max_line_length) + " characters expected)");
+      report(line.number, 0,
+             "line too long (at most " + std::to_string(limits_.max_line_length) + " characters expected)");
       return;
     }
     if (words_.size() != clip.channel_count) {
-      report(line.number, 0, "expected " + std::to_string(clip.channel_count) + " channel values, found " +
-                                 std::to_string(words_.size()));
+      report(line.number, 0,
+             "expected " + std::to_string(clip.channel_count) + " channel values, found " +
+                 std::to_string(words_.size()));
       return;
     }
     double* out = clip.values.data() + row * clip.channel_count;
     for (std::size_t c = 0; c < words_.size(); ++c) {
       if (!detail::parse_number(words_[c].text, out[c])) {
-        report(line.number, words_[c].column, "expected a number, found '" + std::string(words_[c].text.substr(0, 40)) + "'");
+        report(line.number, words_[c].column,
+               "expected a number, found '" + std::string(words_[c].text.substr(0, 40)) + "'");
         return;
       }
     }
@@ -364,10 +374,14 @@ class MotionParser {
 Mat3 channel_rotation(BvhChannel channel, double degrees) {
   const double rad = degrees_to_radians(degrees);
   switch (channel) {
-    case BvhChannel::kXrotation: return axis_rotation(0, rad);
-    case BvhChannel::kYrotation: return axis_rotation(1, rad);
-    case BvhChannel::kZrotation: return axis_rotation(2, rad);
-    default: return {};
+    case BvhChannel::kXrotation:
+      return axis_rotation(0, rad);
+    case BvhChannel::kYrotation:
+      return axis_rotation(1, rad);
+    case BvhChannel::kZrotation:
+      return axis_rotation(2, rad);
+    default:
+      return {};
   }
 }
 
@@ -414,10 +428,18 @@ void bvh_pose(const BvhClip& clip, std::size_t frame, BvhPose& out) {
     for (std::size_t c = 0; values != nullptr && c < joint.channels.size(); ++c) {
       const double v = values[joint.first_channel + c];
       switch (joint.channels[c]) {
-        case BvhChannel::kXposition: translation.x = v; break;
-        case BvhChannel::kYposition: translation.y = v; break;
-        case BvhChannel::kZposition: translation.z = v; break;
-        default: local = local * channel_rotation(joint.channels[c], v); break;
+        case BvhChannel::kXposition:
+          translation.x = v;
+          break;
+        case BvhChannel::kYposition:
+          translation.y = v;
+          break;
+        case BvhChannel::kZposition:
+          translation.z = v;
+          break;
+        default:
+          local = local * channel_rotation(joint.channels[c], v);
+          break;
       }
     }
     if (joint.parent < 0) {
@@ -432,6 +454,8 @@ void bvh_pose(const BvhClip& clip, std::size_t frame, BvhPose& out) {
   }
 }
 
-void bvh_rest_pose(const BvhClip& clip, BvhPose& out) { bvh_pose(clip, clip.frame_count, out); }
+void bvh_rest_pose(const BvhClip& clip, BvhPose& out) {
+  bvh_pose(clip, clip.frame_count, out);
+}
 
 }  // namespace fuzzygait::motion

@@ -9,7 +9,8 @@ namespace {
 
 void append_format(std::string& out, const char* format, double a, double b, double c) {
   char buffer[128];
-  const int n = std::snprintf(buffer, sizeof buffer, format, a == 0.0 ? 0.0 : a, b == 0.0 ? 0.0 : b, c == 0.0 ? 0.0 : c);
+  const int n = std::snprintf(buffer, sizeof buffer, format, a == 0.0 ? 0.0 : a, b == 0.0 ? 0.0 : b,
+                              c == 0.0 ? 0.0 : c);
   if (n > 0) out.append(buffer, static_cast<std::size_t>(n));
 }
 
@@ -17,16 +18,18 @@ void write_joint(const AnimatedSkeleton& s, std::size_t j, int depth, std::strin
   const std::string indent(static_cast<std::size_t>(depth) * 2, ' ');
   const SkeletonJoint& joint = s.joints[j];
   out += indent + (joint.parent < 0 ? "ROOT " : "JOINT ") + joint.name + "\n" + indent + "{\n";
-  append_format(out, (indent + "  OFFSET %.6f %.6f %.6f\n").c_str(), joint.offset_m.x, joint.offset_m.y, joint.offset_m.z);
-  out += indent + (joint.parent < 0 ? "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
-                                    : "  CHANNELS 3 Zrotation Xrotation Yrotation\n");
+  append_format(out, (indent + "  OFFSET %.6f %.6f %.6f\n").c_str(), joint.offset_m.x, joint.offset_m.y,
+                joint.offset_m.z);
+  out += indent + (joint.parent < 0
+                       ? "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+                       : "  CHANNELS 3 Zrotation Xrotation Yrotation\n");
   for (std::size_t c = 0; c < s.joints.size(); ++c) {
     if (s.joints[c].parent == static_cast<int>(j)) write_joint(s, c, depth + 1, out);
   }
   if (joint.has_end_site) {
     out += indent + "  End Site\n" + indent + "  {\n";
-    append_format(out, (indent + "    OFFSET %.6f %.6f %.6f\n").c_str(), joint.end_site_m.x, joint.end_site_m.y,
-                  joint.end_site_m.z);
+    append_format(out, (indent + "    OFFSET %.6f %.6f %.6f\n").c_str(), joint.end_site_m.x,
+                  joint.end_site_m.y, joint.end_site_m.z);
     out += indent + "  }\n";
   }
   out += indent + "}\n";
@@ -65,7 +68,9 @@ std::string format_bvh(const AnimatedSkeleton& s) {
   return out;
 }
 
-std::string format_bvh(const Clip& clip) { return format_bvh(build_animated_skeleton(clip)); }
+std::string format_bvh(const Clip& clip) {
+  return format_bvh(build_animated_skeleton(clip));
+}
 
 std::string write_bvh(const std::filesystem::path& path, const Clip& clip) {
   return io::write_file_atomically(path, format_bvh(clip));

@@ -18,7 +18,9 @@ struct CapturePoints {
   std::array<std::array<Vec3, 5>, 2> leg;  // hip, knee, ankle, ball, toe tip
 };
 
-Vec3 horizontal(Vec3 v) { return {v.x, 0.0, v.z}; }
+Vec3 horizontal(Vec3 v) {
+  return {v.x, 0.0, v.z};
+}
 Vec3 unit(Vec3 v) {
   const double length = v.length();
   return length > 1e-12 ? v * (1.0 / length) : Vec3{0.0, 0.0, 1.0};
@@ -56,7 +58,9 @@ CapturePoints points_of(const CaptureJointMap& map, const BvhPose& pose, double 
 }
 
 // Sagittal components of a 3D vector in the plane spanned by `forward` (horizontal unit) and +Y.
-Vec2 in_plane(Vec3 v, Vec3 forward) { return {dot(v, forward), v.y}; }
+Vec2 in_plane(Vec3 v, Vec3 forward) {
+  return {dot(v, forward), v.y};
+}
 
 // Raw segment angles of one frame in its plane (radians): trunk from up, thigh and shank from down
 // (forward +), foot and toes pitch (toes up +).
@@ -146,7 +150,8 @@ std::vector<char> contacts_of(const std::vector<CapturePoints>& points, int side
     const std::size_t a = i > 0 ? i - 1 : i;
     const std::size_t b = i + 1 < n ? i + 1 : i;
     if (a == b) return 0.0;
-    return horizontal(points[b].leg[side][k] - points[a].leg[side][k]).length() * fps / static_cast<double>(b - a);
+    return horizontal(points[b].leg[side][k] - points[a].leg[side][k]).length() * fps /
+           static_cast<double>(b - a);
   };
   for (std::size_t i = 0; i < n; ++i) {
     samples[i] = {points[i].leg[side][2].y, speed(i, 2), points[i].leg[side][3].y, speed(i, 3)};
@@ -154,12 +159,14 @@ std::vector<char> contacts_of(const std::vector<CapturePoints>& points, int side
   return detect_foot_contact(samples, fps, settings);
 }
 
-Vec3 root_of(const CapturePoints& p) { return (p.leg[0][0] + p.leg[1][0]) * 0.5; }
+Vec3 root_of(const CapturePoints& p) {
+  return (p.leg[0][0] + p.leg[1][0]) * 0.5;
+}
 
 // Per frame, the direction of the root's travel over the stride (of either leg) whose middle is nearest;
 // over the whole clip when it has no stride; the rest pose's facing when the root does not travel.
-std::vector<Vec3> headings(const std::vector<CapturePoints>& points, const std::array<std::vector<char>, 2>& contact,
-                           Vec3 fallback) {
+std::vector<Vec3> headings(const std::vector<CapturePoints>& points,
+                           const std::array<std::vector<char>, 2>& contact, Vec3 fallback) {
   const std::size_t n = points.size();
   std::vector<std::pair<double, Vec3>> stride_directions;  // (middle frame, direction)
   for (int side = 0; side < 2; ++side) {
@@ -183,8 +190,8 @@ std::vector<Vec3> headings(const std::vector<CapturePoints>& points, const std::
   std::size_t nearest = 0;
   for (std::size_t f = 0; f < n; ++f) {
     const auto frame = static_cast<double>(f);
-    while (nearest + 1 < stride_directions.size() &&
-           std::abs(stride_directions[nearest + 1].first - frame) <= std::abs(stride_directions[nearest].first - frame)) {
+    while (nearest + 1 < stride_directions.size() && std::abs(stride_directions[nearest + 1].first - frame) <=
+                                                         std::abs(stride_directions[nearest].first - frame)) {
       ++nearest;
     }
     out[f] = stride_directions[nearest].second;
@@ -219,7 +226,8 @@ std::array<LegGeometry, 2> leg_geometry(const BvhClip& bvh, const CaptureJointMa
     const double end_length = ball.end_site.length();
     legs[side].toe_from_end_site = ball.has_end_site && end_length > 1e-9;
     legs[side].toe_file = 0.5 * (rest.joint[static_cast<std::size_t>(map[roles[3]])] -
-                                 rest.joint[static_cast<std::size_t>(map[roles[2]])]).length();
+                                 rest.joint[static_cast<std::size_t>(map[roles[2]])])
+                                    .length();
   }
   return legs;
 }
@@ -246,7 +254,8 @@ double shift_to_floor(Clip& clip) {
     }
   }
   if (lowest.empty()) return 0.0;
-  std::nth_element(lowest.begin(), lowest.begin() + static_cast<std::ptrdiff_t>(lowest.size() / 2), lowest.end());
+  std::nth_element(lowest.begin(), lowest.begin() + static_cast<std::ptrdiff_t>(lowest.size() / 2),
+                   lowest.end());
   const double floor = lowest[lowest.size() / 2];
   for (Frame& frame : clip.frames) {
     frame.root.y -= floor;
@@ -265,7 +274,8 @@ Result<CaptureExtraction> extract_sagittal(const BvhClip& bvh, const CaptureSett
   CaptureExtraction out;
   out.map = *mapped;
   const double leg_file = rest_leg_length(bvh, out.map);
-  if (!(leg_file > 0.0)) return Diagnostics{{"", 0, 0, "the rest pose's legs have no length (all offsets zero?)"}};
+  if (!(leg_file > 0.0))
+    return Diagnostics{{"", 0, 0, "the rest pose's legs have no length (all offsets zero?)"}};
   out.unit_m = settings.unit_m > 0.0 ? settings.unit_m : guess_unit_m(leg_file);
   const auto legs = leg_geometry(bvh, out.map);
 
@@ -281,7 +291,7 @@ Result<CaptureExtraction> extract_sagittal(const BvhClip& bvh, const CaptureSett
   clip.body = measure_actor(rest, facing);
   const auto points = all_points(bvh, out.map, out.unit_m, legs);
   const std::array<std::vector<char>, 2> contact = {contacts_of(points, kLeft, clip.fps, settings.contacts),
-                                                     contacts_of(points, kRight, clip.fps, settings.contacts)};
+                                                    contacts_of(points, kRight, clip.fps, settings.contacts)};
   const auto forward = headings(points, contact, facing);
 
   double root_x = 0.0;
@@ -298,7 +308,8 @@ Result<CaptureExtraction> extract_sagittal(const BvhClip& bvh, const CaptureSett
     frame.root = {root_x, root.y};
     frame.trunk_pitch_deg = radians_to_degrees(wrap_rad(a.trunk - neutral.trunk));
     for (int side = 0; side < 2; ++side) {
-      LegFrame leg = project_leg(p, side, forward[f], root, root_x, clip.body, wrap_rad(raw.foot[side] - rest_raw.foot[side]));
+      LegFrame leg = project_leg(p, side, forward[f], root, root_x, clip.body,
+                                 wrap_rad(raw.foot[side] - rest_raw.foot[side]));
       leg.hip_deg = radians_to_degrees(wrap_rad(a.hip[side] - neutral.hip[side]));
       leg.knee_deg = radians_to_degrees(wrap_rad(a.knee[side] - neutral.knee[side]));
       leg.ankle_deg = radians_to_degrees(wrap_rad(a.ankle[side] - neutral.ankle[side]));

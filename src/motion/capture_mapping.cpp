@@ -10,8 +10,8 @@ namespace fuzzygait::motion {
 namespace {
 
 constexpr std::array<const char*, kCaptureRoleCount> kRoleNames = {
-    "hips", "trunk", "left_hip", "left_knee", "left_ankle", "left_ball",
-    "right_hip", "right_knee", "right_ankle", "right_ball"};
+    "hips",      "trunk",     "left_hip",   "left_knee",   "left_ankle",
+    "left_ball", "right_hip", "right_knee", "right_ankle", "right_ball"};
 
 // Lower case, letters and digits only, without a namespace prefix ("mixamorig:") or a Biped "bip01".
 std::string normalized(std::string_view name) {
@@ -19,7 +19,8 @@ std::string normalized(std::string_view name) {
   if (colon != std::string_view::npos) name.remove_prefix(colon + 1);
   std::string out;
   for (const char c : name) {
-    if (std::isalnum(static_cast<unsigned char>(c))) out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (std::isalnum(static_cast<unsigned char>(c)))
+      out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   }
   for (const char* prefix : {"bip001", "bip01"}) {
     if (out.rfind(prefix, 0) == 0) out.erase(0, std::string_view(prefix).size());
@@ -43,9 +44,11 @@ const std::vector<RoleNames>& leg_role_names() {
   return kNames;
 }
 
-bool names_side_segment(const std::string& name, const char* side_long, const char* side_short, const char* segment) {
+bool names_side_segment(const std::string& name, const char* side_long, const char* side_short,
+                        const char* segment) {
   const std::string seg = segment;
-  for (const std::string& candidate : {side_long + seg, side_short + seg, seg + side_long, seg + side_short}) {
+  for (const std::string& candidate :
+       {side_long + seg, side_short + seg, seg + side_long, seg + side_short}) {
     if (name == candidate) return true;
   }
   return false;
@@ -74,7 +77,8 @@ void map_by_name(const BvhClip& bvh, CaptureJointMap& map) {
       int found = -1;
       for (const char* segment : role.segments) {
         for (std::size_t j = 0; found < 0 && j < bvh.joints.size(); ++j) {
-          if (names_side_segment(normalized(bvh.joints[j].name), side_long, side_short, segment)) found = static_cast<int>(j);
+          if (names_side_segment(normalized(bvh.joints[j].name), side_long, side_short, segment))
+            found = static_cast<int>(j);
         }
         if (found >= 0) break;
       }
@@ -91,31 +95,39 @@ std::string joint_list(const BvhClip& bvh) {
 
 }  // namespace
 
-const char* role_name(CaptureRole role) { return kRoleNames[static_cast<std::size_t>(role)]; }
+const char* role_name(CaptureRole role) {
+  return kRoleNames[static_cast<std::size_t>(role)];
+}
 
-Result<CaptureJointMap> map_capture_joints(const BvhClip& bvh,
-                                           const std::vector<std::pair<std::string, std::string>>& overrides) {
+Result<CaptureJointMap> map_capture_joints(
+    const BvhClip& bvh, const std::vector<std::pair<std::string, std::string>>& overrides) {
   CaptureJointMap map;
   map_by_name(bvh, map);
   Diagnostics errors;
   for (const auto& [role, joint] : overrides) {
     const auto it = std::find(kRoleNames.begin(), kRoleNames.end(), role);
     if (it == kRoleNames.end()) {
-      errors.push_back({"", 0, 0, "mapping: unknown role '" + role + "' (expected one of hips, trunk, left_hip, "
-                                  "left_knee, left_ankle, left_ball, right_hip, right_knee, right_ankle, right_ball)"});
+      errors.push_back(
+          {"", 0, 0,
+           "mapping: unknown role '" + role +
+               "' (expected one of hips, trunk, left_hip, "
+               "left_knee, left_ankle, left_ball, right_hip, right_knee, right_ankle, right_ball)"});
       continue;
     }
     const int index = bvh.find(joint);
     if (index < 0) {
-      errors.push_back({"", 0, 0, "mapping: " + role + "=" + joint + ": no joint named '" + joint + "' in the file"});
+      errors.push_back(
+          {"", 0, 0, "mapping: " + role + "=" + joint + ": no joint named '" + joint + "' in the file"});
       continue;
     }
     map.joint[static_cast<std::size_t>(it - kRoleNames.begin())] = index;
   }
   for (std::size_t r = 0; r < kCaptureRoleCount; ++r) {
     if (map.joint[r] < 0) {
-      errors.push_back({"", 0, 0, std::string("no joint found for the role '") + kRoleNames[r] +
-                                      "' (map one with --map " + kRoleNames[r] + "=JOINT); joints: " + joint_list(bvh)});
+      errors.push_back({"", 0, 0,
+                        std::string("no joint found for the role '") + kRoleNames[r] +
+                            "' (map one with --map " + kRoleNames[r] +
+                            "=JOINT); joints: " + joint_list(bvh)});
     }
   }
   if (!errors.empty()) return errors;

@@ -61,10 +61,18 @@ std::vector<double> joint_series(const Clip& clip, int side, Joint joint) {
   for (const Frame& frame : clip.frames) {
     const LegFrame& leg = frame.legs[side];
     switch (joint) {
-      case Joint::kHip: values.push_back(leg.hip_deg); break;
-      case Joint::kKnee: values.push_back(leg.knee_deg); break;
-      case Joint::kAnkle: values.push_back(leg.ankle_deg); break;
-      case Joint::kBall: values.push_back(leg.ball_deg); break;
+      case Joint::kHip:
+        values.push_back(leg.hip_deg);
+        break;
+      case Joint::kKnee:
+        values.push_back(leg.knee_deg);
+        break;
+      case Joint::kAnkle:
+        values.push_back(leg.ankle_deg);
+        break;
+      case Joint::kBall:
+        values.push_back(leg.ball_deg);
+        break;
     }
   }
   return values;

@@ -18,8 +18,8 @@ void merge_short_runs(std::vector<char>& flags, std::size_t min_frames) {
     while (end < flags.size() && flags[end] == flags[start]) ++end;
     const bool inside = start > 0 && end < flags.size();
     if (inside && end - start < min_frames) {
-      std::fill(flags.begin() + static_cast<std::ptrdiff_t>(start), flags.begin() + static_cast<std::ptrdiff_t>(end),
-                static_cast<char>(!flags[start]));
+      std::fill(flags.begin() + static_cast<std::ptrdiff_t>(start),
+                flags.begin() + static_cast<std::ptrdiff_t>(end), static_cast<char>(!flags[start]));
       start = previous_start;
       continue;
     }
@@ -54,7 +54,8 @@ std::vector<char> point_contact(std::span<const double> height, std::span<const 
   const std::vector<double> ground = local_ground(height, window);
   std::vector<char> flags(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
-    flags[i] = static_cast<char>(height[i] - ground[i] <= s.height_above_ground_m && speed[i] <= s.speed_m_per_s);
+    flags[i] =
+        static_cast<char>(height[i] - ground[i] <= s.height_above_ground_m && speed[i] <= s.speed_m_per_s);
   }
   return flags;
 }
@@ -118,7 +119,8 @@ std::vector<Stride> steady_strides(std::vector<Stride> strides) {
   if (strides.empty()) return strides;
   std::vector<std::size_t> lengths;
   for (const Stride& s : strides) lengths.push_back(s.end_frame - s.begin_frame);
-  std::nth_element(lengths.begin(), lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2), lengths.end());
+  std::nth_element(lengths.begin(), lengths.begin() + static_cast<std::ptrdiff_t>(lengths.size() / 2),
+                   lengths.end());
   const auto typical = static_cast<double>(lengths[lengths.size() / 2]);
   std::erase_if(strides, [typical](const Stride& s) {
     const auto length = static_cast<double>(s.end_frame - s.begin_frame);

@@ -70,7 +70,8 @@ void measure_strides(const Clip& clip, const GaitEvents& events, GaitMetrics& ou
         if (leg.contact) ++contact_frames;
         if (f >= s.toe_off_frame) peak = std::max(peak, leg.knee_deg);
       }
-      stance.push_back(static_cast<double>(contact_frames) / static_cast<double>(s.end_frame - s.begin_frame));
+      stance.push_back(static_cast<double>(contact_frames) /
+                       static_cast<double>(s.end_frame - s.begin_frame));
       knee_peaks.push_back(peak);
       excursions.push_back(detrended_range(clip, s));
     }

@@ -11,7 +11,9 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-Json number(double value) { return std::isfinite(value) ? Json(value) : Json(nullptr); }
+Json number(double value) {
+  return std::isfinite(value) ? Json(value) : Json(nullptr);
+}
 
 Json per_leg(const std::array<double, 2>& values, const char* key) {
   Json json;
@@ -22,7 +24,9 @@ Json per_leg(const std::array<double, 2>& values, const char* key) {
 
 Json comparison_json(const CurveComparison& c) {
   Json json;
-  const auto joint = [](const CurveSimilarity& s) { return Json{{"rmse_deg", number(s.rmse_deg)}, {"r", number(s.r)}}; };
+  const auto joint = [](const CurveSimilarity& s) {
+    return Json{{"rmse_deg", number(s.rmse_deg)}, {"r", number(s.r)}};
+  };
   json["hip"] = joint(c.hip);
   json["knee"] = joint(c.knee);
   json["ankle"] = joint(c.ankle);

@@ -160,7 +160,8 @@ std::string motion_csv_header() {
   }
   for (const char* side : kSideNames) {
     for (const char* point : kPointNames) {
-      for (const char* axis : {"_x", "_y"}) header.append(",").append(side).append("_").append(point).append(axis);
+      for (const char* axis : {"_x", "_y"})
+        header.append(",").append(side).append("_").append(point).append(axis);
     }
   }
   return header.append(",L_contact,R_contact");
@@ -187,7 +188,8 @@ std::string write_motion_csv(const std::filesystem::path& path, const Clip& clip
 Result<Clip> parse_motion_csv(std::string_view text, const std::string& file_name) {
   Diagnostics errors;
   const auto lines = detail::split_lines(text);
-  if (lines.empty()) return Diagnostics{{file_name, 1, 1, "expected the motion.csv header, found an empty file"}};
+  if (lines.empty())
+    return Diagnostics{{file_name, 1, 1, "expected the motion.csv header, found an empty file"}};
   if (auto problem = header_problem(lines.front(), file_name)) return Diagnostics{*problem};
   if (lines.size() > kMaxFrames + 1) {
     return Diagnostics{{file_name, 0, 0, "too many rows (at most 10000000 frames expected)"}};
@@ -209,7 +211,8 @@ Result<Clip> parse_motion_csv(std::string_view text, const std::string& file_nam
     }
     clip.frames.push_back(from_row(row));
   }
-  if (clip.frames.empty() && errors.empty()) errors.push_back({file_name, 2, 0, "expected at least one frame row"});
+  if (clip.frames.empty() && errors.empty())
+    errors.push_back({file_name, 2, 0, "expected at least one frame row"});
   if (!errors.empty()) return errors;
   if (clip.frames.size() >= 2) {
     const double span_s = clip.frames.back().time_s - clip.frames.front().time_s;

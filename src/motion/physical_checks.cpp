@@ -8,9 +8,13 @@
 namespace fuzzygait::motion {
 namespace {
 
-double height_above(const TerrainPolyline& terrain, Vec2 point) { return point.y - terrain.height_at(point.x); }
+double height_above(const TerrainPolyline& terrain, Vec2 point) {
+  return point.y - terrain.height_at(point.x);
+}
 
-std::array<Vec2, 3> contact_points(const LegFrame& leg) { return {leg.heel, leg.ball, leg.toe}; }
+std::array<Vec2, 3> contact_points(const LegFrame& leg) {
+  return {leg.heel, leg.ball, leg.toe};
+}
 
 std::array<double, 5> segment_lengths(const LegFrame& leg) {
   return {distance(leg.hip, leg.knee), distance(leg.knee, leg.ankle), distance(leg.ankle, leg.heel),
@@ -64,7 +68,8 @@ void check_sliding(const Clip& clip, const TerrainPolyline& terrain, const Physi
         if (now && !grounded) anchor = p;
         if (now) {
           out.max_contact_slide_m = std::max(out.max_contact_slide_m, distance(p, anchor));
-          out.max_contact_slide_horizontal_m = std::max(out.max_contact_slide_horizontal_m, std::abs(p.x - anchor.x));
+          out.max_contact_slide_horizontal_m =
+              std::max(out.max_contact_slide_horizontal_m, std::abs(p.x - anchor.x));
         }
         grounded = now;
       }
@@ -72,8 +77,8 @@ void check_sliding(const Clip& clip, const TerrainPolyline& terrain, const Physi
   }
 }
 
-void check_swing_clearance(const Clip& clip, const TerrainPolyline& terrain, const PhysicalCheckSettings& settings,
-                           PhysicalChecks& out) {
+void check_swing_clearance(const Clip& clip, const TerrainPolyline& terrain,
+                           const PhysicalCheckSettings& settings, PhysicalChecks& out) {
   out.min_swing_toe_clearance_m = std::numeric_limits<double>::infinity();
   const std::size_t n = clip.frames.size();
   for (int side = 0; side < 2; ++side) {
@@ -106,7 +111,8 @@ void check_swing_clearance(const Clip& clip, const TerrainPolyline& terrain, con
 
 }  // namespace
 
-PhysicalChecks check_physics(const Clip& clip, const TerrainPolyline& terrain, const PhysicalCheckSettings& settings) {
+PhysicalChecks check_physics(const Clip& clip, const TerrainPolyline& terrain,
+                             const PhysicalCheckSettings& settings) {
   PhysicalChecks out;
   if (clip.frames.empty()) {
     out.min_swing_toe_clearance_m = std::numeric_limits<double>::infinity();

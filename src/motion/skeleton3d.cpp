@@ -27,7 +27,8 @@ struct Indices {
   std::array<int, 2> up_leg{}, leg{}, foot{}, toe{}, arm{}, fore_arm{};
 };
 
-Indices build_joints(const body::SegmentLengths& b, const Skeleton3dSettings& s, std::vector<SkeletonJoint>& joints) {
+Indices build_joints(const body::SegmentLengths& b, const Skeleton3dSettings& s,
+                     std::vector<SkeletonJoint>& joints) {
   const double height = b.leg_length_m() / kHipHeightRatio;
   const double half_hip = 0.5 * s.hip_width_leg_lengths * b.leg_length_m();
   Builder add{joints};
@@ -39,7 +40,8 @@ Indices build_joints(const body::SegmentLengths& b, const Skeleton3dSettings& s,
     ids.up_leg[side] = add.add((prefix + "UpLeg").c_str(), hips, {lateral * half_hip, 0.0, 0.0});
     ids.leg[side] = add.add((prefix + "Leg").c_str(), ids.up_leg[side], {0.0, -b.thigh_m, 0.0});
     ids.foot[side] = add.add((prefix + "Foot").c_str(), ids.leg[side], {0.0, -b.shank_m, 0.0});
-    ids.toe[side] = add.add((prefix + "ToeBase").c_str(), ids.foot[side], {0.0, -b.ankle_height_m, b.ball_forward_m});
+    ids.toe[side] =
+        add.add((prefix + "ToeBase").c_str(), ids.foot[side], {0.0, -b.ankle_height_m, b.ball_forward_m});
     add.end(ids.toe[side], {0.0, 0.0, b.toe_m});
   }
   const int spine = add.add("Spine", hips, {0.0, 0.10 * height, 0.0});
@@ -49,7 +51,8 @@ Indices build_joints(const body::SegmentLengths& b, const Skeleton3dSettings& s,
   for (int side = 0; side < 2; ++side) {
     const double lateral = side == kLeft ? 1.0 : -1.0;
     const std::string prefix = side == kLeft ? "Left" : "Right";
-    const int shoulder = add.add((prefix + "Shoulder").c_str(), spine, {lateral * 0.02 * height, 0.18 * height, 0.0});
+    const int shoulder =
+        add.add((prefix + "Shoulder").c_str(), spine, {lateral * 0.02 * height, 0.18 * height, 0.0});
     ids.arm[side] = add.add((prefix + "Arm").c_str(), shoulder, {lateral * 0.11 * height, 0.0, 0.0});
     ids.fore_arm[side] = add.add((prefix + "ForeArm").c_str(), ids.arm[side], {0.0, -0.186 * height, 0.0});
     const int hand = add.add((prefix + "Hand").c_str(), ids.fore_arm[side], {0.0, -0.146 * height, 0.0});
@@ -93,7 +96,8 @@ AnimatedSkeleton build_animated_skeleton(const Clip& clip, const Skeleton3dSetti
     }
   }
   out.local_rotation.reserve(out.local_x_deg.size());
-  for (const double deg : out.local_x_deg) out.local_rotation.push_back(quat_about_axis(0, degrees_to_radians(deg)));
+  for (const double deg : out.local_x_deg)
+    out.local_rotation.push_back(quat_about_axis(0, degrees_to_radians(deg)));
   return out;
 }
 

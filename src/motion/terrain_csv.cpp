@@ -22,7 +22,9 @@ TerrainPolyline::TerrainPolyline(std::vector<Vec2> vertices) : vertices_(std::mo
   assert(std::is_sorted(vertices_.begin(), vertices_.end(), [](Vec2 a, Vec2 b) { return a.x < b.x; }));
 }
 
-TerrainPolyline TerrainPolyline::flat(double height_m) { return TerrainPolyline({{0.0, height_m}}); }
+TerrainPolyline TerrainPolyline::flat(double height_m) {
+  return TerrainPolyline({{0.0, height_m}});
+}
 
 double TerrainPolyline::height_at(double x) const {
   const auto by_x = [](double value, Vec2 v) { return value < v.x; };
@@ -47,7 +49,8 @@ std::string format_terrain_csv(std::span<const Vec2> vertices) {
   std::string out = "x,y\n";
   char buffer[96];
   for (const Vec2 v : vertices) {
-    const int n = std::snprintf(buffer, sizeof buffer, "%.6f,%.6f\n", v.x == 0.0 ? 0.0 : v.x, v.y == 0.0 ? 0.0 : v.y);
+    const int n =
+        std::snprintf(buffer, sizeof buffer, "%.6f,%.6f\n", v.x == 0.0 ? 0.0 : v.x, v.y == 0.0 ? 0.0 : v.y);
     if (n > 0) out.append(buffer, static_cast<std::size_t>(n));
   }
   return out;
@@ -79,15 +82,17 @@ Result<TerrainPolyline> parse_terrain_csv(std::string_view text, const std::stri
     }
     const auto fields = detail::split_commas(line.text);
     if (fields.size() != 2) {
-      report(line.number, 0, "expected 2 comma-separated columns x,y, found " + std::to_string(fields.size()));
+      report(line.number, 0,
+             "expected 2 comma-separated columns x,y, found " + std::to_string(fields.size()));
       continue;
     }
     Vec2 v;
     bool ok = true;
     for (std::size_t c = 0; c < 2; ++c) {
       if (!detail::parse_number(fields[c].text, c == 0 ? v.x : v.y)) {
-        report(line.number, fields[c].column, std::string("expected a number for ") + (c == 0 ? "x" : "y") +
-                                                  ", found '" + std::string(fields[c].text.substr(0, 40)) + "'");
+        report(line.number, fields[c].column,
+               std::string("expected a number for ") + (c == 0 ? "x" : "y") + ", found '" +
+                   std::string(fields[c].text.substr(0, 40)) + "'");
         ok = false;
       }
     }

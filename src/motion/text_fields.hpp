@@ -35,7 +35,9 @@ inline std::vector<TextLine> split_lines(std::string_view text) {
   return lines;
 }
 
-inline bool is_blank(char c) { return c == ' ' || c == '\t'; }
+inline bool is_blank(char c) {
+  return c == ' ' || c == '\t';
+}
 
 inline std::string_view trim(std::string_view text, std::size_t& column) {
   while (!text.empty() && is_blank(text.front())) {

@@ -13,8 +13,8 @@ Result<std::string> read_text_file(const std::filesystem::path& path) {
   const auto size = std::filesystem::file_size(path, ec);
   if (ec) return Diagnostics{{path.string(), 0, 0, "cannot read: " + ec.message()}};
   if (size > kMaxTextFileBytes) {
-    return Diagnostics{{path.string(), 0, 0, "file too large (" + std::to_string(size) +
-                                                 " bytes; at most 2 GiB expected)"}};
+    return Diagnostics{
+        {path.string(), 0, 0, "file too large (" + std::to_string(size) + " bytes; at most 2 GiB expected)"}};
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) return Diagnostics{{path.string(), 0, 0, "cannot open for reading"}};

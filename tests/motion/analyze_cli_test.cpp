@@ -40,7 +40,9 @@ TEST(AnalyzeCli, WritesTheSameFilesAsAWalkForACmuCapture) {
   EXPECT_GT(metrics["stance_fraction_left"].get<double>(), 0.5);
   EXPECT_TRUE(metrics["winter"]["knee"]["r"].is_number());
   const std::string curves = testing::read_text(dir / "curves.csv");
-  EXPECT_EQ(curves.rfind("percent_stride,L_hip_deg,L_knee_deg,L_ankle_deg,R_hip_deg,R_knee_deg,R_ankle_deg,", 0), 0u);
+  EXPECT_EQ(
+      curves.rfind("percent_stride,L_hip_deg,L_knee_deg,L_ankle_deg,R_hip_deg,R_knee_deg,R_ankle_deg,", 0),
+      0u);
   EXPECT_EQ(std::count(curves.begin(), curves.end(), '\n'), 102);
   const std::string events = testing::read_text(dir / "events.csv");
   EXPECT_EQ(events.rfind("frame,time_s,side,event\n", 0), 0u);
@@ -72,13 +74,15 @@ TEST(AnalyzeCli, AMalformedCaptureOrAnUnmappableOneExitsOneWithFileAndLine) {
   }
   auto result = testing::run_cli("analyze '" + broken.string() + "' --out '" + (dir / "out").string() + "'");
   EXPECT_EQ(result.exit_code, 1);
-  EXPECT_NE(result.err.find(broken.string() + ":4:14: expected a number (OFFSET z), found 'zero'"), std::string::npos)
+  EXPECT_NE(result.err.find(broken.string() + ":4:14: expected a number (OFFSET z), found 'zero'"),
+            std::string::npos)
       << result.err;
   const auto bvh = testing::shared_dir() / "mocap" / "snu_slope_10deg.bvh";
   result = testing::run_cli("analyze '" + bvh.string() + "' --out '" + (dir / "out").string() +
                             "' --map left_knee=Knee");
   EXPECT_EQ(result.exit_code, 1);
-  EXPECT_NE(result.err.find("snu_slope_10deg.bvh: mapping: left_knee=Knee: no joint named 'Knee'"), std::string::npos)
+  EXPECT_NE(result.err.find("snu_slope_10deg.bvh: mapping: left_knee=Knee: no joint named 'Knee'"),
+            std::string::npos)
       << result.err;
   EXPECT_FALSE(fs::exists(dir / "out"));
   fs::remove_all(dir);

@@ -10,8 +10,8 @@ TEST(BodyJson, RoundTripsEveryMeasurementWithUnitsInTheKeys) {
   body.thigh_m = 0.5123456789;
   body.toe_m = 0.0712345678;
   const std::string text = format_body_json(body);
-  for (const char* key : {"\"thigh_m\"", "\"shank_m\"", "\"ankle_height_m\"", "\"heel_back_m\"", "\"ball_forward_m\"",
-                          "\"toe_m\"", "\"leg_length_m\""}) {
+  for (const char* key : {"\"thigh_m\"", "\"shank_m\"", "\"ankle_height_m\"", "\"heel_back_m\"",
+                          "\"ball_forward_m\"", "\"toe_m\"", "\"leg_length_m\""}) {
     EXPECT_NE(text.find(key), std::string::npos) << key;
   }
   const auto back = parse_body_json(text, "body.json");
@@ -22,7 +22,8 @@ TEST(BodyJson, RoundTripsEveryMeasurementWithUnitsInTheKeys) {
 }
 
 TEST(BodyJson, ReportsEveryMissingOrBadMemberAtItsLineAndColumn) {
-  const auto result = parse_body_json("{\"thigh_m\": \"long\",\n \"shank_m\": 0.4, \"ankle_height_m\": 0.07}", "b.json");
+  const auto result =
+      parse_body_json("{\"thigh_m\": \"long\",\n \"shank_m\": 0.4, \"ankle_height_m\": 0.07}", "b.json");
   ASSERT_FALSE(result.ok());
   const std::string text = to_string(result.errors());
   EXPECT_NE(text.find("b.json:1:13: expected \"thigh_m\" to be a number"), std::string::npos) << text;
@@ -48,7 +49,8 @@ TEST(BodyJson, HugeNumbersAndDeepNestingAreErrorsNotCrashes) {
   EXPECT_EQ(overflow.errors().front().file, "b.json");
   const auto deep = parse_body_json(std::string(100000, '[') + std::string(100000, ']'), "deep.json");
   ASSERT_FALSE(deep.ok());
-  EXPECT_NE(deep.errors().front().to_string().find("deep.json:1:65: expected a flat JSON object"), std::string::npos)
+  EXPECT_NE(deep.errors().front().to_string().find("deep.json:1:65: expected a flat JSON object"),
+            std::string::npos)
       << deep.errors().front().to_string();
 }
 

@@ -21,10 +21,13 @@ double channel(const BvhClip& bvh, std::size_t frame, const char* joint, BvhChan
 TEST(BvhWriter, WritesTheHumanoidHierarchyWithZxyRotationChannels) {
   const std::string text = format_bvh(testing::make_synthetic_walk({.strides = 1}));
   EXPECT_EQ(text.rfind("HIERARCHY\nROOT Hips\n{\n  OFFSET 0.000000 0.000000 0.000000\n"
-                       "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n", 0), 0u);
-  for (const char* name : {"LeftUpLeg", "LeftLeg", "LeftFoot", "LeftToeBase", "RightUpLeg", "RightLeg", "RightFoot",
-                           "RightToeBase", "Spine", "Neck", "Head", "LeftShoulder", "LeftArm", "LeftForeArm",
-                           "LeftHand", "RightShoulder", "RightArm", "RightForeArm", "RightHand"}) {
+                       "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n",
+                       0),
+            0u);
+  for (const char* name :
+       {"LeftUpLeg", "LeftLeg", "LeftFoot", "LeftToeBase", "RightUpLeg", "RightLeg", "RightFoot",
+        "RightToeBase", "Spine", "Neck", "Head", "LeftShoulder", "LeftArm", "LeftForeArm", "LeftHand",
+        "RightShoulder", "RightArm", "RightForeArm", "RightHand"}) {
     EXPECT_NE(text.find("JOINT " + std::string(name) + "\n"), std::string::npos) << name;
   }
   EXPECT_NE(text.find("CHANNELS 3 Zrotation Xrotation Yrotation"), std::string::npos);
@@ -35,7 +38,8 @@ TEST(BvhWriter, ReimportedAnglesEqualTheClipsToAHundredthOfADegree) {
   Clip clip = testing::make_synthetic_walk({});
   for (std::size_t f = 0; f < clip.frames.size(); ++f) {
     clip.frames[f].trunk_pitch_deg = 5.0 * std::sin(0.05 * static_cast<double>(f));
-    clip.frames[f].legs[kLeft].knee_deg = 130.0 * std::abs(std::sin(0.02 * static_cast<double>(f)));  // past 90
+    clip.frames[f].legs[kLeft].knee_deg =
+        130.0 * std::abs(std::sin(0.02 * static_cast<double>(f)));  // past 90
     clip.frames[f].legs[kRight].ball_deg = 20.0 * std::sin(0.03 * static_cast<double>(f));
   }
   const auto bvh = parse_bvh(format_bvh(clip), "motion.bvh");
@@ -72,8 +76,9 @@ TEST(BvhWriter, ForwardKinematicsOfTheFilePutsKneesAndAnklesWhereTheClipHasThem)
       const Vec3 knee = pose.joint[static_cast<std::size_t>(bvh->find(prefix + "Leg"))];
       const Vec3 ankle = pose.joint[static_cast<std::size_t>(bvh->find(prefix + "Foot"))];
       const Vec3 ball = pose.joint[static_cast<std::size_t>(bvh->find(prefix + "ToeBase"))];
-      worst = std::max({worst, distance(Vec2{knee.z, knee.y}, leg.knee), distance(Vec2{ankle.z, ankle.y}, leg.ankle),
-                        distance(Vec2{ball.z, ball.y}, leg.ball)});
+      worst =
+          std::max({worst, distance(Vec2{knee.z, knee.y}, leg.knee),
+                    distance(Vec2{ankle.z, ankle.y}, leg.ankle), distance(Vec2{ball.z, ball.y}, leg.ball)});
       EXPECT_GT(side == kLeft ? knee.x : -knee.x, 0.0);  // the left leg at +X
     }
   }
@@ -86,9 +91,10 @@ TEST(BvhReader, ReadsEveryCaptureInTheSharedFolder) {
     std::size_t frames;
     double fps;
   };
-  for (const Expected e : {Expected{"cmu_02_01_walk.bvh", 343, 120.0}, Expected{"snu_walk_normal.bvh", 1407, 30.0},
-                           Expected{"snu_walk_slow.bvh", 1746, 24.0}, Expected{"snu_walk_fast.bvh", 1026, 24.0},
-                           Expected{"snu_slope_up_and_down.bvh", 2156, 30.0}, Expected{"snu_slope_10deg.bvh", 226, 30.0}}) {
+  for (const Expected e :
+       {Expected{"cmu_02_01_walk.bvh", 343, 120.0}, Expected{"snu_walk_normal.bvh", 1407, 30.0},
+        Expected{"snu_walk_slow.bvh", 1746, 24.0}, Expected{"snu_walk_fast.bvh", 1026, 24.0},
+        Expected{"snu_slope_up_and_down.bvh", 2156, 30.0}, Expected{"snu_slope_10deg.bvh", 226, 30.0}}) {
     const auto bvh = read_bvh(testing::shared_dir() / "mocap" / e.file);
     ASSERT_TRUE(bvh.ok()) << e.file << "\n" << to_string(bvh.errors());
     EXPECT_EQ(bvh->frame_count, e.frames) << e.file;
@@ -98,7 +104,8 @@ TEST(BvhReader, ReadsEveryCaptureInTheSharedFolder) {
 }
 
 const char* const kSmall =
-    "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition Zposition Xrotation Yrotation Zrotation\n"
+    "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition Zposition Xrotation Yrotation "
+    "Zrotation\n"
     "  JOINT Bip01 L Thigh\n  {\n    OFFSET 1 -2 0\n    CHANNELS 1 Xrotation\n"
     "    End Site\n    {\n      OFFSET 0 -4 0\n    }\n  }\n}\nMOTION\nFrames: 2\nFrame Time: 0.1\n"
     "0 1 0 0 0 0 90\n0 1 0 0 0 90 0\n";
@@ -131,31 +138,33 @@ std::string errors_of(const std::string& text, const BvhLimits& limits = {}) {
 TEST(BvhReader, MalformedFilesAreReportedWithLineAndWhatWasExpected) {
   std::string text = kSmall;
   EXPECT_NE(errors_of("").find("expected HIERARCHY"), std::string::npos);
-  EXPECT_NE(errors_of(std::string(text).replace(text.find("Xrotation\n    End"), 9, "Wrotation")).find(
-                "bad.bvh:9:16: expected a channel name"),
+  EXPECT_NE(errors_of(std::string(text).replace(text.find("Xrotation\n    End"), 9, "Wrotation"))
+                .find("bad.bvh:9:16: expected a channel name"),
             std::string::npos)
       << errors_of(std::string(text).replace(text.find("Xrotation\n    End"), 9, "Wrotation"));
-  EXPECT_NE(errors_of(std::string(text).replace(text.find("0 1 0 0 0 90 0"), 14, "0 1 0 0 0 x 0")).find(
-                "bad.bvh:20:11: expected a number, found 'x'"),
+  EXPECT_NE(errors_of(std::string(text).replace(text.find("0 1 0 0 0 90 0"), 14, "0 1 0 0 0 x 0"))
+                .find("bad.bvh:20:11: expected a number, found 'x'"),
             std::string::npos);
-  EXPECT_NE(errors_of(std::string(text).replace(text.find("0 1 0 0 0 90 0"), 14, "0 1 0")).find(
-                "bad.bvh:20: expected 7 channel values, found 3"),
+  EXPECT_NE(errors_of(std::string(text).replace(text.find("0 1 0 0 0 90 0"), 14, "0 1 0"))
+                .find("bad.bvh:20: expected 7 channel values, found 3"),
             std::string::npos);
-  EXPECT_NE(errors_of(std::string(text).replace(text.find("Frames: 2"), 9, "Frames: 3")).find(
-                "expected 3 frame rows"),
+  EXPECT_NE(errors_of(std::string(text).replace(text.find("Frames: 2"), 9, "Frames: 3"))
+                .find("expected 3 frame rows"),
             std::string::npos);
   EXPECT_NE(errors_of(text.substr(0, text.find("MOTION"))).find("expected MOTION"), std::string::npos);
-  EXPECT_NE(errors_of(std::string(text).replace(text.find("OFFSET 1 -2 0"), 13, "OFFSET 1 -2")).find(
-                "bad.bvh:9:5: expected a number (OFFSET z), found 'CHANNELS'"),
+  EXPECT_NE(errors_of(std::string(text).replace(text.find("OFFSET 1 -2 0"), 13, "OFFSET 1 -2"))
+                .find("bad.bvh:9:5: expected a number (OFFSET z), found 'CHANNELS'"),
             std::string::npos)
       << errors_of(std::string(text).replace(text.find("OFFSET 1 -2 0"), 13, "OFFSET 1 -2"));
 }
 
 TEST(BvhReader, RejectsABillionFramesBeforeAllocatingAndBoundsDepthAndLines) {
   std::string text = kSmall;
-  const std::string billion = errors_of(std::string(text).replace(text.find("Frames: 2"), 9, "Frames: 1000000000"));
+  const std::string billion =
+      errors_of(std::string(text).replace(text.find("Frames: 2"), 9, "Frames: 1000000000"));
   EXPECT_NE(billion.find("expected a frame count from 1 to 10000000"), std::string::npos) << billion;
-  const std::string million = errors_of(std::string(text).replace(text.find("Frames: 2"), 9, "Frames: 5000000"));
+  const std::string million =
+      errors_of(std::string(text).replace(text.find("Frames: 2"), 9, "Frames: 5000000"));
   EXPECT_NE(million.find("cannot fit in the rest of the file"), std::string::npos) << million;
 
   std::string deep = "HIERARCHY\nROOT J0\n{\nCHANNELS 3 Xrotation Yrotation Zrotation\n";
@@ -165,8 +174,8 @@ TEST(BvhReader, RejectsABillionFramesBeforeAllocatingAndBoundsDepthAndLines) {
   BvhLimits small;
   small.max_line_length = 20;
   EXPECT_NE(errors_of(text, small).find("line too long"), std::string::npos);
-  EXPECT_NE(errors_of(std::string(text).replace(text.find("Frame Time: 0.1"), 15, "Frame Time: -1")).find(
-                "expected a frame time"),
+  EXPECT_NE(errors_of(std::string(text).replace(text.find("Frame Time: 0.1"), 15, "Frame Time: -1"))
+                .find("expected a frame time"),
             std::string::npos);
 }
 

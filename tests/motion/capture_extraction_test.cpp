@@ -36,7 +36,8 @@ TEST(CaptureExtraction, OurOwnBvhComesBackWithTheSameAngles) {
   ASSERT_EQ(back.frames.size(), clip.frames.size());
   double worst_deg = 0.0, worst_m = 0.0;
   for (std::size_t f = 0; f < clip.frames.size(); ++f) {
-    worst_deg = std::max(worst_deg, std::abs(back.frames[f].trunk_pitch_deg - clip.frames[f].trunk_pitch_deg));
+    worst_deg =
+        std::max(worst_deg, std::abs(back.frames[f].trunk_pitch_deg - clip.frames[f].trunk_pitch_deg));
     for (int side = 0; side < 2; ++side) {
       const LegFrame& a = clip.frames[f].legs[side];
       const LegFrame& b = back.frames[f].legs[side];
@@ -44,7 +45,8 @@ TEST(CaptureExtraction, OurOwnBvhComesBackWithTheSameAngles) {
                             std::abs(a.ankle_deg - b.ankle_deg), std::abs(a.ball_deg - b.ball_deg)});
       // x is measured from the first frame's root: compare displacements.
       const double dx = clip.frames[0].root.x;
-      worst_m = std::max({worst_m, distance(b.knee, a.knee - Vec2{dx, 0.0}), distance(b.heel, a.heel - Vec2{dx, 0.0})});
+      worst_m = std::max(
+          {worst_m, distance(b.knee, a.knee - Vec2{dx, 0.0}), distance(b.heel, a.heel - Vec2{dx, 0.0})});
     }
   }
   EXPECT_LT(worst_deg, 0.01);
@@ -65,9 +67,11 @@ struct CaptureFigures {
 // swing knee peak 61-73 deg on the level. Our detector gives 57-62 %, 0.57-0.79 L and 62-68 deg.
 TEST(CaptureExtraction, SharedCapturesGiveTheReadmesFigures) {
   for (const CaptureFigures c :
-       {CaptureFigures{"cmu_02_01_walk.bvh", 0.056444, true}, CaptureFigures{"snu_walk_normal.bvh", 0.01, true},
-        CaptureFigures{"snu_walk_slow.bvh", 0.01, true}, CaptureFigures{"snu_walk_fast.bvh", 0.01, true},
-        CaptureFigures{"snu_slope_up_and_down.bvh", 0.01, false}, CaptureFigures{"snu_slope_10deg.bvh", 1.0, false}}) {
+       {CaptureFigures{"cmu_02_01_walk.bvh", 0.056444, true},
+        CaptureFigures{"snu_walk_normal.bvh", 0.01, true}, CaptureFigures{"snu_walk_slow.bvh", 0.01, true},
+        CaptureFigures{"snu_walk_fast.bvh", 0.01, true},
+        CaptureFigures{"snu_slope_up_and_down.bvh", 0.01, false},
+        CaptureFigures{"snu_slope_10deg.bvh", 1.0, false}}) {
     SCOPED_TRACE(c.file);
     const BvhClip bvh = read_capture(c.file);
     const auto extracted = extract_sagittal(bvh);
@@ -156,7 +160,8 @@ TEST(CaptureExtraction, MixamoNamesMapByRuleAndAnOverrideMapsTheRest) {
   ASSERT_FALSE(unmapped.ok());
   const std::string message = to_string(unmapped.errors());
   EXPECT_NE(message.find("no joint found for the role 'left_ball' (map one with --map left_ball=JOINT)"),
-            std::string::npos) << message;
+            std::string::npos)
+      << message;
   EXPECT_EQ(unmapped.errors().size(), 1u) << message;
   CaptureSettings settings;
   settings.mapping = {{"left_ball", "Zeh_L_custom"}};
@@ -167,13 +172,15 @@ TEST(CaptureExtraction, MixamoNamesMapByRuleAndAnOverrideMapsTheRest) {
   const auto bad = extract_sagittal(*bvh, settings);
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(to_string(bad.errors()).find("mapping: unknown role 'left_toe'"), std::string::npos);
-  EXPECT_NE(to_string(bad.errors()).find("mapping: left_ball=Nope: no joint named 'Nope'"), std::string::npos);
+  EXPECT_NE(to_string(bad.errors()).find("mapping: left_ball=Nope: no joint named 'Nope'"),
+            std::string::npos);
 }
 
 TEST(CaptureExtraction, BipedAndCmuNamingSchemesMap) {
   BvhClip bvh;
-  for (const char* name : {"Bip01", "Bip01 Spine", "Bip01 Neck", "Bip01 L Thigh", "Bip01 L Calf", "Bip01 L Foot",
-                           "Bip01 L Toe0", "Bip01 R Thigh", "Bip01 R Calf", "Bip01 R Foot", "Bip01 R Toe0"}) {
+  for (const char* name :
+       {"Bip01", "Bip01 Spine", "Bip01 Neck", "Bip01 L Thigh", "Bip01 L Calf", "Bip01 L Foot", "Bip01 L Toe0",
+        "Bip01 R Thigh", "Bip01 R Calf", "Bip01 R Foot", "Bip01 R Toe0"}) {
     bvh.joints.push_back({name, bvh.joints.empty() ? -1 : 0, {}, {}, 0, false, {}});
   }
   const auto map = map_capture_joints(bvh);

@@ -23,8 +23,9 @@ TEST(CurvesCsv, OneRowPerPercentWithBothLegsAndWintersReference) {
   const auto legs = leg_curves(clip, events_from_contacts(clip));
   const auto lines = lines_of(format_curves_csv(legs));
   ASSERT_EQ(lines.size(), 102u);
-  EXPECT_EQ(lines[0], "percent_stride,L_hip_deg,L_knee_deg,L_ankle_deg,R_hip_deg,R_knee_deg,R_ankle_deg,"
-                      "winter_hip_deg,winter_knee_deg,winter_ankle_deg");
+  EXPECT_EQ(lines[0],
+            "percent_stride,L_hip_deg,L_knee_deg,L_ankle_deg,R_hip_deg,R_knee_deg,R_ankle_deg,"
+            "winter_hip_deg,winter_knee_deg,winter_ankle_deg");
   EXPECT_EQ(lines[1].rfind("0,", 0), 0u);
   EXPECT_EQ(lines[101].rfind("100,", 0), 0u);
   EXPECT_NE(lines[1].find(",12.8000,-0.6000,-0.4000"), std::string::npos) << lines[1];  // Winter at 0 %

@@ -20,8 +20,11 @@ Clip two_frame_clip() {
 
 TEST(MotionCsv, HeaderHasTheColumnsOfTheDesignInOrder) {
   const std::string header = motion_csv_header();
-  EXPECT_EQ(header.rfind("frame,time_s,root_x,root_y,trunk_pitch_deg,L_hip_deg,L_knee_deg,L_ankle_deg,L_ball_deg,"
-                         "R_hip_deg,", 0), 0u);
+  EXPECT_EQ(
+      header.rfind("frame,time_s,root_x,root_y,trunk_pitch_deg,L_hip_deg,L_knee_deg,L_ankle_deg,L_ball_deg,"
+                   "R_hip_deg,",
+                   0),
+      0u);
   EXPECT_NE(header.find(",R_ball_deg,L_hip_x,L_hip_y,L_knee_x,"), std::string::npos);
   EXPECT_NE(header.find(",L_toe_y,R_hip_x,"), std::string::npos);
   EXPECT_NE(header.find(",R_toe_x,R_toe_y,L_contact,R_contact"), std::string::npos);
@@ -85,7 +88,8 @@ TEST(MotionCsv, ReportsEveryMalformedRowWithLineAndColumn) {
   const auto result = parse_motion_csv(broken, "bad.csv");
   ASSERT_FALSE(result.ok());
   const std::string message = to_string(result.errors());
-  EXPECT_NE(message.find("bad.csv:3: expected 39 comma-separated columns, found 38"), std::string::npos) << message;
+  EXPECT_NE(message.find("bad.csv:3: expected 39 comma-separated columns, found 38"), std::string::npos)
+      << message;
   EXPECT_NE(message.find("bad.csv:4:"), std::string::npos) << message;
   EXPECT_NE(message.find("expected a number in column 3, found 'abc'"), std::string::npos) << message;
 }

@@ -39,8 +39,9 @@ TEST(PhysicalChecks, MeasuresASlidingStanceFoot) {
 
 TEST(PhysicalChecks, MeasuresPenetrationFloatingAndStretching) {
   Clip clip = testing::make_synthetic_walk({});
-  clip.frames[120].legs[kLeft].toe.y = -0.013;      // sinks 13 mm
-  for (auto p : {&LegFrame::heel, &LegFrame::ball, &LegFrame::toe}) clip.frames[160].legs[kRight].*p = clip.frames[160].legs[kRight].*p + Vec2{0.0, 0.021};
+  clip.frames[120].legs[kLeft].toe.y = -0.013;  // sinks 13 mm
+  for (auto p : {&LegFrame::heel, &LegFrame::ball, &LegFrame::toe})
+    clip.frames[160].legs[kRight].*p = clip.frames[160].legs[kRight].*p + Vec2{0.0, 0.021};
   ASSERT_TRUE(clip.frames[160].legs[kRight].contact);
   const PhysicalChecks checks = check_physics(clip, kFlat);
   EXPECT_NEAR(checks.max_penetration_m, 0.013, 1e-12);

@@ -12,7 +12,7 @@ namespace fuzzygait::testing {
 struct SyntheticWalk {
   double fps = 100.0;
   double step_m = 0.6;
-  double stride_s = 1.0;        // heel strike to heel strike of one leg
+  double stride_s = 1.0;  // heel strike to heel strike of one leg
   double stance_fraction = 0.6;
   double swing_height_m = 0.06;
   double root_height_m = 0.80;
@@ -54,7 +54,8 @@ inline motion::Clip make_synthetic_walk(const SyntheticWalk& w) {
     motion::Frame f;
     f.time_s = i / w.fps;
     // The root is over each ankle at the middle of that foot's stance, so both feet stay reachable.
-    f.root = {speed * f.time_s + b.heel_back_m + w.step_m * (0.5 - w.stance_fraction), w.ground_m + w.root_height_m};
+    f.root = {speed * f.time_s + b.heel_back_m + w.step_m * (0.5 - w.stance_fraction),
+              w.ground_m + w.root_height_m};
     for (int side = 0; side < 2; ++side) {
       motion::LegFrame& leg = f.legs[side];
       leg.heel = heel_at(w, f.time_s, side == motion::kLeft ? 0.0 : 0.5, leg.contact);

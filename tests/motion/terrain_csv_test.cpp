@@ -27,7 +27,8 @@ TEST(TerrainCsv, RoundTripsVerticesExactlyAtMicrometreResolution) {
   const auto back = parse_terrain_csv(text, "terrain.csv");
   ASSERT_TRUE(back.ok()) << to_string(back.errors());
   ASSERT_EQ(back->vertices().size(), kStairAndRamp.size());
-  for (std::size_t i = 0; i < kStairAndRamp.size(); ++i) EXPECT_NEAR(distance(back->vertices()[i], kStairAndRamp[i]), 0.0, 1e-9);
+  for (std::size_t i = 0; i < kStairAndRamp.size(); ++i)
+    EXPECT_NEAR(distance(back->vertices()[i], kStairAndRamp[i]), 0.0, 1e-9);
 }
 
 TEST(TerrainCsv, ReportsEveryBadRowWithFileLineAndColumn) {

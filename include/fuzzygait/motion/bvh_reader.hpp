@@ -15,7 +15,14 @@
 
 namespace fuzzygait::motion {
 
-enum class BvhChannel : std::uint8_t { kXposition, kYposition, kZposition, kXrotation, kYrotation, kZrotation };
+enum class BvhChannel : std::uint8_t {
+  kXposition,
+  kYposition,
+  kZposition,
+  kXrotation,
+  kYrotation,
+  kZrotation
+};
 
 struct BvhJoint {
   std::string name;
@@ -24,7 +31,7 @@ struct BvhJoint {
   std::vector<BvhChannel> channels;  // in the file's order
   std::size_t first_channel = 0;     // index of channels[0] in a frame row
   bool has_end_site = false;
-  Vec3 end_site;                     // file units
+  Vec3 end_site;  // file units
 };
 
 struct BvhClip {
@@ -32,7 +39,7 @@ struct BvhClip {
   std::size_t channel_count = 0;
   double frame_time_s = 0.0;
   std::size_t frame_count = 0;
-  std::vector<double> values;    // frame-major: [frame * channel_count + channel]
+  std::vector<double> values;  // frame-major: [frame * channel_count + channel]
 
   double fps() const { return 1.0 / frame_time_s; }
   const double* frame(std::size_t f) const { return values.data() + f * channel_count; }

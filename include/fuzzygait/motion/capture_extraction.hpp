@@ -17,8 +17,18 @@
 namespace fuzzygait::motion {
 
 // The roles the extraction needs, by the names a mapping override uses.
-enum class CaptureRole { kHips, kTrunkTop, kLeftHip, kLeftKnee, kLeftAnkle, kLeftBall, kRightHip, kRightKnee,
-                         kRightAnkle, kRightBall };
+enum class CaptureRole {
+  kHips,
+  kTrunkTop,
+  kLeftHip,
+  kLeftKnee,
+  kLeftAnkle,
+  kLeftBall,
+  kRightHip,
+  kRightKnee,
+  kRightAnkle,
+  kRightBall
+};
 constexpr std::size_t kCaptureRoleCount = 10;
 const char* role_name(CaptureRole role);  // "hips", "trunk", "left_hip", ..., "right_ball"
 
@@ -29,8 +39,8 @@ struct CaptureJointMap {
 
 // Finds each role's joint. `overrides` are (role name, joint name) pairs that win over the naming rules.
 // Every role that cannot be found, and every bad override, is reported.
-Result<CaptureJointMap> map_capture_joints(const BvhClip& bvh,
-                                           const std::vector<std::pair<std::string, std::string>>& overrides = {});
+Result<CaptureJointMap> map_capture_joints(
+    const BvhClip& bvh, const std::vector<std::pair<std::string, std::string>>& overrides = {});
 
 struct CaptureSettings {
   double unit_m = 0.0;  // metres per file unit; 0 = guess from the leg length
@@ -42,8 +52,8 @@ struct CaptureExtraction {
   // x forward in the plane of progression (0 at the first frame's root), y up from the floor (the median
   // height of the supporting foot's lowest point), metres; body = the actor's measurements.
   Clip clip;
-  double unit_m = 1.0; // the unit used
-  double floor_m = 0.0; // the capture's floor height, subtracted from every y
+  double unit_m = 1.0;   // the unit used
+  double floor_m = 0.0;  // the capture's floor height, subtracted from every y
   CaptureJointMap map;
   std::vector<double> heading_deg;  // per frame: the plane of progression's direction, about +Y from +Z
 };

@@ -52,7 +52,8 @@ struct FootSample {
 };
 
 // Contact flags of one foot over a clip (1 = supporting).
-std::vector<char> detect_foot_contact(std::span<const FootSample> samples, double fps, const ContactDetection& settings = {});
+std::vector<char> detect_foot_contact(std::span<const FootSample> samples, double fps,
+                                      const ContactDetection& settings = {});
 
 // Sets every frame's contact flags from the leg point positions.
 void detect_contacts(Clip& clip, const ContactDetection& settings = {});

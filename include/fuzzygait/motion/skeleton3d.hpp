@@ -22,9 +22,9 @@ namespace fuzzygait::motion {
 
 struct SkeletonJoint {
   std::string name;
-  int parent = -1;           // index of an earlier joint; -1 for the root
-  Vec3 offset_m;             // from the parent joint in the parent's rest frame
-  bool has_end_site = false; // a leaf: BVH's "End Site", glTF's tip node
+  int parent = -1;            // index of an earlier joint; -1 for the root
+  Vec3 offset_m;              // from the parent joint in the parent's rest frame
+  bool has_end_site = false;  // a leaf: BVH's "End Site", glTF's tip node
   Vec3 end_site_m;
 };
 
@@ -42,8 +42,12 @@ struct AnimatedSkeleton {
   std::vector<double> local_x_deg;    // the same rotations as X angles (every joint turns about X only)
 
   std::size_t frame_count() const { return root_position_m.size(); }
-  const Quat& rotation(std::size_t frame, std::size_t joint) const { return local_rotation[frame * joints.size() + joint]; }
-  double x_deg(std::size_t frame, std::size_t joint) const { return local_x_deg[frame * joints.size() + joint]; }
+  const Quat& rotation(std::size_t frame, std::size_t joint) const {
+    return local_rotation[frame * joints.size() + joint];
+  }
+  double x_deg(std::size_t frame, std::size_t joint) const {
+    return local_x_deg[frame * joints.size() + joint];
+  }
   int find(const std::string& name) const;  // -1 when absent
 };
 
