@@ -17,12 +17,14 @@ constexpr double kMaxFrameTimeS = 1.0;
 // Members walk the same Gait when their set, terrain and every walk setting but the start are equal.
 using GaitKey = std::tuple<const void*, const void*, std::array<double, 9>>;
 
+// Only for settings walk_settings() accepted (all finite), so the map's ordering is a strict weak one.
 GaitKey key_of(const fg_crowd_member& m) {
   const auto& w = m.walk;
+  const bool measured = w.thigh_m != 0.0 || w.shank_m != 0.0 || w.foot_m != 0.0;
   return {m.set,
           m.terrain,
-          {w.body_height_m, w.thigh_m, w.shank_m, w.foot_m, w.step_length_m, w.tempo_steps_per_min,
-           w.knee_lift, w.toe_clearance_m, w.time_step_s}};
+          {measured ? 0.0 : w.body_height_m, w.thigh_m, w.shank_m, w.foot_m, w.step_length_m,
+           w.tempo_steps_per_min, w.knee_lift, w.toe_clearance_m, w.time_step_s}};
 }
 
 void add_problems(Diagnostics& all, const Diagnostics& found, std::size_t member) {
@@ -44,14 +46,14 @@ Result<gait::CrowdDescription> describe(fg_crowd& out, const fg_crowd_member* me
       problems.push_back({"", 0, 0, "members[" + std::to_string(i) + "]: set and terrain must not be NULL"});
       continue;
     }
+    auto walk = capi::walk_settings(m.walk);
+    if (!walk) {
+      add_problems(problems, walk.errors(), i);
+      continue;
+    }
     const auto key = key_of(m);
     auto found = gait_of_key.find(key);
     if (found == gait_of_key.end()) {
-      auto walk = capi::walk_settings(m.walk);
-      if (!walk) {
-        add_problems(problems, walk.errors(), i);
-        continue;
-      }
       auto gait = gait::Gait::build(*walk, *m.terrain->terrain, *m.set->set);
       if (!gait) {
         add_problems(problems, gait.errors(), i);

@@ -281,6 +281,7 @@ TEST(CApi, BadCrowdsListEveryBadMember) {
   auto members = mixed_members(a, 4);
   members[1].terrain = nullptr;
   members[3].walk.tempo_steps_per_min = -5.0;
+  members[2].walk.body_height_m = NAN;
   fg_crowd_settings settings = fg_default_crowd_settings();
   settings.frame_time_s = 2.0;
   fg_error e;
@@ -290,6 +291,7 @@ TEST(CApi, BadCrowdsListEveryBadMember) {
   EXPECT_NE(text.find("frame_time_s: expected more than 0 and at most 1 s"), std::string::npos) << text;
   EXPECT_NE(text.find("members[1]: set and terrain must not be NULL"), std::string::npos) << text;
   EXPECT_NE(text.find("members[3]: tempo_steps_per_min: expected 0"), std::string::npos) << text;
+  EXPECT_NE(text.find("members[2]: body height"), std::string::npos) << text;
   EXPECT_EQ(fg_crowd_create(nullptr, members.data(), 1, &e), nullptr);
   EXPECT_EQ(fg_crowd_step(nullptr), FG_INVALID_ARGUMENT);
   EXPECT_EQ(fg_crowd_size(nullptr), 0u);
