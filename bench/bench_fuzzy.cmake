@@ -7,7 +7,8 @@ endif()
 if(TARGET PkgConfig::FUZZYLITE)
   add_executable(bench_fuzzy ${CMAKE_CURRENT_LIST_DIR}/bench_fuzzy.cpp)
   target_link_libraries(bench_fuzzy PRIVATE fuzzygait_fuzzy PkgConfig::FUZZYLITE benchmark::benchmark)
-  target_compile_definitions(bench_fuzzy PRIVATE FUZZYLITE_EXAMPLES="/usr/share/doc/fuzzylite/examples")
+  target_compile_definitions(bench_fuzzy PRIVATE FUZZYLITE_EXAMPLES="/usr/share/doc/fuzzylite/examples"
+                                                 FUZZYGAIT_CONTROLLERS="${PROJECT_SOURCE_DIR}/data/controllers/default")
   fuzzygait_target_defaults(bench_fuzzy)
   # fuzzylite's headers are not clean under our warnings.
   target_compile_options(bench_fuzzy PRIVATE -Wno-conversion -Wno-shadow -Wno-pedantic -Wno-unused-parameter
