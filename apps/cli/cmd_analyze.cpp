@@ -27,6 +27,7 @@ struct AnalyzeOptions {
   std::string out_dir;
   double unit_m = 0.0;
   std::vector<std::string> mapping;
+  motion::ContactDetection contacts;
 };
 
 std::vector<std::pair<std::string, std::string>> parse_mapping(const std::vector<std::string>& items) {
@@ -60,8 +61,17 @@ void run_analyze(const AnalyzeOptions& options) {
     throw UsageError("--unit-m: expected metres per file unit (e.g. 0.01 for centimetres), got " +
                      std::to_string(options.unit_m));
   }
+  const auto positive = [](double value, const char* option, const char* example) {
+    if (!(value > 0.0 && std::isfinite(value))) {
+      throw UsageError(std::string(option) + ": expected a positive number (" + example + "), got " +
+                       std::to_string(value));
+    }
+  };
+  positive(options.contacts.height_above_ground_m, "--contact-height-m", "metres, e.g. 0.05");
+  positive(options.contacts.speed_m_per_s, "--contact-speed-m-per-s", "metres per second, e.g. 0.5");
   motion::CaptureSettings settings;
   settings.unit_m = options.unit_m;
+  settings.contacts = options.contacts;
   settings.mapping = parse_mapping(options.mapping);
   const auto bvh = motion::read_bvh(options.input);
   if (!bvh) throw InputError(bvh.errors());
@@ -114,6 +124,10 @@ void add_analyze_commands(CLI::App& app) {
   analyze->add_option("--map", options->mapping,
                       "ROLE=JOINT: the joint playing a role (hips, trunk, left_hip, left_knee, left_ankle, "
                       "left_ball, right_...), overriding the naming rules; repeatable");
+  analyze->add_option("--contact-height-m", options->contacts.height_above_ground_m,
+                      "A foot point is in contact within this height of its local ground (default 0.05)");
+  analyze->add_option("--contact-speed-m-per-s", options->contacts.speed_m_per_s,
+                      "... and moving slower than this horizontally (default 0.5)");
   analyze->callback([options] { run_analyze(*options); });
 }
 

@@ -50,6 +50,26 @@ TEST(AnalyzeCli, WritesTheSameFilesAsAWalkForACmuCapture) {
   fs::remove_all(dir);
 }
 
+TEST(AnalyzeCli, ContactThresholdsChangeTheDetectedStance) {
+  const auto bvh = testing::shared_dir() / "mocap" / "snu_slope_10deg.bvh";
+  const fs::path loose = fresh_dir("loose"), strict = fresh_dir("strict");
+  ASSERT_EQ(testing::run_cli("analyze '" + bvh.string() + "' --out '" + loose.string() +
+                             "' --contact-speed-m-per-s 0.8")
+                .exit_code,
+            0);
+  ASSERT_EQ(testing::run_cli("analyze '" + bvh.string() + "' --out '" + strict.string() +
+                             "' --contact-speed-m-per-s 0.3")
+                .exit_code,
+            0);
+  const auto stance = [](const fs::path& dir) {
+    return nlohmann::json::parse(testing::read_text(dir / "metrics.json"))["stance_fraction_left"]
+        .get<double>();
+  };
+  EXPECT_GT(stance(loose), stance(strict));
+  fs::remove_all(loose);
+  fs::remove_all(strict);
+}
+
 TEST(AnalyzeCli, AMissingFileOrABadArgumentExitsTwo) {
   const fs::path dir = fresh_dir("bad");
   auto result = testing::run_cli("analyze /nonexistent/walk.bvh --out '" + dir.string() + "'");
@@ -61,6 +81,11 @@ TEST(AnalyzeCli, AMissingFileOrABadArgumentExitsTwo) {
   EXPECT_NE(result.err.find("expected ROLE=JOINT"), std::string::npos) << result.err;
   result = testing::run_cli("analyze '" + bvh.string() + "' --out '" + dir.string() + "' --unit-m -1");
   EXPECT_EQ(result.exit_code, 2);
+  result = testing::run_cli("analyze '" + bvh.string() + "' --out '" + dir.string() +
+                            "' --contact-speed-m-per-s 0");
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.err.find("--contact-speed-m-per-s: expected a positive number"), std::string::npos)
+      << result.err;
   EXPECT_FALSE(fs::exists(dir));
 }
 
