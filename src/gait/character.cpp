@@ -180,7 +180,13 @@ void Gait::integrate(CharacterState& s, ControllerSet::Workspace& ws, double dt)
 bool Gait::near_footstep(const CharacterState& s) const noexcept {
   const auto p = body::leg_points(body_, s.hip, s.trunk_pitch, s.legs[1 - s.lead].angles);
   const double landing_x = s.target.landing == LandingPoint::kHeel ? p.heel.x : p.ball.x;
-  return landing_x >= s.target.point.x - 0.5 * body_.foot_length_m() || s.step_time_s >= step_period_;
+  if (s.step_time_s >= step_period_) return true;
+  // Touching ground at another level (the edge above a stair, a nosing) is not the landing.
+  int point = 0;
+  landing_depth(s, &point);
+  const Vec2 touch = point == 0 ? p.heel : point == 1 ? p.ball : p.toe;
+  return landing_x >= s.target.point.x - 0.5 * body_.foot_length_m() &&
+         std::abs(terrain_->height_at(touch.x) - footstep_ground(s, touch.x)) < kStepEdgeM;
 }
 
 void Gait::step(CharacterState& s, ControllerSet::Workspace& ws) const noexcept {

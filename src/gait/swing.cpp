@@ -118,6 +118,11 @@ void Gait::advance_swing(CharacterState& s, ControllerSet::Workspace& ws, double
   guard_clearance(s, dt);
 }
 
+// The ground the footstep lies on, extended along its own line (a slope keeps rising, a tread stays level).
+double Gait::footstep_ground(const CharacterState& s, double x) const noexcept {
+  return s.target.point.y + std::tan(s.target.surface_angle_rad) * (x - s.target.point.x);
+}
+
 // Lowest clearance of the swing foot's heel, ball, toe and ankle over the ground under them; a riser just
 // ahead (ground rising steeper than any walkable slope) counts as ground already.
 double Gait::swing_clearance(const CharacterState& s, double lookahead) const noexcept {
@@ -136,7 +141,15 @@ double Gait::swing_clearance(const CharacterState& s, double lookahead) const no
 // ground by lifting it more, tapering off near the footstep so that it can land.
 void Gait::guard_clearance(CharacterState& s, double dt) const noexcept {
   const double progress = s.swing_value[kSwingProgress];
-  const double wanted = toe_clearance_ * std::clamp((0.92 - progress) / 0.12, 0.0, 1.0);
+  // Near the footstep the reflex lets go so the foot can land, but never over ground higher than the
+  // footstep (an edge or nosing the foot must still pass).
+  const auto points = body::leg_points(body_, s.hip, s.trunk_pitch, s.legs[1 - s.lead].angles);
+  bool over_higher_ground = false;
+  for (Vec2 q : {points.heel, points.ball, points.toe}) {
+    over_higher_ground = over_higher_ground || terrain_->height_at(q.x) > footstep_ground(s, q.x) + kStepEdgeM;
+  }
+  const double taper = over_higher_ground ? 1.0 : std::clamp((0.92 - progress) / 0.12, 0.0, 1.0);
+  const double wanted = toe_clearance_ * taper;
   if (wanted <= 0.0) return;
   constexpr double kLookahead = 0.05;
   const double clearance = swing_clearance(s, kLookahead);

@@ -23,6 +23,8 @@ namespace fuzzygait::gait {
 
 // The swing aims its landing this far below the surface, so the foot meets it on the way down.
 inline constexpr double kLandingAimM = 0.0005;
+// Ground this much higher or lower than a footstep is another level (a stair edge), not the footstep.
+inline constexpr double kStepEdgeM = 0.04;
 
 // What an animator sets for one walk. Zero means "the controller set's style default".
 struct WalkSettings {
@@ -132,6 +134,7 @@ class Gait {
   void guard_clearance(CharacterState& s, double dt) const noexcept;
   void reach_for_ground(CharacterState& s, double dt) const noexcept;
   void place_swing_leg(CharacterState& s) const noexcept;
+  double footstep_ground(const CharacterState& s, double x) const noexcept;
   double lift_for_clearance(const CharacterState& s) const noexcept;
   double swing_clearance(const CharacterState& s, double lookahead) const noexcept;
   double landing_depth(const CharacterState& s, int* point) const noexcept;
