@@ -57,6 +57,46 @@ TEST(CaptureExtraction, OurOwnBvhComesBackWithTheSameAngles) {
   EXPECT_NEAR(back.body.toe_m, clip.body.toe_m, 1e-6);
 }
 
+// The same walk turned gradually through 40 degrees about the vertical, as the SNU actor turns: the plane
+// of progression must follow it stride by stride for the angles to stay those of the walk.
+TEST(CaptureExtraction, ThePlaneOfProgressionFollowsAWalkThatTurns) {
+  const Clip clip = testing::make_synthetic_walk({.strides = 6});
+  auto bvh = parse_bvh(format_bvh(clip), "turning.bvh");
+  ASSERT_TRUE(bvh.ok());
+  const std::size_t n = bvh->frame_count;
+  const auto yaw_at = [n](std::size_t f) {
+    return degrees_to_radians(40.0) * static_cast<double>(f) / static_cast<double>(n);
+  };
+  double x = 0.0, z = 0.0;
+  for (std::size_t f = 0; f < n; ++f) {
+    double* row = bvh->values.data() + f * bvh->channel_count;  // Hips: X Y Z position, Z X Y rotation
+    const double step = f > 0 ? clip.frames[f].root.x - clip.frames[f - 1].root.x : 0.0;
+    x += step * std::sin(yaw_at(f));
+    z += step * std::cos(yaw_at(f));
+    row[0] = x;
+    row[2] = z;
+    row[5] = radians_to_degrees(yaw_at(f));
+  }
+  const auto extracted = extract_sagittal(*bvh);
+  ASSERT_TRUE(extracted.ok()) << to_string(extracted.errors());
+  double worst_knee = 0.0, worst_hip = 0.0, worst_heading = 0.0;
+  for (std::size_t f = 0; f < n; ++f) {
+    for (int side = 0; side < 2; ++side) {
+      worst_knee = std::max(worst_knee, std::abs(extracted->clip.frames[f].legs[side].knee_deg -
+                                                 clip.frames[f].legs[side].knee_deg));
+      worst_hip = std::max(worst_hip, std::abs(extracted->clip.frames[f].legs[side].hip_deg -
+                                               clip.frames[f].legs[side].hip_deg));
+    }
+    worst_heading =
+        std::max(worst_heading, std::abs(extracted->heading_deg[f] - radians_to_degrees(yaw_at(f))));
+  }
+  EXPECT_LT(worst_heading, 8.0);
+  EXPECT_LT(worst_knee, 1.0);
+  EXPECT_LT(worst_hip, 1.0);
+  const GaitMetrics m = measure_gait(extracted->clip, events_from_contacts(extracted->clip));
+  EXPECT_NEAR(m.median_step_m, 0.6, 0.02);  // steps measured along the curved path
+}
+
 struct CaptureFigures {
   const char* file;
   double unit_m;
