@@ -1,4 +1,4 @@
-// `fuzzygait learn`: trains a Takagi-Sugeno controller on a dataset by hybrid learning (Jang 1993) and
+// `fuzzygait learn`: trains a Takagi-Sugeno or additive-Mamdani controller on a dataset by hybrid learning (Jang 1993) and
 // writes the trained FLL; `fuzzygait learn-example` writes Jang's benchmarks (initial FLL + datasets).
 #include <CLI/CLI.hpp>
 
@@ -129,7 +129,7 @@ void run_example(const std::string& name, const std::string& out) {
 
 void add_learn_commands(CLI::App& app) {
   auto args = std::make_shared<LearnArguments>();
-  auto* learn = app.add_subcommand("learn", "Train a Takagi-Sugeno controller on a dataset (hybrid learning, Jang 1993)");
+  auto* learn = app.add_subcommand("learn", "Train a Takagi-Sugeno or additive-Mamdani controller on a dataset (hybrid learning, Jang 1993)");
   learn->add_option("--fll", args->fll, "The controller to start from (FLL)")->required();
   learn->add_option("--train", args->train, "Training data (FLD: the inputs, then the output)")->required();
   learn->add_option("--check", args->check, "Checking data (FLD): the epoch with its lowest error is kept");

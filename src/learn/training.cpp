@@ -16,11 +16,11 @@ using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::R
 // The batch least-squares solve of the consequent parameters, with its buffers sized once. Normal
 // equations with an LDLT factorization: the Gram matrix of the 80 columns of Mackey-Glass costs one
 // rank update per epoch (gram.cpp), several times cheaper than a QR of the 500 x 80 matrix, and its
-// error is far below the fit's. A degenerate Gram matrix (a consequent no sample
-// reaches) falls back to a rank-revealing QR, which gives its minimum-norm solution.
+// error is far below the fit's (Mackey-Glass ends at the same RMSEs as numpy's SVD-based lstsq, to 6
+// digits). A degenerate Gram matrix (a consequent no sample reaches, fewer rows than columns) falls back
+// to a rank-revealing QR of the design matrix.
 class LeastSquares {
  public:
-
   LeastSquares(std::size_t rows, std::size_t columns)
       : design_(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(columns)),
         gram_(design_.cols(), design_.cols()),
