@@ -89,7 +89,7 @@ void Gait::plan_step(CharacterState& s) const noexcept {
   // Key poses of this stance: the pelvis moves on at an even pace toward where the landing needs it.
   const double T = step_period_;
   const double now = s.step_time_s;
-  const double t_flat = std::max(style_.double_support_share * T, now + 0.1 * T);
+  const double t_flat = std::max(style_.double_support_share * T, now + (s.steps == 0 ? 0.35 : 0.1) * T);
   const double t_rise = std::max(style_.heel_rise_share * T, t_flat + 0.05 * T);
   const double x0 = s.hip.x, x3 = s.plan.hip.x;
   const double share1 = (t_flat - now) / (T - now), share2 = (t_rise - now) / (T - now);
@@ -226,7 +226,13 @@ CharacterState Gait::start(const StartPose& pose) const {
     for (auto& leg : s.legs) {
       leg.angles = {random.between(limits_.min.hip, limits_.max.hip), random.between(limits_.min.knee, limits_.max.knee),
                     random.between(limits_.min.ankle, limits_.max.ankle), random.between(limits_.min.ball, limits_.max.ball)};
-      // Toes never below the ball line of the sole: a supporting foot rests on heel or ball.
+      // A foot can only stand on its heel or ball: keep the sole between toes well up and toes well down
+      // (turning the ankle, within its limits), and the toes never below the ball.
+      const double pitch = body::sole_pitch(s.trunk_pitch, leg.angles);
+      const double standable = std::clamp(pitch, degrees_to_radians(-50.0), degrees_to_radians(35.0));
+      leg.angles.ankle = std::clamp(leg.angles.ankle + standable - pitch, limits_.min.ankle, limits_.max.ankle);
+      const double rest = standable - body::sole_pitch(s.trunk_pitch, leg.angles);  // what the ankle could not turn
+      leg.angles.knee = std::clamp(leg.angles.knee - rest, limits_.min.knee, limits_.max.knee);
       leg.angles.ball = std::clamp(std::max(leg.angles.ball, -body::sole_pitch(s.trunk_pitch, leg.angles)),
                                    limits_.min.ball, limits_.max.ball);
     }

@@ -44,7 +44,8 @@ void Gait::begin_stance_stage(CharacterState& s, int stage) const noexcept {
   const double surface = surface_under(*terrain_, leg.pivot);
   s.stance_stage = static_cast<std::uint8_t>(stage);
   if (stage == 0) {
-    const double key = std::max(style_.double_support_share * T, now + 0.1 * T);
+    // From an awkward start the foot takes longer to roll flat than after a heel strike.
+    const double key = std::max(style_.double_support_share * T, now + (s.steps == 0 ? 0.35 : 0.1) * T);
     s.stance[kSolePitch] = make_move(ControllerId::kFootRoll, leg.sole_pitch, surface, now, key, kNaN);
     s.stance[kStanceAnkle] = make_move(ControllerId::kAnkleStance, leg.angles.ankle, s.stance_keys[0], now, key, kNaN);
     s.stance[kStanceKnee] = make_move(ControllerId::kKneeStance, leg.angles.knee, s.stance_keys[1], now, key, kNaN);
