@@ -36,6 +36,7 @@ struct Step {
 
 struct Conclusion {
   std::uint32_t output = 0;
+  std::uint32_t first_activated = 0;  // the output's first slot in the workspace's activated list
   std::uint32_t term = 0;  // within the output
   std::uint32_t first_hedge = 0, hedge_count = 0;  // into ControllerData::conclusion_hedges, in application order
 };
@@ -99,6 +100,7 @@ struct ControllerData {
   std::vector<std::uint32_t> supports;
   std::vector<double> positions;
   std::uint32_t input_term_count = 0;
+  bool reads_outputs = false;  // a Function term reads output variables: keep their values in the slots
 
   // Workspace layout, reals: [slots: x, inputs, outputs][input memberships][stack][rule degrees]
   // [activated degrees][aggregate samples][implied samples]; indices: [activated terms][activated implication][counts][order]

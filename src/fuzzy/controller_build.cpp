@@ -46,6 +46,10 @@ class Builder {
       std::vector<expression::ParseError> errors;  // check_engine already proved the formula compiles
       auto program = expression::compile(term.formula, formula_resolver(engine_), errors);
       compiled.program = u32(data_->programs.size());
+      if (program)
+        for (const auto& instruction : program->code)
+          if (instruction.op == expression::Op::Variable && instruction.slot > engine_.inputs.size())
+            data_->reads_outputs = true;
       data_->programs.push_back(program ? std::move(*program) : expression::Program{});
     }
     data_->terms.push_back(compiled);
@@ -209,6 +213,7 @@ class Builder {
       offset += output.activated_capacity;
     }
     data_->activated_total = offset;
+    for (auto& conclusion : data_->conclusions) conclusion.first_activated = data_->outputs[conclusion.output].first_activated;
   }
 
   void choose_method(std::size_t o) {

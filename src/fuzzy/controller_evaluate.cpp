@@ -86,7 +86,8 @@ class Evaluation {
       const auto& input = d_.inputs[i];
       slots_[1 + i] = input.lock_range ? bound(inputs[i], input.minimum, input.maximum) : inputs[i];
     }
-    for (std::size_t o = 0; o < d_.outputs.size(); ++o) slots_[1 + input_count + o] = outputs_[o];
+    if (d_.reads_outputs)
+      for (std::size_t o = 0; o < d_.outputs.size(); ++o) slots_[1 + input_count + o] = outputs_[o];
     for (std::size_t i = 0; i < input_count; ++i) {
       const auto& input = d_.inputs[i];
       const double value = slots_[1 + i];
@@ -151,13 +152,13 @@ class Evaluation {
   // degree in place, so a hedge on one conclusion also reaches the conclusions after it.
   // The entry is always written and only counted when the rule fires: no unpredictable branch.
   void fire(const CompiledRule& rule, double degree, TNorm implication) {
-    const std::uint32_t fired = ops::is_gt(degree, 0.0) ? 1u : 0u;
+    // ops::is_gt(degree, 0.0), which for a number or NaN is exactly degree >= kEpsilon.
+    const std::uint32_t fired = degree >= ops::kEpsilon ? 1u : 0u;
     for (std::uint32_t c = rule.first_conclusion; c < rule.first_conclusion + rule.conclusion_count; ++c) {
       const auto& conclusion = d_.conclusions[c];
       for (std::uint32_t h = 0; h < conclusion.hedge_count; ++h)
         degree = hedge(d_.conclusion_hedges[conclusion.first_hedge + h], degree);
-      const CompiledOutput& output = d_.outputs[conclusion.output];
-      const std::uint32_t k = output.first_activated + counts_[conclusion.output];
+      const std::uint32_t k = conclusion.first_activated + counts_[conclusion.output];
       activated_degrees_[k] = degree;
       activated_terms_[k] = conclusion.term;
       activated_implications_[k] = static_cast<std::uint32_t>(implication);
@@ -298,7 +299,7 @@ class Evaluation {
     }
     if (output.lock_range) result = bound(result, output.minimum, output.maximum);
     outputs_[index] = result;
-    slots_[1 + d_.inputs.size() + index] = result;
+    if (d_.reads_outputs) slots_[1 + d_.inputs.size() + index] = result;
   }
 
   const ControllerData& d_;

@@ -74,7 +74,7 @@ inline double trapezoid(double x, double a, double b, double c, double d) {
   return select(lt(x, a) | gt(x, d), 0.0, v);
 }
 inline double ramp(double x, double start, double end) {
-  const bool rising = ops::is_lt(start, end);
+  const bool rising = lt(start, end);
   const double up = select(ge(x, end), 1.0, (x - start) / (end - start));
   const double down = select(le(x, end), 1.0, (start - x) / (start - end));
   const double v = rising ? select(le(x, start), 0.0, up) : select(ge(x, start), 0.0, down);
