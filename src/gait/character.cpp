@@ -40,7 +40,8 @@ Result<Gait> Gait::build(const WalkSettings& settings, const world::Terrain& ter
   gait.terrain_ = &terrain;
   gait.controllers_ = &controllers;
   gait.style_ = style;
-  auto pick = [](double given, double fallback) { return given > 0.0 ? given : fallback; };
+  // Zero means the style's default; anything else must be a positive number.
+  auto pick = [](double given, double fallback) { return given == 0.0 ? fallback : given; };
   gait.step_length_ = pick(settings.step_length_m, style.step_length_leg_lengths * settings.body.leg_length_m());
   const double tempo = pick(settings.tempo_steps_per_min, style.tempo_steps_per_min);
   gait.knee_lift_ = pick(settings.knee_lift, style.knee_lift);
@@ -57,6 +58,10 @@ Result<Gait> Gait::build(const WalkSettings& settings, const world::Terrain& ter
   if (!problems.empty()) return problems;
   gait.limits_ = limits.value();
   gait.step_period_ = 60.0 / tempo;
+  // Double support shrinks as the walk gets faster: stance 62 % of the stride slow, 56 % very fast
+  // (Schwartz 2008); the style's share holds at the style's tempo.
+  gait.style_.double_support_share =
+      std::clamp(style.double_support_share * style.tempo_steps_per_min / tempo, 0.1, 0.36);
   return gait;
 }
 
