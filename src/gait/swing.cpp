@@ -26,27 +26,38 @@ Vec2 lerp(Vec2 a, Vec2 b, double t) { return a + (b - a) * t; }
 // The lift needed above the straight path so that heel, ball and toe stay toe_clearance over the ground,
 // for a foot pitched between its lift-off and landing pitch.
 double Gait::lift_for_clearance(const CharacterState& s) const noexcept {
-  double needed = degrees_to_radians(0.0);
-  const double level = s.target.surface_angle_rad;
-  for (int i = 1; i < kPathSamples; ++i) {
-    const double p = static_cast<double>(i) / kPathSamples;
-    if (p > 0.97) break;
-    const Vec2 base = lerp(s.swing_from, s.swing_to, p);
-    const double pitch = p < 0.5 ? s.swing_value[kSwingPitch] + (level - s.swing_value[kSwingPitch]) * (2.0 * p) : level;
-    // The foot's points relative to the ankle at that pitch (toes in line with the sole).
-    const Vec2 d{std::cos(pitch), std::sin(pitch)}, n{-std::sin(pitch), std::cos(pitch)};
-    const Vec2 sole = n * (-body_.ankle_height_m);
-    const std::array<Vec2, 3> points{sole - d * body_.heel_back_m, sole + d * body_.ball_forward_m,
-                                     sole + d * (body_.ball_forward_m + body_.toe_m)};
-    double need = -1e9;
-    for (const Vec2 q : points) {
-      const double x = base.x + q.x;
-      const double ground = std::max({terrain_->height_at(x), terrain_->height_at(x + 0.03), terrain_->height_at(x - 0.03)});
-      need = std::max(need, ground + toe_clearance_ - (base.y + q.y));
+  double lift = 0.0;
+  for (int pass = 0; pass < 2; ++pass) {
+    double needed = 0.0;
+    for (int i = 1; i < kPathSamples; ++i) {
+      const double p = static_cast<double>(i) / kPathSamples;
+      if (p > 0.97) break;
+      // Where the foot will be, and how it will be pitched: the shank from the hip expected then, the
+      // ankle on its way from toe off to neutral and on to contact.
+      Vec2 ankle = lerp(s.swing_from, s.swing_to, p);
+      ankle.y += lift * lift_share(p);
+      const Vec2 hip = lerp(s.hip, s.plan.hip, p);
+      const auto ik = body::solve_leg_ik(body_, hip, s.trunk_pitch, ankle, 0.0, 0.0);
+      const double ankle_angle = p < 0.6 ? s.swing_value[kSwingAnkle] * (1.0 - p / 0.6)
+                                         : s.plan.lead.ankle * (p - 0.6) / 0.4;
+      const double pitch = body::shank_angle(s.trunk_pitch, ik.angles) + ankle_angle;
+      const Vec2 d{std::cos(pitch), std::sin(pitch)}, n{-std::sin(pitch), std::cos(pitch)};
+      const Vec2 sole = n * (-body_.ankle_height_m);
+      const std::array<Vec2, 3> points{sole - d * body_.heel_back_m, sole + d * body_.ball_forward_m,
+                                       sole + d * (body_.ball_forward_m + body_.toe_m)};
+      const Vec2 base = lerp(s.swing_from, s.swing_to, p);
+      double need = -1e9;
+      for (const Vec2 q : points) {
+        const double x = base.x + q.x;
+        const double ground =
+            std::max({terrain_->height_at(x), terrain_->height_at(x + 0.03), terrain_->height_at(x - 0.03)});
+        need = std::max(need, ground + toe_clearance_ - (base.y + q.y));
+      }
+      needed = std::max(needed, need / std::max(lift_share(p), 0.15));
     }
-    needed = std::max(needed, need / std::max(lift_share(p), 0.15));
+    lift = std::max(lift, needed);
   }
-  return needed;
+  return lift;
 }
 
 void Gait::begin_swing_stage(CharacterState& s, int dof, int stage) const noexcept {
@@ -67,11 +78,11 @@ void Gait::begin_swing_stage(CharacterState& s, int dof, int stage) const noexce
       m = stage == 0 ? make_move(ControllerId::kKneeLift, value(kSwingLift), s.swing_lift_peak, now, t_lift, kNaN)
                      : make_move(ControllerId::kKneeReach, value(kSwingLift), 0.0, now, T, kNaN);
       break;
-    case kSwingPitch:
-      m = stage == 0 ? make_move(ControllerId::kAnkleSwing, value(kSwingPitch),
-                                 s.target.surface_angle_rad + degrees_to_radians(style_.swing_sole_toes_up_deg), now,
-                                 t_pitch, kNaN)
-                     : make_move(ControllerId::kAnkleSwing, value(kSwingPitch), s.plan.lead_sole_pitch, now, T, kNaN);
+    case kSwingAnkle:
+      // About neutral by mid swing (Winter), then the contact angle.
+      m = stage == 0 ? make_move(ControllerId::kAnkleSwing, value(kSwingAnkle),
+                                 degrees_to_radians(style_.swing_sole_toes_up_deg), now, t_pitch, kNaN)
+                     : make_move(ControllerId::kAnkleSwing, value(kSwingAnkle), s.plan.lead.ankle, now, T, kNaN);
       break;
     default:
       m = stage == 0 ? make_move(ControllerId::kBallSwing, s.legs[1 - s.lead].angles.ball, 0.0, now, t_ball, kNaN)
@@ -90,7 +101,7 @@ void Gait::begin_swing(CharacterState& s) const noexcept {
   s.swing_to = s.target.landing == LandingPoint::kHeel
                    ? body::ankle_from_heel(body_, {s.target.point.x, s.target.point.y - kLandingAimM}, s.plan.lead_sole_pitch)
                    : body::ankle_from_ball(body_, {s.target.point.x, s.target.point.y - kLandingAimM}, s.plan.lead_sole_pitch);
-  s.swing_value = {0.0, 0.0, body::sole_pitch(s.trunk_pitch, leg.angles)};
+  s.swing_value = {0.0, 0.0, leg.angles.ankle};
   const double style_lift = 0.03 * body_.leg_length_m() * knee_lift_;
   s.swing_lift_peak = std::max(style_lift, lift_for_clearance(s));
   for (int dof = 0; dof < 4; ++dof) begin_swing_stage(s, dof, 0);
@@ -101,8 +112,9 @@ void Gait::place_swing_leg(CharacterState& s) const noexcept {
   const double progress = s.swing_value[kSwingProgress];
   Vec2 ankle = lerp(s.swing_from, s.swing_to, progress);
   ankle.y += s.swing_value[kSwingLift];
-  const auto ik = body::solve_leg_ik(body_, s.hip, s.trunk_pitch, ankle, s.swing_value[kSwingPitch], leg.angles.ball);
-  leg.angles = body::clamp_to_limits(ik.angles, limits_);
+  auto angles = body::solve_leg_ik(body_, s.hip, s.trunk_pitch, ankle, 0.0, leg.angles.ball).angles;
+  angles.ankle = s.swing_value[kSwingAnkle];
+  leg.angles = body::clamp_to_limits(angles, limits_);
 }
 
 void Gait::advance_swing(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept {

@@ -60,8 +60,8 @@ struct LegState {
 
 enum StanceDof : std::uint8_t { kSolePitch = 0, kStanceAnkle = 1, kStanceKnee = 2 };
 // The swing foot travels a path from where it left the ground to its footstep: progress along it (the hip
-// controller), a lift above the straight line (knee lift up, knee reach down), the sole's pitch and the toes.
-enum SwingDof : std::uint8_t { kSwingProgress = 0, kSwingLift = 1, kSwingPitch = 2, kSwingBall = 3 };
+// controller), a lift above the straight line (knee lift up, knee reach down), the ankle and the toes.
+enum SwingDof : std::uint8_t { kSwingProgress = 0, kSwingLift = 1, kSwingAnkle = 2, kSwingBall = 3 };
 
 struct CharacterState {
   double time_s = 0.0;
@@ -81,7 +81,7 @@ struct CharacterState {
   std::array<double, 4> stance_keys{};  // ankle, knee at the end of loading; ankle, knee at heel rise
   std::array<Move, 3> stance;  // StanceDof
   std::array<Move, 4> swing;   // SwingDof
-  std::array<double, 3> swing_value{};  // progress (0..1), lift (m), sole pitch (rad)
+  std::array<double, 3> swing_value{};  // progress (0..1), lift (m), ankle (rad)
   Vec2 swing_from, swing_to;   // the swing ankle's path ends, world
   double swing_lift_peak = 0.0;  // m: the lift that keeps toe_clearance over the ground on the way
   Move trail_rise;             // pre-swing: the trailing heel rises toward toe off
