@@ -2,6 +2,7 @@
 // motion.csv within 2 degrees on every frame. Needs `blender` on PATH (Debian package blender, not in the
 // project's packages: it is large); reported as skipped, not passed, without it.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -41,7 +42,8 @@ class BlenderImport : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     if (!blender_available()) return;
-    folder_ = fs::temp_directory_path() / "fuzzygait_test_blender";
+    // One folder per process: CTest runs each test in its own process, possibly at the same time.
+    folder_ = fs::temp_directory_path() / ("fuzzygait_test_blender_" + std::to_string(::getpid()));
     fs::remove_all(folder_);
     const auto walk = testing::run_cli("walk --steps 4 --out " + folder_.string());
     ASSERT_EQ(walk.exit_code, 0) << walk.err;

@@ -2,7 +2,9 @@
 // back to the same controller.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "fuzzygait/fuzzy/fll.hpp"
@@ -39,19 +41,41 @@ TEST(ViewerModel, WalksWithTheDefaultControllers) {
   EXPECT_GE(model.terrain_vertices().size(), 2u);
 }
 
+double max_angle_difference(const motion::Clip& a, const motion::Clip& b) {
+  double worst = 0.0;
+  const std::size_t n = std::min(a.frames.size(), b.frames.size());
+  for (std::size_t i = 0; i < n; ++i)
+    for (int side : {motion::kLeft, motion::kRight}) {
+      const auto &p = a.frames[i].legs[side], &q = b.frames[i].legs[side];
+      worst = std::max({worst, std::abs(p.hip_deg - q.hip_deg), std::abs(p.knee_deg - q.knee_deg),
+                        std::abs(p.ankle_deg - q.ankle_deg)});
+    }
+  return worst;
+}
+
 TEST(ViewerModel, TuningAMembershipFunctionChangesTheWalk) {
   auto model = default_model();
   const motion::Clip before = model.clip();
-  // knee_lift: its input term "center" peaks later along the move: the knee folds with a different timing.
-  const auto id = gait::ControllerId::kKneeLift;
+  // knee_reach (terminal swing: the knee extends to contact): its input term "center" begins later along
+  // the move, as dragging its left point would do; the knee's timing into contact changes.
+  const auto id = gait::ControllerId::kKneeReach;
   const auto& terms = model.controllers().engines[static_cast<std::size_t>(id)].inputs[0].terms;
-  std::size_t centre = terms.size();
+  std::size_t end = terms.size();
   for (std::size_t t = 0; t < terms.size(); ++t)
-    if (terms[t].parameters.size() == 3) centre = t;
-  ASSERT_LT(centre, terms.size());
-  ASSERT_TRUE(model.set_term_parameter(id, false, centre, 1, terms[centre].parameters[1] + 0.3));
+    if (terms[t].name == "center") end = t;
+  ASSERT_LT(end, terms.size());
+  const double was = terms[end].parameters[0];
+  ASSERT_TRUE(model.set_term_parameter(id, false, end, 0, was + 0.2));
+  EXPECT_DOUBLE_EQ(model.controllers().engines[static_cast<std::size_t>(id)].inputs[0].terms[end].parameters[0],
+                   was + 0.2);
   ASSERT_TRUE(model.rebuild().empty()) << to_string(model.problems());
-  EXPECT_GT(max_knee_difference(before, model.clip()), 0.5);
+  const double changed = max_angle_difference(before, model.clip());
+  std::printf("largest joint-angle change after the edit: %.2f deg\n", changed);
+  EXPECT_GT(changed, 2.0);
+  // Undoing the edit gives the first walk back exactly.
+  ASSERT_TRUE(model.set_term_parameter(id, false, end, 0, was));
+  ASSERT_TRUE(model.rebuild().empty());
+  EXPECT_EQ(max_angle_difference(before, model.clip()), 0.0);
 }
 
 TEST(ViewerModel, SavedControllersReadBackToTheSameControllers) {
