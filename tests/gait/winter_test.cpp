@@ -42,11 +42,15 @@ TEST(Winter, DefaultAdultWalkMatchesTheReferenceStride) {
 }
 
 TEST(GaitFacts, StanceShareFallsAsTheWalkGetsFaster) {
+  // Walkers go faster with longer steps and a quicker cadence together (Schwartz 2008: s/L 0.64 slow,
+  // 0.85 fast).
   auto slow = adult(), fast = adult();
-  slow.tempo = 90.0;
-  fast.tempo = 130.0;
+  slow.tempo = 95.0;
+  slow.step_leg_lengths = 0.56;
+  fast.tempo = 125.0;
+  fast.step_leg_lengths = 0.8;
   const auto a = run_and_judge(slow), b = run_and_judge(fast);
-  EXPECT_GT(a.gait.stance_fraction[0], b.gait.stance_fraction[0]);
+  EXPECT_GT(a.gait.stance_fraction[0], b.gait.stance_fraction[0] + 0.03);
   EXPECT_GT(b.gait.speed_m_per_s, a.gait.speed_m_per_s);
 }
 
