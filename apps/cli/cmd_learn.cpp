@@ -4,10 +4,8 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include "cli_errors.hpp"
 #include "commands.hpp"
@@ -16,6 +14,7 @@
 #include "fuzzygait/learn/benchmarks.hpp"
 #include "fuzzygait/learn/engine_network.hpp"
 #include "fuzzygait/learn/training.hpp"
+#include "fuzzygait/motion/text_file.hpp"
 
 namespace fuzzygait::cli {
 namespace {
@@ -28,14 +27,13 @@ struct LearnArguments {
   std::size_t every = 1;
 };
 
+// A missing file is a usage error (exit 2); motion::read_text_file does the bounded whole-file read.
 std::string read_text(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw UsageError(path + ": no such file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw UsageError(path + ": cannot open for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  auto text = motion::read_text_file(path);
+  if (!text) throw UsageError(text.errors().front().to_string());
+  return std::move(text).value();
 }
 
 learn::Dataset load_dataset(const std::string& path, std::size_t inputs) {

@@ -11,6 +11,15 @@
 namespace fuzzygait::learn {
 namespace {
 
+Network genfis1_network(const Dataset& data) { return Network::build(grid_partition(data, 2)).value(); }
+
+TrainingOptions epochs_and_step(std::size_t epochs, double step_size) {
+  TrainingOptions options;
+  options.epochs = epochs;
+  options.step_size = step_size;
+  return options;
+}
+
 TEST(LeastSquares, SincAfterTheFirstSolveMatchesTheReference) {
   const auto data = sinc_example();
   auto network = Network::build(grid_partition(data.training, 4)).value();
@@ -27,7 +36,7 @@ TEST(LeastSquares, RecoversAConsequentExactlyWhenTheDataIsLinear) {
       const double x[] = {a, b};
       data.add_row(x, 3.0 * a - 2.0 * b + 0.5);
     }
-  auto network = Network::build(grid_partition(data, 2)).value();
+  auto network = genfis1_network(data);
   EXPECT_LT(solve_consequents(network, data), 1e-12);
   const auto c = network.consequent_parameters();
   for (std::size_t k = 0; k < 4; ++k) {  // every rule's consequent is the plane itself
@@ -67,10 +76,8 @@ TEST(StepSizeRule, GrowsAfterFourDecreasesAndShrinksAfterTwoUpDownAlternations) 
 
 TEST(HybridTrainer, KeepsTheEpochWithTheLowestCheckingError) {
   const auto data = three_input_example();
-  auto network = Network::build(grid_partition(data.training, 2)).value();
-  TrainingOptions options;
-  options.epochs = 40;
-  options.step_size = 0.1;
+  auto network = genfis1_network(data.training);
+  const auto options = epochs_and_step(40, 0.1);
   const auto summary = train(network, data.training, &data.checking, options).value();
   ASSERT_EQ(summary.epochs.size(), 40u);
   double lowest = INFINITY;
@@ -88,10 +95,8 @@ TEST(HybridTrainer, KeepsTheEpochWithTheLowestCheckingError) {
 
 TEST(HybridTrainer, StopsAtTheErrorGoal) {
   const auto data = three_input_example();
-  auto network = Network::build(grid_partition(data.training, 2)).value();
-  TrainingOptions options;
-  options.epochs = 500;
-  options.step_size = 1.0;
+  auto network = genfis1_network(data.training);
+  auto options = epochs_and_step(500, 1.0);
   options.error_goal = 0.05;
   std::size_t reports = 0;
   const auto summary = train(network, data.training, nullptr, options, [&](const EpochReport&) { ++reports; }).value();
@@ -105,11 +110,8 @@ TEST(HybridTrainer, StopsAtTheErrorGoal) {
 
 TEST(HybridTrainer, KeepsTheControllerReadable) {
   const auto data = three_input_example();
-  auto network = Network::build(grid_partition(data.training, 2)).value();
-  TrainingOptions options;
-  options.epochs = 100;
-  options.step_size = 1.0;
-  ASSERT_TRUE(train(network, data.training, &data.checking, options).ok());
+  auto network = genfis1_network(data.training);
+  ASSERT_TRUE(train(network, data.training, &data.checking, epochs_and_step(100, 1.0)).ok());
   for (const auto& input : network.describe().inputs) {
     const auto& low = input.terms[0].parameters;
     const auto& high = input.terms[1].parameters;
@@ -125,7 +127,7 @@ TEST(HybridTrainer, KeepsTheControllerReadable) {
 
 TEST(HybridTrainer, RejectsDataOfTheWrongShape) {
   const auto data = three_input_example();
-  auto network = Network::build(grid_partition(sinc_example().training, 2)).value();
+  auto network = genfis1_network(sinc_example().training);
   const auto trainer = HybridTrainer::create(network, data.training, &data.checking, {});
   ASSERT_FALSE(trainer.ok());
   EXPECT_EQ(trainer.errors().size(), 2u);
@@ -136,23 +138,18 @@ TEST(HybridTrainer, RejectsDataOfTheWrongShape) {
 // training and 1.1 % on checking (Jang: 0.043 % and 1.066 %).
 TEST(JangExamples, ThreeInputFunction) {
   const auto data = three_input_example();
-  auto network = Network::build(grid_partition(data.training, 2)).value();
+  auto network = genfis1_network(data.training);
   EXPECT_EQ(network.parameters().size(), 50u);
-  TrainingOptions options;
-  options.epochs = 100;
-  options.step_size = 1.0;
-  ASSERT_TRUE(train(network, data.training, &data.checking, options).ok());
+  ASSERT_TRUE(train(network, data.training, &data.checking, epochs_and_step(100, 1.0)).ok());
   EXPECT_LE(average_percentage_error(predict(network, data.training), data.training.targets), 0.05);
   EXPECT_LE(average_percentage_error(predict(network, data.checking), data.checking.targets), 1.1);
 }
 
 TEST(JangExamples, MackeyGlassShort) {
   const auto data = mackey_glass_example();
-  auto network = Network::build(grid_partition(data.training, 2)).value();
+  auto network = genfis1_network(data.training);
   EXPECT_EQ(network.parameters().size(), 104u);
-  TrainingOptions options;
-  options.epochs = 50;
-  const auto summary = train(network, data.training, &data.checking, options).value();
+  const auto summary = train(network, data.training, &data.checking, epochs_and_step(50, 0.01)).value();
   // 50 epochs here give 0.00163 / 0.00152, about Jang's 500-epoch figures (0.0016 / 0.0015).
   EXPECT_LT(summary.best_training_rmse, 0.0018);
   EXPECT_LT(summary.best_checking_rmse, 0.0017);
