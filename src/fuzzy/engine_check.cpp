@@ -61,7 +61,8 @@ class Checker {
     if (term.type == TermType::Function) {
       std::vector<expression::ParseError> errors;
       expression::compile(term.formula, formula_resolver(engine_), errors);
-      for (const auto& e : errors) error(term.line, 0, what + ": in formula `" + term.formula + "` at character " +
+      const std::string shown = term.formula.size() > 80 ? term.formula.substr(0, 77) + "..." : term.formula;
+      for (const auto& e : errors) error(term.line, 0, what + ": in formula `" + shown + "` at character " +
                                                            std::to_string(e.column) + ": " + e.message);
       return;
     }

@@ -59,12 +59,13 @@ class Reader {
       if (end - start > kMaxLineLength) {
         error(line_number, kMaxLineLength + 1, "line too long (at most " + std::to_string(kMaxLineLength) +
                                                    " characters)");
+        skipped_line_ = true;
       } else {
         read_line(text_.substr(start, end - start), line_number);
       }
       start = end + 1;
     }
-    if (!seen_engine_)
+    if (!seen_engine_ && !skipped_line_)  // a skipped line may have held it
       error(1, 1, "expected `Engine: NAME` to begin the file, found " +
                       std::string(text_.find_first_not_of(" \t\r\n") == std::string_view::npos ? "an empty file"
                                                                                              : "no engine"));
@@ -93,6 +94,7 @@ class Reader {
       const auto c = static_cast<unsigned char>(raw[i]);
       if ((c < 0x20 && c != '\t') || c == 0x7f) {
         error(line, i + 1, "unexpected control character (code " + std::to_string(c) + "); FLL is text");
+        skipped_line_ = true;
         return;
       }
     }
@@ -471,6 +473,7 @@ class Reader {
   std::string_view text_;
   std::string_view file_;
   bool seen_engine_ = false;
+  bool skipped_line_ = false;
   Engine engine_;
   Section section_ = Section::None;
   Diagnostics diagnostics_;
