@@ -1,5 +1,6 @@
 // The artist's commands through the real binary: outputs, exit statuses and messages.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -17,7 +18,8 @@ using testing::run_cli;
 class ArtistCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    folder_ = testing::write_synthetic_walk_folder("fuzzygait_test_cli_walk");
+    // One folder per process: CTest runs these tests in parallel processes.
+    folder_ = testing::write_synthetic_walk_folder("fuzzygait_test_cli_walk_" + std::to_string(::getpid()));
     ASSERT_FALSE(folder_.empty());
   }
   void TearDown() override { fs::remove_all(folder_); }
@@ -66,7 +68,7 @@ TEST_F(ArtistCli, PlotCurvesErrors) {
 
 TEST_F(ArtistCli, PlotCurvesNeedsAStride) {
   fs::remove_all(folder_);
-  folder_ = testing::write_synthetic_walk_folder("fuzzygait_test_cli_short", 0.3);
+  folder_ = testing::write_synthetic_walk_folder("fuzzygait_test_cli_short_" + std::to_string(::getpid()), 0.3);
   const auto result = run_cli("plot curves " + folder_.string() + " --out " + out("c.png").string());
   EXPECT_EQ(result.exit_code, 1);
   EXPECT_NE(result.err.find("no complete stride"), std::string::npos) << result.err;
@@ -118,6 +120,18 @@ TEST_F(ArtistCli, RenderVideoMp4) {
   const auto probe = testing::run_command("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
                                           "stream=nb_read_frames,width,height -of csv=p=0 " + out("walk.mp4").string());
   EXPECT_EQ(probe.out, "320,240,31\n");  // 3 s at 10 frames per second, first and last included
+}
+
+TEST_F(ArtistCli, RenderVideoShowsProgressOnATerminal) {
+  if (std::system("ffmpeg -version >/dev/null 2>&1") != 0) GTEST_SKIP() << "ffmpeg is not on PATH";
+  if (std::system("command -v script >/dev/null 2>&1") != 0) GTEST_SKIP() << "script (util-linux) is not on PATH";
+  // script(1) gives the command a pseudo-terminal, as a user's shell would.
+  const auto result = testing::run_command("script -qec \"" + testing::cli_path() + " render " + folder_.string() +
+                                           " --out " + out("tty.mp4").string() +
+                                           " --fps 10 --width 160 --height 120\" /dev/null");
+  ASSERT_EQ(result.exit_code, 0) << result.out << result.err;
+  EXPECT_NE(result.out.find("31/31 (100%)"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find('\r'), std::string::npos);
 }
 
 TEST_F(ArtistCli, RenderErrors) {
