@@ -19,6 +19,14 @@ bool depends_on_other_variables(fuzzy::TermType type) {
   return type == fuzzy::TermType::Linear || type == fuzzy::TermType::Function;
 }
 
+// Takagi-Sugeno consequents (Constant, Linear, Function) are values, not membership functions over the
+// output: an output made only of them gets no membership panel (its control curve shows what it does).
+bool has_membership_functions(const fuzzy::Variable& variable) {
+  for (const auto& term : variable.terms)
+    if (!depends_on_other_variables(term.type) && term.type != fuzzy::TermType::Constant) return true;
+  return false;
+}
+
 // Distinct, readable colours for up to eight terms; they repeat after that.
 Rgb term_colour(std::size_t index) {
   static constexpr Rgb kColours[] = {{0.12, 0.38, 0.75}, {0.85, 0.33, 0.10}, {0.20, 0.60, 0.25}, {0.60, 0.25, 0.65},
@@ -150,7 +158,8 @@ Figure controller_figure(const fuzzy::Engine& engine, const fuzzy::Controller& c
   Figure figure;
   figure.title = title;
   for (const auto& input : engine.inputs) figure.panels.push_back(terms_panel(input, false));
-  for (const auto& output : engine.outputs) figure.panels.push_back(terms_panel(output, true));
+  for (const auto& output : engine.outputs)
+    if (has_membership_functions(output)) figure.panels.push_back(terms_panel(output, true));
   for (std::size_t o = 0; o < engine.outputs.size() && !engine.inputs.empty(); ++o) {
     figure.panels.push_back(engine.inputs.size() == 1 ? control_curve_panel(engine, controller, o)
                                                       : control_surface_panel(engine, controller, o));

@@ -128,6 +128,34 @@ TEST(ControlSurface, TwoInputControllerGivesAFullGrid) {
   EXPECT_TRUE(figure.panels.back().heatmap.has_value());
 }
 
+TEST(ControllerFigure, TakagiSugenoConsequentsGetNoMembershipPanel) {
+  const auto built = build(R"(Engine: ts
+InputVariable: x
+  range: 0 1
+  term: low Ramp 1 0
+  term: high Ramp 0 1
+OutputVariable: y
+  range: 0 10
+  aggregation: none
+  defuzzifier: WeightedAverage TakagiSugeno
+  default: nan
+  term: small Constant 1
+  term: big Linear 5 2
+RuleBlock: r
+  conjunction: none
+  implication: none
+  activation: General
+  rule: if x is low then y is small
+  rule: if x is high then y is big
+)");
+  const Figure figure = controller_figure(built.engine, built.controller, "ts");
+  ASSERT_EQ(figure.panels.size(), 2u);  // input terms, control curve
+  EXPECT_EQ(figure.panels[1].y_label, "y");
+  const auto& y = figure.panels[1].series[0].y;
+  EXPECT_NEAR(y.front(), 1.0, 1e-9);      // low only: the constant
+  EXPECT_NEAR(y.back(), 5.0 + 2.0, 1e-9);  // high only: 5 x + 2 at x = 1
+}
+
 TEST(ControllerFigure, TermsThenControlCurve) {
   const auto built = build(kEaseInOut);
   const Figure figure = controller_figure(built.engine, built.controller, "ease");
