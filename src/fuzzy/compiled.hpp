@@ -39,6 +39,9 @@ struct Conclusion {
   std::uint32_t first_activated = 0;  // the output's first slot in the workspace's activated list
   std::uint32_t term = 0;  // within the output
   std::uint32_t first_hedge = 0, hedge_count = 0;  // into ControllerData::conclusion_hedges, in application order
+  // Direct evaluation (ControllerData::direct): what a fired degree w adds to the output's two sums,
+  // w * moment and w * area (additive: the term's first moment and area; Takagi-Sugeno constant: z and 1).
+  double moment = 0.0, area = 0.0;
 };
 
 struct CompiledRule {
@@ -101,12 +104,17 @@ struct ControllerData {
   std::vector<double> positions;
   std::uint32_t input_term_count = 0;
   bool reads_outputs = false;  // a Function term reads output variables: keep their values in the slots
+  // Every output is additive or a weighted average/sum of constants, every block General, and no rule reads
+  // an output: then each fired conclusion adds straight into two sums per output, in firing order (the
+  // order fuzzylite sums in), with no list of activated terms.
+  bool direct = false;
 
   // Workspace layout, reals: [slots: x, inputs, outputs][input memberships][stack][rule degrees]
-  // [activated degrees][aggregate samples][implied samples]; indices: [activated terms][activated implication][counts][order]
+  // [activated degrees][aggregate samples][implied samples][direct sums]; indices: [activated terms][activated implication][counts][order]
   std::uint32_t slot_count = 0, stack_depth = 0, max_block_rules = 0, activated_total = 0, max_resolution = 0;
   std::uint32_t real_count() const {
-    return slot_count + input_term_count + stack_depth + max_block_rules + activated_total + 2 * max_resolution;
+    return slot_count + input_term_count + stack_depth + max_block_rules + activated_total + 2 * max_resolution +
+           2 * static_cast<std::uint32_t>(outputs.size());
   }
   std::uint32_t index_count() const {
     return 2 * activated_total + static_cast<std::uint32_t>(outputs.size()) + max_block_rules;

@@ -31,6 +31,7 @@ class Builder {
     add_output_terms();
     add_rules();
     for (std::size_t o = 0; o < engine_.outputs.size(); ++o) choose_method(o);
+    decide_direct();
     return data_;
   }
 
@@ -235,6 +236,27 @@ class Builder {
       add_table(output, source);
       data_->max_resolution = std::max(data_->max_resolution, output.resolution);
     }
+  }
+
+  void decide_direct() {
+    bool direct = true;
+    for (const auto& block : data_->blocks)
+      direct = direct && (block.activation.type == ActivationType::None || block.activation.type == ActivationType::General);
+    for (const auto& step : data_->steps) direct = direct && step.kind != Step::Kind::OutputTerm;
+    for (auto& conclusion : data_->conclusions) {
+      const auto& output = data_->outputs[conclusion.output];
+      if (output.method == OutputMethod::ExactAdditive || output.method == OutputMethod::SampledAdditive) {
+        conclusion.area = data_->sums[output.first_sum + 2 * conclusion.term];
+        conclusion.moment = data_->sums[output.first_sum + 2 * conclusion.term + 1];
+      } else if (output.method == OutputMethod::Weighted &&
+                 data_->terms[output.first_term + conclusion.term].type == TermType::Constant) {
+        conclusion.area = 1.0;
+        conclusion.moment = data_->parameters[data_->terms[output.first_term + conclusion.term].first_parameter];
+      } else {
+        direct = false;
+      }
+    }
+    data_->direct = direct;
   }
 
   double sample_x(const detail::CompiledOutput& output, std::uint32_t k) const {

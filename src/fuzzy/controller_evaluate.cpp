@@ -50,6 +50,7 @@ class Evaluation {
     rule_degrees_ = stack_ + d.stack_depth;
     activated_degrees_ = rule_degrees_ + d.max_block_rules;
     samples_ = activated_degrees_ + d.activated_total;
+    direct_sums_ = samples_ + 2 * d.max_resolution;
     std::uint32_t* i = indices.data();
     activated_terms_ = i;
     activated_implications_ = activated_terms_ + d.activated_total;
@@ -58,6 +59,7 @@ class Evaluation {
   }
 
   void run(std::span<const double> inputs) {
+    if (d_.direct) return run_direct(inputs);
     load_inputs(inputs);
     for (std::size_t o = 0; o < d_.outputs.size(); ++o) counts_[o] = 0;
     for (const auto& block : d_.blocks) activate(block);
@@ -65,6 +67,44 @@ class Evaluation {
   }
 
  private:
+  void run_direct(std::span<const double> inputs) {
+    load_inputs(inputs);
+    const std::size_t output_count = d_.outputs.size();
+    for (std::size_t o = 0; o < output_count; ++o) {
+      counts_[o] = 0;
+      direct_sums_[2 * o] = direct_sums_[2 * o + 1] = 0.0;
+    }
+    for (const auto& block : d_.blocks) {
+      for (std::uint32_t r = block.first_rule; r < block.first_rule + block.rule_count; ++r) {
+        const CompiledRule& rule = d_.rules[r];
+        double degree = activation_degree(rule, block);
+        const bool fired = degree >= ops::kEpsilon;  // ops::is_gt(degree, 0.0), as in fire()
+        for (std::uint32_t c = rule.first_conclusion; c < rule.first_conclusion + rule.conclusion_count; ++c) {
+          const auto& conclusion = d_.conclusions[c];
+          for (std::uint32_t h = 0; h < conclusion.hedge_count; ++h)
+            degree = hedge(d_.conclusion_hedges[conclusion.first_hedge + h], degree);
+          double* sums = direct_sums_ + 2 * conclusion.output;
+          sums[0] += fired ? degree * conclusion.moment : 0.0;
+          sums[1] += fired ? degree * conclusion.area : 0.0;
+          counts_[conclusion.output] += fired ? 1u : 0u;
+        }
+      }
+    }
+    for (std::size_t o = 0; o < output_count; ++o) {
+      const CompiledOutput& output = d_.outputs[o];
+      if (!output.enabled) continue;
+      double result;
+      if (counts_[o] > 0) {
+        result = output.defuzzifier == DefuzzifierType::WeightedSum ? direct_sums_[2 * o]
+                                                                     : direct_sums_[2 * o] / direct_sums_[2 * o + 1];
+      } else {
+        result = output.lock_previous && std::isfinite(outputs_[o]) ? outputs_[o] : output.default_value;
+      }
+      if (output.lock_range) result = bound(result, output.minimum, output.maximum);
+      outputs_[o] = result;
+    }
+  }
+
   double term_value(const CompiledTerm& term, double x) {
     const std::span<const double> p(d_.parameters.data() + term.first_parameter, term.parameter_count);
     if (term.type == TermType::Function) {
@@ -310,6 +350,7 @@ class Evaluation {
   double* rule_degrees_ = nullptr;
   double* activated_degrees_ = nullptr;
   double* samples_ = nullptr;
+  double* direct_sums_ = nullptr;
   std::uint32_t* activated_terms_ = nullptr;
   std::uint32_t* activated_implications_ = nullptr;
   std::uint32_t* counts_ = nullptr;
