@@ -27,6 +27,8 @@
 namespace fuzzygait::cli {
 namespace {
 
+constexpr double kMaxWalkFrames = 2'000'000;  // an hour at 60 fps is 216,000
+
 struct WalkOptions {
   std::string terrain = "flat";
   std::string scene;
@@ -139,6 +141,13 @@ void run_walk(const WalkOptions& o, bool terrain_given) {
   auto gait = gait::Gait::build(settings, terrain.value(), controllers);
   if (!gait) throw UsageError(to_string(gait.errors()));
 
+  // A walk is kept in memory and written out whole: refuse one that would not fit.
+  const double frames = static_cast<double>(o.steps) * gait->step_period_s() * o.fps * 1.1 + 10.0;
+  if (frames > kMaxWalkFrames) {
+    throw UsageError("--steps " + std::to_string(o.steps) + " at --fps " + std::to_string(o.fps) + " would make about " +
+                     std::to_string(static_cast<long long>(frames)) + " frames (at most " +
+                     std::to_string(static_cast<long long>(kMaxWalkFrames)) + "): lower --steps or --fps");
+  }
   const bool show_progress = ::isatty(STDERR_FILENO) != 0;
   gait::WalkRun run{o.steps, o.fps, start};
   auto walk = gait::simulate_walk(gait.value(), run, [&](int done, int total) {

@@ -30,6 +30,10 @@ double alpha_metric(const Move& m, double angle) {
 
 }  // namespace
 
+double move_metric(const Move& m, double value) noexcept {
+  return m.controller == ControllerId::kHipSwing ? delta_metric(m, value) : alpha_metric(m, value);
+}
+
 Move Gait::make_move(ControllerId id, double from, double to, double now, double key_time,
                      double split) const noexcept {
   Move m;
@@ -58,7 +62,7 @@ Move Gait::make_move(ControllerId id, double from, double to, double now, double
 double Gait::advance_move(const Move& m, double angle, ControllerSet::Workspace& ws, double dt) const noexcept {
   const double remaining = m.to - angle;
   if (remaining == 0.0) return angle;
-  const double metric = m.controller == ControllerId::kHipSwing ? delta_metric(m, angle) : alpha_metric(m, angle);
+  const double metric = move_metric(m, angle);
   const double step = controllers_->speed(m.controller, metric, ws) * m.rate * dt;
   // Toward the key value and never past it: "stay" once there.
   if (step >= std::abs(remaining)) return m.to;

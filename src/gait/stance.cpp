@@ -111,17 +111,23 @@ void Gait::solve_trail(CharacterState& s) const noexcept {
   const double surface = surface_under(*terrain_, leg.pivot);
   const double reach = body_.thigh_m + body_.shank_m;
   auto ankle_at = [&](double pitch) { return body::ankle_from_ball(body_, leg.pivot, pitch); };
+  // Squared distances: no square root on the common path.
+  const double reach_sq = reach * reach * 0.9998;
+  auto out_of_reach = [&](double pitch) {
+    const Vec2 d = ankle_at(pitch) - s.hip;
+    return d.x * d.x + d.y * d.y > reach_sq;
+  };
   double pitch = std::min(leg.sole_pitch, surface);
-  if (distance(ankle_at(pitch), s.hip) > reach * 0.9999) {
+  if (out_of_reach(pitch)) {
     // Out of reach: the heel rises until the leg reaches, or the foot must leave the ground.
     const double lowest = surface - degrees_to_radians(style_.max_heel_rise_deg);
-    if (distance(ankle_at(lowest), s.hip) > reach * 0.9999) {
+    if (out_of_reach(lowest)) {
       s.toe_off_time_s = std::min(s.toe_off_time_s, s.step_time_s);
     } else {
       double hi = pitch, lo = lowest;  // reachable at lo, not at hi
       for (int i = 0; i < 30; ++i) {
         const double mid = 0.5 * (lo + hi);
-        if (distance(ankle_at(mid), s.hip) > reach * 0.9999) {
+        if (out_of_reach(mid)) {
           hi = mid;
         } else {
           lo = mid;

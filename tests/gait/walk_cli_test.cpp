@@ -56,7 +56,7 @@ TEST(WalkCli, NonsenseArgumentsExitTwoWithAMessage) {
                           Bad{"--tempo -5", "--tempo"}, Bad{"--terrain slope:abc", "slope:abc"},
                           Bad{"--terrain stairs:0.17:0.28", "stairs"}, Bad{"--scene /no/such.json", "/no/such.json"},
                           Bad{"--controllers /no/such/set", "/no/such/set"}, Bad{"--start-pose random:x", "random:x"},
-                          Bad{"--thigh 0.4", "--shank"}, Bad{"--height 1.7 --thigh 0.4 --shank 0.4 --foot 0.25", "either"}}) {
+                          Bad{"--thigh 0.4", "--shank"}, Bad{"--steps 100000 --fps 1000", "lower --steps or --fps"}, Bad{"--height 1.7 --thigh 0.4 --shank 0.4 --foot 0.25", "either"}}) {
     const auto r = run_cli(std::string("walk ") + bad.args + " --out " + dir);
     EXPECT_EQ(r.exit_code, 2) << bad.args << ": " << r.err;
     EXPECT_NE(r.err.find(bad.says), std::string::npos) << bad.args << ": " << r.err;

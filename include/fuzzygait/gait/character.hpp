@@ -50,6 +50,12 @@ struct Move {
   std::uint8_t stage = 0;
 };
 
+// The progress metric a move's controller reads at `value` (the FLL file's one input): delta for the swing
+// hip's controller (-1 start, 0 where the split lies between the ends, +1 arrival), else alpha (1 start,
+// 0 arrival). The normalized speed is then ControllerSet::speed(m.controller, metric) and the velocity
+// speed * m.rate toward m.to: the same functions the walk steps with, for fitting controllers to captures.
+double move_metric(const Move& m, double value) noexcept;
+
 struct LegState {
   body::LegAngles angles;       // radians
   double sole_pitch = 0.0;      // world pitch of the sole, radians (toes up +)
