@@ -28,16 +28,14 @@ void read_inputs(const fuzzy::Engine& engine, NetworkDescription& d, Problems& p
   for (const auto& variable : engine.inputs) {
     const std::string where = "input variable " + backticked(variable.name);
     if (!variable.enabled) problems.add(variable.line, where + " is disabled: train an engine whose inputs are all in use");
-    if (variable.lock_range)
-      problems.add(variable.line, where + " has lock-range: the network does not clamp its inputs");
-    InputDescription input{variable.minimum, variable.maximum, {}};
+    InputDescription input{variable.minimum, variable.maximum, {}, variable.lock_range};
     if (!std::isfinite(variable.minimum) || !std::isfinite(variable.maximum) || !(variable.minimum < variable.maximum))
       problems.add(variable.line, where + " needs a finite range (minimum < maximum): trained terms stay inside it");
     for (const auto& term : variable.terms) {
-      if (!is_learnable(term.type)) {
+      if (!is_fixed_shape(term.type)) {
         problems.add(term.line, "term " + backticked(term.name) + " of " + where + " is " +
                                     std::string(fuzzy::to_string(term.type)) +
-                                    ": the network learns Bell, Gaussian, Triangle and Trapezoid input terms");
+                                    ": input terms must depend on the input alone");
         continue;
       }
       input.terms.push_back({term.type, term.parameters, term.height});

@@ -21,9 +21,13 @@ void check_term(const TermDescription& term, const InputDescription& input, cons
                 Diagnostics& errors) {
   const auto& p = term.parameters;
   if (!is_learnable(term.type)) {
-    fail(errors, label + ": " + std::string(fuzzy::to_string(term.type)) +
-                     " terms cannot be learned (Bell, Gaussian, Triangle and Trapezoid can)");
-    return;
+    const auto count = fuzzy::parameter_count(term.type);
+    if (!is_fixed_shape(term.type))
+      fail(errors, label + ": " + std::string(fuzzy::to_string(term.type)) +
+                       " terms depend on more than the input: they cannot be in the network");
+    else if (count ? p.size() != *count : (p.size() < 2 || p.size() % 2 != 0))
+      fail(errors, label + ": wrong number of parameters for a " + std::string(fuzzy::to_string(term.type)) + " term");
+    return;  // a fixed term: kept as it is
   }
   if (!(term.height > 0.0) || !std::isfinite(term.height)) fail(errors, label + ": height must be positive");
   if (p.size() != learnable_parameter_count(term.type)) {
@@ -123,10 +127,12 @@ Result<Network> Network::build(const NetworkDescription& d) {
     const auto& input = d.inputs[j];
     net.input_minimum_.push_back(input.minimum);
     net.input_maximum_.push_back(input.maximum);
+    net.input_lock_range_.push_back(input.lock_range ? 1 : 0);
     const std::size_t first = net.term_shape_.size();
     for (const auto& term : input.terms) {
       net.term_shape_.push_back(term.type);
       net.term_height_.push_back(term.height);
+      net.term_parameter_count_.push_back(term.parameters.size());
       net.term_offset_.push_back(net.parameters_.size());
       net.term_input_.push_back(j);
       net.parameters_.insert(net.parameters_.end(), term.parameters.begin(), term.parameters.end());
@@ -166,10 +172,10 @@ NetworkDescription Network::describe() const {
   d.activation_threshold = activation_threshold_;
   d.default_output = default_output_;
   for (std::size_t j = 0; j < input_count_; ++j) {
-    InputDescription input{input_minimum_[j], input_maximum_[j], {}};
+    InputDescription input{input_minimum_[j], input_maximum_[j], {}, input_lock_range_[j] != 0};
     for (std::size_t t = input_term_begin_[j]; t < input_term_begin_[j + 1]; ++t) {
       const double* p = &parameters_[term_offset_[t]];
-      input.terms.push_back({term_shape_[t], {p, p + learnable_parameter_count(term_shape_[t])}, term_height_[t]});
+      input.terms.push_back({term_shape_[t], {p, p + term_parameter_count_[t]}, term_height_[t]});
     }
     d.inputs.push_back(std::move(input));
   }
@@ -221,7 +227,10 @@ void Network::fuzzify(std::span<const double> x, std::span<double> mu, std::span
   const bool with_gradient = !mu_gradient.empty();
   for (std::size_t t = 0; t < term_count(); ++t) {
     const std::size_t offset = term_offset_[t];
-    mu[t] = membership(term_shape_[t], &parameters_[offset], term_height_[t], x[term_input_[t]],
+    const std::size_t j = term_input_[t];
+    // fuzzylite clamps an input with lock-range into its range before fuzzifying it.
+    const double value = input_lock_range_[j] ? std::clamp(x[j], input_minimum_[j], input_maximum_[j]) : x[j];
+    mu[t] = membership(term_shape_[t], &parameters_[offset], term_parameter_count_[t], term_height_[t], value,
                        with_gradient ? &mu_gradient[offset] : nullptr);
   }
 }
@@ -331,7 +340,7 @@ double Network::add_gradient_from(std::span<const double> x, std::span<const dou
     if (ws.output_by_membership[t] == 0.0) continue;  // no fired rule reads t (mu_t may be 0)
     const double d = scale * ws.output_by_membership[t] / mu[t];
     const std::size_t offset = term_offset_[t];
-    for (std::size_t p = 0; p < learnable_parameter_count(term_shape_[t]); ++p)
+    for (std::size_t p = 0; p < term_parameter_count_[t]; ++p)
       gradient[offset + p] += d * mu_gradient[offset + p];
   }
   return y;

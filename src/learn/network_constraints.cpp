@@ -35,6 +35,7 @@ void order_vertices(double* p, std::size_t count, double min_width) {
 }  // namespace
 
 void Network::constrain_term(std::size_t t) noexcept {
+  if (!is_learnable(term_shape_[t])) return;
   const std::size_t j = term_input_[t];
   const double low = input_minimum_[j];
   const double high = input_maximum_[j];
@@ -64,12 +65,16 @@ void Network::constrain_premise() noexcept {
   for (std::size_t j = 0; j < input_count_; ++j) {
     const std::size_t* order = &input_term_order_[input_term_begin_[j]];
     const std::size_t count = input_term_begin_[j + 1] - input_term_begin_[j];
-    for (std::size_t r = 1; r < count; ++r) {
-      const std::size_t left = order[r - 1];
+    const std::size_t* left = nullptr;
+    for (std::size_t r = 0; r < count; ++r) {
       const std::size_t t = order[r];
+      if (!is_learnable(term_shape_[t])) continue;
       double* p = &parameters_[term_offset_[t]];
-      const double floor = term_position(term_shape_[left], &parameters_[term_offset_[left]]);
-      if (term_position(term_shape_[t], p) < floor) set_position(term_shape_[t], p, floor);
+      if (left) {
+        const double floor = term_position(term_shape_[*left], &parameters_[term_offset_[*left]]);
+        if (term_position(term_shape_[t], p) < floor) set_position(term_shape_[t], p, floor);
+      }
+      left = &order[r];
     }
   }
 }

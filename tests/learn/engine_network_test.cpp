@@ -36,7 +36,9 @@ std::string problems_of(const std::string& fll) {
 // fuzzylite's own datasets for its Takagi-Sugeno examples that the network can model: the network
 // reproduces them (the shipped FLD rounds to 9 decimals).
 TEST(EngineNetwork, ReproducesFuzzylitesTakagiSugenoDatasets) {
-  for (const char* name : {"takagi-sugeno/SimpleDimmer", "takagi-sugeno/octave/cubic_approximator"}) {
+  // ObstacleAvoidance has Ramp input terms: fixed terms of the network.
+  for (const char* name : {"takagi-sugeno/SimpleDimmer", "takagi-sugeno/octave/cubic_approximator",
+                           "takagi-sugeno/ObstacleAvoidance"}) {
     const auto engine = load(kExamples / (std::string(name) + ".fll"));
     const auto d = network_from_engine(engine, name);
     ASSERT_TRUE(d.ok()) << to_string(d.errors());
@@ -74,15 +76,11 @@ TEST(EngineNetwork, RefusesMinMaxMamdaniWithTheReason) {
       << text;
 }
 
-TEST(EngineNetwork, RefusesSeveralOutputsAndUnlearnableTerms) {
+TEST(EngineNetwork, RefusesSeveralOutputs) {
   const auto engine = load(kExamples / "takagi-sugeno/approximation.fll");
   const auto d = network_from_engine(engine, "approximation.fll");
   ASSERT_FALSE(d.ok());
   EXPECT_NE(to_string(d.errors()).find("the engine has 3 output variables: the network trains exactly one"),
-            std::string::npos);
-  const auto ramp = load(kExamples / "takagi-sugeno/ObstacleAvoidance.fll");
-  EXPECT_NE(to_string(network_from_engine(ramp, "o.fll").errors())
-                .find("is Ramp: the network learns Bell, Gaussian, Triangle and Trapezoid input terms"),
             std::string::npos);
 }
 

@@ -18,15 +18,15 @@ struct Case {
 void expect_gradient_matches_differences(const Case& c, double x) {
   const std::size_t n = learnable_parameter_count(c.type);
   std::vector<double> gradient(n);
-  const double mu = membership(c.type, c.parameters.data(), c.height, x, gradient.data());
+  const double mu = membership(c.type, c.parameters.data(), n, c.height, x, gradient.data());
   EXPECT_NEAR(mu, fuzzy::shape_membership(c.type, c.parameters, c.height, x), 1e-14) << "x = " << x;
   for (std::size_t i = 0; i < n; ++i) {
     auto p = c.parameters;
     const double h = 1e-6 * std::max(1.0, std::abs(p[i]));
     p[i] += h;
-    const double up = membership(c.type, p.data(), c.height, x, nullptr);
+    const double up = membership(c.type, p.data(), n, c.height, x, nullptr);
     p[i] -= 2 * h;
-    const double down = membership(c.type, p.data(), c.height, x, nullptr);
+    const double down = membership(c.type, p.data(), n, c.height, x, nullptr);
     EXPECT_NEAR(gradient[i], (up - down) / (2 * h), 1e-6) << fuzzy::to_string(c.type) << " parameter " << i << " at x = " << x;
   }
 }
@@ -48,7 +48,7 @@ TEST(Membership, GradientsMatchFiniteDifferences) {
 TEST(Membership, BellAtItsCentreHasZeroGradientAndFullMembership) {
   const double p[] = {0.5, 1.0, 2.0};
   double g[3] = {9, 9, 9};
-  EXPECT_EQ(membership(TermType::Bell, p, 1.0, 0.5, g), 1.0);
+  EXPECT_EQ(membership(TermType::Bell, p, 3, 1.0, 0.5, g), 1.0);
   EXPECT_EQ(g[0], 0.0);
   EXPECT_EQ(g[1], 0.0);
   EXPECT_EQ(g[2], 0.0);
@@ -57,10 +57,20 @@ TEST(Membership, BellAtItsCentreHasZeroGradientAndFullMembership) {
 TEST(Membership, FlatPartsOfPiecewiseLinearShapesHaveZeroGradient) {
   const double trapezoid[] = {0.0, 1.0, 2.0, 3.0};
   double g[4];
-  EXPECT_EQ(membership(TermType::Trapezoid, trapezoid, 1.0, 1.5, g), 1.0);
+  EXPECT_EQ(membership(TermType::Trapezoid, trapezoid, 4, 1.0, 1.5, g), 1.0);
   for (double v : g) EXPECT_EQ(v, 0.0);
-  EXPECT_EQ(membership(TermType::Trapezoid, trapezoid, 1.0, 3.5, g), 0.0);
+  EXPECT_EQ(membership(TermType::Trapezoid, trapezoid, 4, 1.0, 3.5, g), 0.0);
   for (double v : g) EXPECT_EQ(v, 0.0);
+}
+
+TEST(Membership, FixedTermsKeepTheFuzzyLayersValueAndHaveNoGradient) {
+  const double ramp[] = {0.55, 1.0};
+  double g[2] = {9, 9};
+  EXPECT_DOUBLE_EQ(membership(TermType::Ramp, ramp, 2, 1.0, 0.8, g), fuzzy::shape_membership(TermType::Ramp, ramp, 1.0, 0.8));
+  EXPECT_EQ(g[0], 0.0);
+  EXPECT_EQ(g[1], 0.0);
+  EXPECT_TRUE(is_fixed_shape(TermType::Ramp));
+  EXPECT_FALSE(is_fixed_shape(TermType::Linear));
 }
 
 TEST(Membership, LearnableTypes) {

@@ -186,10 +186,38 @@ TEST(Network, ConstraintsKeepTermsOrderedInsideTheRangeWithPositiveWidths) {
   EXPECT_EQ(d.inputs[1].terms[1].parameters[0], 5.0);
 }
 
+TEST(Network, FixedTermsStayAndLockRangeClampsTheInput) {
+  NetworkDescription d;
+  d.inputs.push_back({0.0, 1.0,
+                      {{TermType::Ramp, {0.6, 1.0}, 1.0}, {TermType::Triangle, {0.1, 0.5, 0.9}, 1.0},
+                       {TermType::Ramp, {0.4, 0.0}, 1.0}},
+                      true});
+  d.consequents = {{ConsequentKind::Constant, {1.0}, 1.0}, {ConsequentKind::Constant, {2.0}, 1.0},
+                   {ConsequentKind::Constant, {0.5}, 1.0}};
+  d.rules = {{{0}, 0, 1.0}, {{1}, 1, 1.0}, {{2}, 2, 1.0}};
+  auto n = Network::build(d).value();
+  auto ws = n.make_workspace();
+  const double outside[] = {1.7}, edge[] = {1.0};
+  EXPECT_EQ(n.evaluate(outside, ws), n.evaluate(edge, ws));
+  std::vector<double> gradient(n.parameters().size(), 0.0);
+  const double x[] = {0.7};
+  n.add_gradient(x, 1.0, gradient, ws);
+  EXPECT_EQ(gradient[0], 0.0);  // the ramps are fixed
+  EXPECT_EQ(gradient[1], 0.0);
+  EXPECT_NE(gradient[3], 0.0);  // the triangle learns
+  auto moved = std::vector<double>(n.parameters().begin(), n.parameters().end());
+  moved[2] = 4.0, moved[3] = 5.0, moved[4] = 6.0;  // the triangle far right: it stops at the range
+  n.set_parameters(moved);
+  const auto back = n.describe();
+  EXPECT_EQ(back.inputs[0].terms[0].parameters, (std::vector<double>{0.6, 1.0}));
+  EXPECT_EQ(back.inputs[0].terms[2].parameters, (std::vector<double>{0.4, 0.0}));
+  EXPECT_LE(term_position(TermType::Triangle, back.inputs[0].terms[1].parameters.data()), 1.0);
+}
+
 TEST(Network, RejectsDescriptionsItCannotModelWithEveryProblem) {
   auto d = mixed_network();
   d.inputs[0].terms[0].parameters = {0.0, 1.0};           // Bell needs 3
-  d.inputs[0].terms[1].type = TermType::Sigmoid;          // not learnable
+  d.inputs[0].terms[1].type = TermType::Function;         // depends on more than the input
   d.inputs[1].terms[1].parameters = {9.0, 1.0, 2.0};      // centre outside [0, 5]
   d.consequents[0].coefficients = {1.0};                  // Linear needs 3
   d.rules[0].antecedent = {7, 0};                          // no term 8
@@ -199,7 +227,7 @@ TEST(Network, RejectsDescriptionsItCannotModelWithEveryProblem) {
   const std::string text = to_string(n.errors());
   EXPECT_EQ(n.errors().size(), 6u) << text;
   EXPECT_NE(text.find("Bell takes 3 parameters, found 2"), std::string::npos) << text;
-  EXPECT_NE(text.find("Sigmoid terms cannot be learned"), std::string::npos) << text;
+  EXPECT_NE(text.find("Function terms depend on more than the input"), std::string::npos) << text;
   EXPECT_NE(text.find("outside the range"), std::string::npos) << text;
   EXPECT_NE(text.find("consequent 1 needs 3 coefficients"), std::string::npos) << text;
   EXPECT_NE(text.find("rule 1: input 1 has no term 8"), std::string::npos) << text;

@@ -15,7 +15,8 @@ namespace fuzzygait::learn {
 // or an additive Mamdani one (Centroid, UnboundedSum aggregation, AlgebraicProduct implication, output
 // terms Triangle, Trapezoid or Rectangle inside the output range: the network learns their centroids and
 // moves them as a whole); one rule block whose rules join propositions on input variables with `and`
-// (AlgebraicProduct), without hedges; input terms Bell, Gaussian, Triangle or Trapezoid. Anything else is reported, every problem
+// (AlgebraicProduct), without hedges. Input terms Bell, Gaussian, Triangle and Trapezoid are learned, other
+// shapes (Ramp, Sigmoid, ...) stay fixed; lock-range inputs are clamped as fuzzylite clamps them. Anything else is reported, every problem
 // with file:line and the reason the network cannot model it. file_name only names the engine in messages.
 Result<NetworkDescription> network_from_engine(const fuzzy::Engine& engine, std::string_view file_name);
 

@@ -13,7 +13,13 @@ namespace fuzzygait::learn {
 
 using fuzzy::TermType;
 
-// Bell (center, width, slope), Gaussian (mean, standard deviation), Triangle (a, b, c), Trapezoid (a, b, c, d).
+// Input terms of any type whose membership depends on x alone can sit in the network; these four are
+// learned: Bell (center, width, slope), Gaussian (mean, sd), Triangle (a, b, c), Trapezoid (a, b, c, d).
+// The others (Ramp, Sigmoid, ...) stay as they are: fixed terms, with a zero gradient.
+constexpr bool is_fixed_shape(TermType type) {
+  return type != TermType::Linear && type != TermType::Function && type != TermType::Constant;
+}
+
 constexpr bool is_learnable(TermType type) {
   return type == TermType::Bell || type == TermType::Gaussian || type == TermType::Triangle ||
          type == TermType::Trapezoid;
@@ -86,9 +92,10 @@ inline void trapezoid_gradient(const double* p, double mu, double x, double* g) 
 }  // namespace detail
 
 // The membership of x scaled by height; when `gradient` is not null it receives d(membership)/d(parameter)
-// for each of the type's parameters. No allocation, no exception: training calls this per sample.
-inline double membership(TermType type, const double* parameters, double height, double x, double* gradient) {
-  const std::span<const double> p(parameters, learnable_parameter_count(type));
+// for each of the term's `count` parameters (zero for fixed terms). No allocation, no exception.
+inline double membership(TermType type, const double* parameters, std::size_t count, double height, double x,
+                         double* gradient) {
+  const std::span<const double> p(parameters, count);
   if (gradient && type == TermType::Bell) {
     const double mu = detail::bell_with_gradient(parameters, x, gradient);
     for (std::size_t i = 0; i < p.size(); ++i) gradient[i] *= height;
@@ -100,7 +107,9 @@ inline double membership(TermType type, const double* parameters, double height,
       case TermType::Gaussian: detail::gaussian_gradient(parameters, x, gradient); break;
       case TermType::Triangle: detail::triangle_gradient(parameters, mu, x, gradient); break;
       case TermType::Trapezoid: detail::trapezoid_gradient(parameters, mu, x, gradient); break;
-      default: break;
+      default:
+        for (std::size_t i = 0; i < count; ++i) gradient[i] = 0.0;
+        break;
     }
     for (std::size_t i = 0; i < p.size(); ++i) gradient[i] *= height;
   }

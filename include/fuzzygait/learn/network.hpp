@@ -20,8 +20,8 @@
 namespace fuzzygait::learn {
 
 struct TermDescription {
-  TermType type = TermType::Bell;  // one of is_learnable()
-  std::vector<double> parameters;  // fuzzylite order, learnable_parameter_count(type) values
+  TermType type = TermType::Bell;  // learned when is_learnable(), else a fixed term (is_fixed_shape())
+  std::vector<double> parameters;  // fuzzylite order
   double height = 1.0;             // fixed: training changes the shape, not the height
 };
 
@@ -29,6 +29,7 @@ struct InputDescription {
   double minimum = 0.0;  // the variable's range: learned terms keep their position inside it
   double maximum = 1.0;
   std::vector<TermDescription> terms;
+  bool lock_range = false;  // clamp the input into the range first, as fuzzylite's lock-range does
 };
 
 enum class ConsequentKind { Constant, Linear };
@@ -114,8 +115,8 @@ class Network {
                            std::span<const double> membership_gradient, double scale, std::span<double> gradient,
                            Workspace& ws) const noexcept;
 
-  // Keeps the controller readable after a gradient step: per input the terms keep the order of their
-  // positions (centre, mean, peak) that they had when built, positions stay inside the range, widths,
+  // Keeps the controller readable after a gradient step: per input the learned terms keep the order of
+  // their positions (centre, mean, peak) that they had when built (fixed terms do not move), positions stay inside the range, widths,
   // standard deviations and slopes stay positive, vertices stay ordered.
   void constrain_premise() noexcept;
 
@@ -133,11 +134,13 @@ class Network {
   std::vector<double> parameters_;
   // per input
   std::vector<double> input_minimum_, input_maximum_;
+  std::vector<char> input_lock_range_;
   std::vector<std::size_t> input_term_begin_;  // input_count_ + 1 entries; terms of input j are contiguous
   std::vector<std::size_t> input_term_order_;  // per input, its terms sorted by their initial position
   // per term
   std::vector<TermType> term_shape_;
   std::vector<double> term_height_;
+  std::vector<std::size_t> term_parameter_count_;
   std::vector<std::size_t> term_offset_;  // into parameters_
   std::vector<std::size_t> term_input_;
   // per rule (antecedent: rule_count x input_count, a term index or kAnyTerm)
