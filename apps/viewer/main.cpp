@@ -129,7 +129,15 @@ int main(int argc, char** argv) {
   app.add_option("--frames", o.frames, "Frames to draw before the screenshot")->check(CLI::Range(1, 100000));
   app.add_option("--width", o.width_px, "Window width in pixels")->check(CLI::Range(640, 7680));
   app.add_option("--window-height", o.height_px, "Window height in pixels")->check(CLI::Range(480, 4320));
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // The project's convention (apps/cli): a nonsense argument exits 2.
+    std::cerr << "fuzzygait-viewer: " << e.what() << "\n(run with --help for usage)\n";
+    return 2;
+  }
   const auto terrain = parse_terrain(o.terrain);
   if (!terrain) {
     std::cerr << "fuzzygait-viewer: --terrain " << o.terrain << ": expected flat, slope:DEG or stairs:RISE:RUN:COUNT\n";

@@ -38,10 +38,17 @@ TEST(ViewerScreenshot, ShowsCharacterTerrainAndPanels) {
   EXPECT_GT(image.distinct_colours(650, 460, 1270, 790), 20u);
 }
 
-TEST(ViewerScreenshot, BadArgumentsExitTwo) {
+TEST(ViewerScreenshot, BadArgumentsExitTwoAndNoDisplayExitsOne) {
   const auto result = testing::run_command(std::string(FUZZYGAIT_VIEWER) + " --terrain hills");
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_NE(result.err.find("expected flat, slope:DEG or stairs:RISE:RUN:COUNT"), std::string::npos) << result.err;
+  const auto out_of_range = testing::run_command(std::string(FUZZYGAIT_VIEWER) + " --height 7");
+  EXPECT_EQ(out_of_range.exit_code, 2);
+  EXPECT_NE(out_of_range.err.find("--height"), std::string::npos) << out_of_range.err;
+  const auto no_display = testing::run_command("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(FUZZYGAIT_VIEWER) +
+                                               " --screenshot /nonexistent/x.png --frames 1");
+  EXPECT_EQ(no_display.exit_code, 1);
+  EXPECT_NE(no_display.err.find("cannot open a display"), std::string::npos) << no_display.err;
 }
 
 }  // namespace
