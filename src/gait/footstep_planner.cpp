@@ -68,9 +68,14 @@ Footstep plan_footstep(const world::Terrain& terrain, const body::SegmentLengths
                        double step_length_m, const FootstepRules& rules) {
   const auto features = terrain.features();
   const double angle = terrain.surface_angle_at(stance_heel_x + 0.5 * step_length_m);
-  // Downhill, walkers shorten their steps (about 0.45 L at 15-17 degrees, gait_facts.md).
+  // Downhill, walkers shorten their steps (about 0.45 L at 15-17 degrees, gait_facts.md); so they do
+  // stepping off stairs.
   if (angle < 0.0) step_length_m *= std::max(0.6, 1.0 + 1.5 * angle);
-  const double nominal = stance_heel_x + step_length_m * std::cos(angle);
+  const std::size_t under_stance = terrain.feature_index_at(stance_heel_x + heel_to_ball_x(body, angle));
+  const bool drop_ahead = under_stance + 1 < features.size() &&
+                          features[under_stance + 1].y_begin < features[under_stance].y_end - kLevelTolerance;
+  const double off_stairs = features[under_stance].type == world::FeatureType::kTread && drop_ahead ? 0.65 : 1.0;
+  const double nominal = stance_heel_x + off_stairs * step_length_m * std::cos(angle);
   const double min_x = stance_heel_x + rules.min_step_share * step_length_m;
   const double max_x = stance_heel_x + rules.max_step_share * step_length_m;
   const std::size_t stance_feature = terrain.feature_index_at(stance_heel_x + heel_to_ball_x(body, angle));
