@@ -190,7 +190,8 @@ bool Gait::near_footstep(const CharacterState& s) const noexcept {
   int point = 0;
   landing_depth(s, &point);
   const Vec2 touch = point == 0 ? p.heel : point == 1 ? p.ball : p.toe;
-  return landing_x >= s.target.point.x - 0.5 * body_.foot_length_m() &&
+  const double early = s.target.landing == LandingPoint::kBall ? 0.15 : 0.5;  // of a foot length
+  return landing_x >= s.target.point.x - early * body_.foot_length_m() &&
          std::abs(terrain_->height_at(touch.x) - footstep_ground(s, touch.x)) < kStepEdgeM;
 }
 
