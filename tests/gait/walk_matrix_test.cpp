@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "support/paths.hpp"
@@ -76,6 +77,12 @@ TEST_P(WalkMatrix, PhysicsHolds) {
   c.steps = 14;
   const auto judged = run_and_judge(c);
   const auto& k = judged.checks;
+  // One line per case, for the report: the figures, not just the verdict.
+  std::printf("matrix %s %s step %.2f: drift %.2g mm, penetration %.2f mm, float %.2f mm, slide %.2f mm, "
+              "clearance %.1f mm, median step %.4f of %.4f m, progress %.2f m\n",
+              body.name, terrain.name, param.step, k.max_segment_deviation_m * 1e3, k.max_penetration_m * 1e3,
+              k.max_support_float_m * 1e3, k.max_contact_slide_m * 1e3, k.min_swing_toe_clearance_m * 1e3,
+              judged.gait.median_step_m, judged.requested_step_m, judged.gait.progress_m);
   EXPECT_FALSE(judged.walk.stalled);
   EXPECT_EQ(judged.walk.steps_taken, c.steps);
   EXPECT_LT(k.max_segment_deviation_m, 0.001);
