@@ -33,6 +33,7 @@ const BadArguments kBadArguments[] = {
     {"steps_zero", "walk --steps 0 --out OUT", "--steps"},
     {"steps_negative", "walk --steps -4 --out OUT", "--steps"},
     {"steps_beyond_int", "walk --steps 99999999999 --out OUT", "--steps"},
+    {"frames_beyond_memory", "walk --steps 100000 --fps 1000 --out OUT", "lower --steps or --fps"},
     {"tempo_zero", "walk --tempo 0 --out OUT", "--tempo"},
     {"tempo_negative", "walk --tempo -110 --out OUT", "--tempo"},
     {"knee_lift_negative", "walk --knee-lift -1 --out OUT", "--knee-lift"},
