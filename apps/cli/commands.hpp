@@ -9,6 +9,7 @@ void add_walk_commands(CLI::App& app);
 void add_plot_commands(CLI::App& app);
 void add_render_commands(CLI::App& app);
 void add_learn_commands(CLI::App& app);
+void add_train_commands(CLI::App& app);
 void add_analyze_commands(CLI::App& app);
 
 }  // namespace fuzzygait::cli

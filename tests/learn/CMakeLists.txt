@@ -1,6 +1,6 @@
 fuzzygait_add_test(test_learn
   SOURCES membership_test.cpp network_test.cpp training_test.cpp dataset_test.cpp engine_network_test.cpp
-          benchmarks_test.cpp cli_learn_test.cpp
+          benchmarks_test.cpp cli_learn_test.cpp cli_train_test.cpp
   LIBS fuzzygait_learn)
 # Its own binary: it replaces the global operator new to count allocations.
 fuzzygait_add_test(test_learn_allocation SOURCES allocation_test.cpp LIBS fuzzygait_learn)

@@ -1,0 +1,239 @@
+// `fuzzygait train --bvh FILE.bvh [--from SET] --out DIR`: from a capture to a controller set. The style
+// (tempo, step length relative to leg length, stance share, swing knee peak) is measured on the capture's
+// steady strides; the swing knee's controllers (knee_lift, knee_reach) are fitted by hybrid learning to
+// the normalized speed profile of what they drive in the walk, the swing foot's lift above the straight
+// path from lift-off to touchdown (here: the ankle's), read with the walk's own metric (move_metric).
+// The glue needs gait, motion and learn, so it lives here (learn must not depend on gait).
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "cli_errors.hpp"
+#include "commands.hpp"
+#include "fuzzygait/fuzzy/fll.hpp"
+#include "fuzzygait/gait/builtin_controllers.hpp"
+#include "fuzzygait/gait/character.hpp"
+#include "fuzzygait/gait/controller_set.hpp"
+#include "fuzzygait/io/atomic_file.hpp"
+#include "fuzzygait/learn/engine_network.hpp"
+#include "fuzzygait/learn/training.hpp"
+#include "fuzzygait/math/vec2.hpp"
+#include "fuzzygait/motion/bvh_reader.hpp"
+#include "fuzzygait/motion/capture_extraction.hpp"
+#include "fuzzygait/motion/gait_events.hpp"
+#include "fuzzygait/motion/text_file.hpp"
+
+namespace fuzzygait::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct TrainArguments {
+  std::string bvh, from = "default", out;
+  std::size_t epochs = 50;
+  double step_size = 0.01;
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? std::nan("") : v[v.size() / 2];
+}
+
+// The FLL text of one controller of the starting set: a shipped set by name, or a folder.
+std::string controller_text(const std::string& from, const std::string& stem) {
+  if (gait::ControllerSet::is_builtin(from)) {
+    for (const auto& f : gait::builtin_controller_files())
+      if (f.path == from + "/" + stem + ".fll") return std::string(f.text);
+    throw UsageError("set `" + from + "` has no " + stem + ".fll");
+  }
+  auto text = motion::read_text_file(fs::path(from) / (stem + ".fll"));
+  if (!text) throw UsageError(text.errors().front().to_string());
+  return std::move(text).value();
+}
+
+// One move from frame `begin` to frame `end` of a quantity in the walk's units (metres for the lift), as
+// (metric, normalized speed) samples: the metric is the walk's (gait::move_metric), the speed the rate of
+// change over the mean rate of the move. Then the integral of 1 / speed over the metric is 1, and the
+// walk's rate for the move is its mean rate (ControllerSet calibrates with that integral).
+void add_move(learn::Dataset& data, gait::ControllerId id, std::span<const double> value, std::size_t begin,
+              std::size_t end, double fps, double smallest_travel) {
+  if (end <= begin + 2 || begin == 0 || end + 1 >= value.size()) return;
+  const double travel = value[end] - value[begin];
+  if (std::abs(travel) < smallest_travel) return;  // too small a move to show a profile
+  gait::Move move;
+  move.controller = id;
+  move.from = value[begin];
+  move.to = value[end];
+  const double mean_rate = travel * fps / static_cast<double>(end - begin);
+  for (std::size_t f = begin; f <= end; ++f) {
+    const double speed = 0.5 * (value[f + 1] - value[f - 1]) * fps / mean_rate;
+    const double metric = gait::move_metric(move, value[f]);
+    if (!std::isfinite(speed) || !(speed > 0.0) || !(metric >= 0.0 && metric <= 1.0)) continue;
+    const double x[] = {metric};
+    data.add_row(x, speed);
+  }
+}
+
+// The swing ankle's height above the straight line from where it left the ground to where it lands.
+std::vector<double> swing_lift(const motion::Clip& clip, int side, const motion::Stride& s) {
+  std::vector<double> lift(clip.frames.size(), 0.0);
+  const Vec2 a = clip.frames[s.toe_off_frame].legs[side].ankle;
+  const Vec2 b = clip.frames[s.end_frame].legs[side].ankle;
+  const double dx = b.x - a.x, dy = b.y - a.y, length = std::hypot(dx, dy);
+  if (!(length > 0.0)) return lift;
+  for (std::size_t f = 0; f < lift.size(); ++f) {
+    const Vec2 p = clip.frames[f].legs[side].ankle;
+    lift[f] = (dx * (p.y - a.y) - dy * (p.x - a.x)) / length;
+  }
+  return lift;
+}
+
+struct CaptureFacts {
+  gait::Style style;
+  learn::Dataset knee_lift, knee_reach;
+  std::size_t strides = 0;
+};
+
+CaptureFacts measure(const motion::Clip& clip, gait::Style style) {
+  CaptureFacts facts;
+  facts.knee_lift.input_count = facts.knee_reach.input_count = 1;
+  facts.knee_lift.names = facts.knee_reach.names = {"alpha", "velocity"};
+  const auto events = motion::events_from_contacts(clip);
+  std::vector<double> durations, lengths, stance, peaks;
+  for (int side : {motion::kLeft, motion::kRight}) {
+    std::vector<double> knee(clip.frames.size());
+    for (std::size_t f = 0; f < knee.size(); ++f) knee[f] = clip.frames[f].legs[side].knee_deg;
+    for (const auto& s : motion::steady_strides(motion::strides_of(events.legs[side], side))) {
+      const double frames = static_cast<double>(s.end_frame - s.begin_frame);
+      durations.push_back(frames / clip.fps);
+      lengths.push_back(clip.frames[s.end_frame].root.x - clip.frames[s.begin_frame].root.x);
+      stance.push_back(static_cast<double>(s.toe_off_frame - s.begin_frame) / frames);
+      const auto peak = static_cast<std::size_t>(
+          std::max_element(knee.begin() + static_cast<std::ptrdiff_t>(s.toe_off_frame),
+                           knee.begin() + static_cast<std::ptrdiff_t>(s.end_frame)) - knee.begin());
+      peaks.push_back(knee[peak]);
+      const auto lift = swing_lift(clip, side, s);
+      const auto top = static_cast<std::size_t>(
+          std::max_element(lift.begin() + static_cast<std::ptrdiff_t>(s.toe_off_frame),
+                           lift.begin() + static_cast<std::ptrdiff_t>(s.end_frame)) - lift.begin());
+      add_move(facts.knee_lift, gait::ControllerId::kKneeLift, lift, s.toe_off_frame, top, clip.fps, 0.01);
+      add_move(facts.knee_reach, gait::ControllerId::kKneeReach, lift, top, s.end_frame, clip.fps, 0.01);
+      ++facts.strides;
+    }
+  }
+  if (facts.strides == 0) throw InputError("the capture has no steady stride (heel strike, toe off, heel strike)");
+  // A stride is two steps; stance = two double supports + one single support, so each double support
+  // is (stance - 1/2) of the stride, and the style counts double support per step: 2 stance - 1.
+  style.tempo_steps_per_min = std::clamp(120.0 / median(durations), 20.0, 250.0);
+  style.step_length_leg_lengths = std::clamp(0.5 * std::abs(median(lengths)) / clip.body.leg_length_m(), 0.2, 1.5);
+  style.double_support_share = std::clamp(2.0 * median(stance) - 1.0, 0.05, 0.45);
+  style.knee_swing_peak_deg = std::clamp(median(peaks), 20.0, 110.0);
+  facts.style = style;
+  return facts;
+}
+
+struct Fit {
+  std::string fll;
+  std::size_t samples = 0;
+  double before = 0.0, after = 0.0;
+};
+
+Fit fit_controller(const std::string& text, const std::string& label, const learn::Dataset& data,
+                   const TrainArguments& a) {
+  auto engine = fuzzy::read_fll(text, label);
+  if (!engine) throw InputError(engine.errors());
+  Fit fit{text, data.rows(), std::nan(""), std::nan("")};
+  if (data.rows() < 8) return fit;  // too little to learn from: keep the controller
+  auto description = learn::network_from_engine(*engine, label);
+  if (!description) throw InputError(description.errors());
+  auto network = learn::Network::build(*description).value();
+  fit.before = learn::root_mean_square_error(learn::predict(network, data), data.targets);
+  learn::TrainingOptions options;
+  options.epochs = a.epochs;
+  options.step_size = a.step_size;
+  auto summary = learn::train(network, data, nullptr, options);
+  if (!summary) throw InputError(summary.errors());
+  fit.after = summary->best_training_rmse;
+  learn::write_parameters(network, engine.value());
+  fit.fll = fuzzy::write_fll(*engine);
+  return fit;
+}
+
+void write(const fs::path& path, const std::string& text) {
+  if (const auto problem = io::write_file_atomically(path, text); !problem.empty()) throw UsageError(problem);
+}
+
+std::string style_json(const gait::Style& s) {
+  std::ostringstream json;
+  json.precision(6);
+  json << "{\n  \"tempo_steps_per_min\": " << s.tempo_steps_per_min << ",\n  \"step_length_leg_lengths\": "
+       << s.step_length_leg_lengths << ",\n  \"double_support_share\": " << s.double_support_share
+       << ",\n  \"knee_swing_peak_deg\": " << s.knee_swing_peak_deg << ",\n  \"knee_lift\": " << s.knee_lift
+       << ",\n  \"toe_clearance_m\": " << s.toe_clearance_m << "\n}\n";
+  return json.str();
+}
+
+void run_train(const TrainArguments& a) {
+  std::error_code ec;
+  if (!fs::is_regular_file(a.bvh, ec)) throw UsageError(a.bvh + ": no such file");
+  if (!gait::ControllerSet::is_builtin(a.from) && !fs::is_directory(a.from, ec))
+    throw UsageError("--from " + a.from + ": neither a shipped set (default, light, heavy) nor a folder");
+  if (a.epochs == 0 || !(a.step_size > 0.0)) throw UsageError("--epochs must be at least 1, --step-size positive");
+  auto bvh = motion::read_bvh(a.bvh);
+  if (!bvh) throw InputError(bvh.errors());
+  auto capture = motion::extract_sagittal(*bvh);
+  if (!capture) throw InputError(capture.errors());
+  auto start = gait::ControllerSet::is_builtin(a.from) ? gait::ControllerSet::load_builtin(a.from)
+                                                       : gait::ControllerSet::load(a.from);
+  if (!start) throw InputError(start.errors());
+  const auto facts = measure(capture->clip, start->style());
+
+  std::ostringstream report;
+  report << "capture " << a.bvh << ": " << facts.strides << " steady strides\n"
+         << "style: tempo " << facts.style.tempo_steps_per_min << " steps/min, step length "
+         << facts.style.step_length_leg_lengths << " leg lengths, stance "
+         << 50.0 * (1.0 + facts.style.double_support_share) << " % of the stride, swing knee peak "
+         << facts.style.knee_swing_peak_deg << " deg\n";
+  const fs::path out(a.out);
+  for (std::size_t k = 0; k < gait::kControllerCount; ++k) {
+    const auto id = static_cast<gait::ControllerId>(k);
+    const std::string stem = gait::controller_info(id).file;
+    const std::string text = controller_text(a.from, stem);
+    const learn::Dataset* data = id == gait::ControllerId::kKneeLift    ? &facts.knee_lift
+                                 : id == gait::ControllerId::kKneeReach ? &facts.knee_reach
+                                                                        : nullptr;
+    if (!data) {
+      write(out / (stem + ".fll"), text);
+      continue;
+    }
+    const auto fit = fit_controller(text, stem + ".fll", *data, a);
+    write(out / (stem + ".fll"), fit.fll);
+    report << stem << ": " << fit.samples << " samples, normalized speed RMSE " << fit.before << " before, "
+           << fit.after << " after\n";
+  }
+  write(out / "style.json", style_json(facts.style));
+  write(out / "report.txt", report.str());
+  // The set must load as the walk loads it (positive, finite speeds over every metric).
+  if (auto trained = gait::ControllerSet::load(out); !trained) throw InputError(trained.errors());
+  std::cout << report.str() << "wrote " << out.string() << "\n";
+}
+
+}  // namespace
+
+void add_train_commands(CLI::App& app) {
+  auto args = std::make_shared<TrainArguments>();
+  auto* train = app.add_subcommand("train", "Learn a controller set (style and swing knee timing) from a capture");
+  train->add_option("--bvh", args->bvh, "The capture (BVH) of a walk")->required();
+  train->add_option("--from", args->from, "Starting set: default, light, heavy or a folder (default: default)");
+  train->add_option("--epochs", args->epochs, "Epochs of hybrid learning per controller (default 50)");
+  train->add_option("--step-size", args->step_size, "Initial step size of the term updates (default 0.01)");
+  train->add_option("--out", args->out, "Folder for the controller set (FLL files, style.json, report.txt)")->required();
+  train->callback([args] { run_train(*args); });
+}
+
+}  // namespace fuzzygait::cli

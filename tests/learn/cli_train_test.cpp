@@ -1,0 +1,94 @@
+// `fuzzygait train`: a capture to a controller set the walk loads, through the real binary.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "support/run_cli.hpp"
+
+namespace fuzzygait::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+class TrainCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("fuzzygait_cli_train_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+std::vector<std::string> rule_lines(const std::string& fll) {
+  std::vector<std::string> rules;
+  std::istringstream in(fll);
+  for (std::string line; std::getline(in, line);)
+    if (line.find("rule:") != std::string::npos) rules.push_back(line.substr(line.find("rule:")));
+  return rules;
+}
+
+double json_number(const std::string& json, const std::string& key) {
+  const std::regex pattern("\"" + key + "\": ([-0-9.e]+)");
+  std::smatch match;
+  EXPECT_TRUE(std::regex_search(json, match, pattern)) << key;
+  return match.size() > 1 ? std::stod(match[1]) : 0.0;
+}
+
+TEST_F(TrainCommand, LearnsTheStyleAndTheSwingKneeFromACapture) {
+  const auto bvh = shared_dir() / "mocap/snu_walk_normal.bvh";
+  const auto out = dir_ / "set";
+  const auto run = run_cli("train --bvh " + bvh.string() + " --out " + out.string());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("knee_lift: "), std::string::npos) << run.out;
+  for (const char* stem : {"hip_swing", "knee_lift", "knee_reach", "knee_stance", "ankle_swing", "ankle_stance",
+                           "ball_swing", "foot_roll", "heel_rise"})
+    EXPECT_TRUE(fs::exists(out / (std::string(stem) + ".fll"))) << stem;
+  EXPECT_TRUE(fs::exists(out / "report.txt"));
+
+  // The capture's style (fuzzygait analyze on the same file: 94.7 steps/min, 0.69 leg lengths, stance
+  // 59-60 %, swing knee peak 66.5-67.6 deg).
+  const std::string style = read_text(out / "style.json");
+  EXPECT_NEAR(json_number(style, "tempo_steps_per_min"), 95.0, 5.0);
+  EXPECT_NEAR(json_number(style, "step_length_leg_lengths"), 0.69, 0.05);
+  EXPECT_NEAR(0.5 * (1.0 + json_number(style, "double_support_share")), 0.595, 0.05);
+  EXPECT_NEAR(json_number(style, "knee_swing_peak_deg"), 67.0, 8.0);
+
+  // The same rules with moved terms.
+  const std::string original = read_text(source_dir() / "data/controllers/default/knee_lift.fll");
+  const std::string trained = read_text(out / "knee_lift.fll");
+  EXPECT_EQ(rule_lines(trained), rule_lines(original));
+  EXPECT_NE(trained.find("term: fast Triangle"), std::string::npos);
+  EXPECT_EQ(trained.find("term: fast Triangle 1.000 1.500 2.000"), std::string::npos);
+
+  // The walk uses the set; an animator's change to one term changes the walk.
+  const auto walk = run_cli("walk --controllers " + out.string() + " --steps 6 --out " + (dir_ / "w1").string());
+  ASSERT_EQ(walk.exit_code, 0) << walk.err;
+  std::string edited = trained;
+  const auto at = edited.find("term: fast Triangle");
+  const auto end = edited.find('\n', at);
+  edited.replace(at, end - at, "term: fast Triangle 0.9 1.2 1.6");
+  std::ofstream(out / "knee_lift.fll") << edited;
+  const auto changed = run_cli("walk --controllers " + out.string() + " --steps 6 --out " + (dir_ / "w2").string());
+  ASSERT_EQ(changed.exit_code, 0) << changed.err;
+  EXPECT_NE(read_text(dir_ / "w1/motion.csv"), read_text(dir_ / "w2/motion.csv"));
+}
+
+TEST_F(TrainCommand, MissingCaptureIsAUsageError) {
+  const auto run = run_cli("train --bvh " + (dir_ / "none.bvh").string() + " --out " + (dir_ / "set").string());
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("none.bvh: no such file"), std::string::npos) << run.err;
+  const auto set = run_cli("train --bvh " + (shared_dir() / "mocap/snu_walk_normal.bvh").string() +
+                           " --from nowhere --out " + (dir_ / "set").string());
+  EXPECT_EQ(set.exit_code, 2);
+  EXPECT_NE(set.err.find("--from nowhere"), std::string::npos) << set.err;
+}
+
+}  // namespace
+}  // namespace fuzzygait::testing
