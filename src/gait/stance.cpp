@@ -71,6 +71,7 @@ void Gait::advance_stance(CharacterState& s, ControllerSet::Workspace& ws, doubl
       begin_stance_stage(s, s.stance_stage + 1);
     }
   }
+  const double pitch_before = leg.sole_pitch;
   const double pitch = advance_move(s.stance[kSolePitch], leg.sole_pitch, ws, dt);
   leg.angles.ankle = std::clamp(advance_move(s.stance[kStanceAnkle], leg.angles.ankle, ws, dt), limits_.min.ankle,
                                 limits_.max.ankle);
@@ -90,6 +91,15 @@ void Gait::advance_stance(CharacterState& s, ControllerSet::Workspace& ws, doubl
     leg.sole_pitch = surface;  // rolling down onto the ball from a toes-down landing stops flat
   } else {
     leg.sole_pitch = pitch;
+  }
+  if (leg.pivot_kind == Pivot::kBall && leg.sole_pitch > pitch_before) {
+    // The heel comes down about the ball only as far as the ground behind allows (a riser's edge on the
+    // way down stairs): the foot then stays on its ball.
+    const Vec2 ankle = body::ankle_from_ball(body_, leg.pivot, leg.sole_pitch);
+    const Vec2 n{-std::sin(leg.sole_pitch), std::cos(leg.sole_pitch)};
+    const Vec2 d{std::cos(leg.sole_pitch), std::sin(leg.sole_pitch)};
+    const Vec2 heel = ankle - n * body_.ankle_height_m - d * body_.heel_back_m;
+    if (terrain_->height_at(heel.x) > heel.y + 1e-4) leg.sole_pitch = pitch_before;
   }
   // Toes stay flat on the ground while the heel is up.
   leg.angles.ball = leg.pivot_kind == Pivot::kBall ? std::max(0.0, surface - leg.sole_pitch) : leg.angles.ball;
