@@ -1,6 +1,6 @@
 // `fuzzygait train --bvh FILE.bvh [--from SET] --out DIR`: from a capture to a controller set. The style
-// (tempo, step length relative to leg length, stance share, swing knee peak) is measured on the capture's
-// steady strides; the swing knee's controllers (knee_lift, knee_reach) are fitted by hybrid learning to
+// (tempo, step length relative to leg length, stance share, the knee's key poses and its swing peak's
+// timing) is measured on the capture's steady strides; the swing knee's controllers (knee_lift, knee_reach) are fitted by hybrid learning to
 // the normalized speed profile of what they drive in the walk, the swing foot's lift above the straight
 // path from lift-off to touchdown (here: the ankle's), read with the walk's own metric (move_metric).
 // The glue needs gait, motion and learn, so it lives here (learn must not depend on gait).
@@ -104,7 +104,7 @@ CaptureFacts measure(const motion::Clip& clip, gait::Style style) {
   facts.knee_lift.input_count = facts.knee_reach.input_count = 1;
   facts.knee_lift.names = facts.knee_reach.names = {"alpha", "velocity"};
   const auto events = motion::events_from_contacts(clip);
-  std::vector<double> durations, lengths, stance, peaks;
+  std::vector<double> durations, lengths, stance, peaks, peak_shares, loading, midstance, contact, trailing;
   for (int side : {motion::kLeft, motion::kRight}) {
     std::vector<double> knee(clip.frames.size());
     for (std::size_t f = 0; f < knee.size(); ++f) knee[f] = clip.frames[f].legs[side].knee_deg;
@@ -117,6 +117,17 @@ CaptureFacts measure(const motion::Clip& clip, gait::Style style) {
           std::max_element(knee.begin() + static_cast<std::ptrdiff_t>(s.toe_off_frame),
                            knee.begin() + static_cast<std::ptrdiff_t>(s.end_frame)) - knee.begin());
       peaks.push_back(knee[peak]);
+      peak_shares.push_back(static_cast<double>(peak - s.toe_off_frame) /
+                            static_cast<double>(s.end_frame - s.toe_off_frame));
+      // Stance key poses at their usual places in the stride (gait_facts.md): contact at 0 %, the
+      // loading peak within the first quarter, mid stance between 20 and 50 %, the other foot's contact at 50 %.
+      const auto at = [&](double share) { return s.begin_frame + static_cast<std::size_t>(share * frames); };
+      const auto first = knee.begin() + static_cast<std::ptrdiff_t>(s.begin_frame);
+      contact.push_back(knee[s.begin_frame]);
+      loading.push_back(*std::max_element(first, knee.begin() + static_cast<std::ptrdiff_t>(at(0.25))));
+      midstance.push_back(*std::min_element(knee.begin() + static_cast<std::ptrdiff_t>(at(0.2)),
+                                            knee.begin() + static_cast<std::ptrdiff_t>(at(0.5))));
+      trailing.push_back(knee[at(0.5)]);
       const auto lift = swing_lift(clip, side, s);
       const auto top = static_cast<std::size_t>(
           std::max_element(lift.begin() + static_cast<std::ptrdiff_t>(s.toe_off_frame),
@@ -133,6 +144,11 @@ CaptureFacts measure(const motion::Clip& clip, gait::Style style) {
   style.step_length_leg_lengths = std::clamp(0.5 * std::abs(median(lengths)) / clip.body.leg_length_m(), 0.2, 1.5);
   style.double_support_share = std::clamp(2.0 * median(stance) - 1.0, 0.05, 0.45);
   style.knee_swing_peak_deg = std::clamp(median(peaks), 20.0, 110.0);
+  style.knee_peak_share = std::clamp(median(peak_shares), 0.1, 0.6);
+  style.lead_knee_contact_deg = std::clamp(median(contact), 0.0, 30.0);
+  style.knee_loading_deg = std::clamp(median(loading), 0.0, 45.0);
+  style.knee_midstance_deg = std::clamp(median(midstance), 0.0, 30.0);
+  style.trail_knee_contact_deg = std::clamp(median(trailing), 0.0, 40.0);
   facts.style = style;
   return facts;
 }
@@ -173,7 +189,10 @@ std::string style_json(const gait::Style& s) {
   json.precision(6);
   json << "{\n  \"tempo_steps_per_min\": " << s.tempo_steps_per_min << ",\n  \"step_length_leg_lengths\": "
        << s.step_length_leg_lengths << ",\n  \"double_support_share\": " << s.double_support_share
-       << ",\n  \"knee_swing_peak_deg\": " << s.knee_swing_peak_deg << ",\n  \"knee_lift\": " << s.knee_lift
+       << ",\n  \"knee_swing_peak_deg\": " << s.knee_swing_peak_deg << ",\n  \"knee_peak_share\": " << s.knee_peak_share
+       << ",\n  \"lead_knee_contact_deg\": " << s.lead_knee_contact_deg << ",\n  \"knee_loading_deg\": "
+       << s.knee_loading_deg << ",\n  \"knee_midstance_deg\": " << s.knee_midstance_deg
+       << ",\n  \"trail_knee_contact_deg\": " << s.trail_knee_contact_deg << ",\n  \"knee_lift\": " << s.knee_lift
        << ",\n  \"toe_clearance_m\": " << s.toe_clearance_m << "\n}\n";
   return json.str();
 }
@@ -198,7 +217,10 @@ void run_train(const TrainArguments& a) {
          << "style: tempo " << facts.style.tempo_steps_per_min << " steps/min, step length "
          << facts.style.step_length_leg_lengths << " leg lengths, stance "
          << 50.0 * (1.0 + facts.style.double_support_share) << " % of the stride, swing knee peak "
-         << facts.style.knee_swing_peak_deg << " deg\n";
+         << facts.style.knee_swing_peak_deg << " deg at " << 100.0 * facts.style.knee_peak_share
+         << " % of the swing; stance knee " << facts.style.lead_knee_contact_deg << " deg at contact, "
+         << facts.style.knee_loading_deg << " loading, " << facts.style.knee_midstance_deg << " mid stance, "
+         << facts.style.trail_knee_contact_deg << " trailing\n";
   const fs::path out(a.out);
   for (std::size_t k = 0; k < gait::kControllerCount; ++k) {
     const auto id = static_cast<gait::ControllerId>(k);
