@@ -3,6 +3,7 @@
 // timing) is measured on the capture's steady strides; the swing knee's controllers (knee_lift, knee_reach) are fitted by hybrid learning to
 // the normalized speed profile of what they drive in the walk, the swing foot's lift above the straight
 // path from lift-off to touchdown (here: the ankle's), read with the walk's own metric (move_metric).
+// `--curves TABLE.csv` instead of a capture measures the style on a reference stride (Winter's).
 // The glue needs gait, motion and learn, so it lives here (learn must not depend on gait).
 #include <CLI/CLI.hpp>
 
@@ -34,9 +35,11 @@ namespace {
 namespace fs = std::filesystem;
 
 struct TrainArguments {
-  std::string bvh, from = "default", out;
+  std::string bvh, curves, from = "default", out;
   std::size_t epochs = 50;
   double step_size = 0.01;
+  // A reference curve table carries no timing of its own: Winter's (winter2009_stride.csv's header).
+  double toe_off_percent = 61.0, stride_s = 0.987, stride_length_m = 1.414, leg_length_m = 0.80;
 };
 
 double median(std::vector<double> v) {
@@ -153,6 +156,65 @@ CaptureFacts measure(const motion::Clip& clip, gait::Style style) {
   return facts;
 }
 
+// A reference stride table (`percent_stride` and `knee_flexion_deg` columns, `#` comments) as a clip of
+// identical strides: the right leg as tabulated, the left half a stride later, contact until toe off,
+// the root moving at the stride's speed. No positions: the style is measured, the swing fit needs a capture.
+motion::Clip clip_from_curves(const std::string& path, const TrainArguments& a) {
+  auto text = motion::read_text_file(path);
+  if (!text) throw UsageError(text.errors().front().to_string());
+  std::istringstream in(*text);
+  std::vector<double> percent, knee;
+  std::ptrdiff_t percent_column = -1, knee_column = -1;
+  Diagnostics problems;
+  std::size_t number = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++number;
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cells;
+    std::istringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    if (percent_column < 0) {
+      const auto find = [&](const char* name) { return std::find(cells.begin(), cells.end(), name) - cells.begin(); };
+      percent_column = find("percent_stride");
+      knee_column = find("knee_flexion_deg");
+      if (percent_column == static_cast<std::ptrdiff_t>(cells.size()) || knee_column == static_cast<std::ptrdiff_t>(cells.size()))
+        throw InputError(Diagnostics{{path, number, 1, "expected a header with percent_stride and knee_flexion_deg"}});
+      continue;
+    }
+    try {
+      percent.push_back(std::stod(cells.at(static_cast<std::size_t>(percent_column))));
+      knee.push_back(std::stod(cells.at(static_cast<std::size_t>(knee_column))));
+    } catch (const std::exception&) {
+      problems.push_back({path, number, 1, "expected numbers in the percent_stride and knee_flexion_deg columns"});
+    }
+  }
+  if (!problems.empty()) throw InputError(problems);
+  if (percent.size() < 4) throw InputError(Diagnostics{{path, 0, 0, "expected at least 4 rows of the stride"}});
+  motion::Clip clip;
+  clip.fps = 100.0 / a.stride_s;  // one frame per percent of the stride
+  const double scale = a.leg_length_m / clip.body.leg_length_m();
+  clip.body.thigh_m *= scale, clip.body.shank_m *= scale, clip.body.ankle_height_m *= scale;
+  const auto knee_at = [&](double p) {
+    const auto upper = std::upper_bound(percent.begin(), percent.end(), p) - percent.begin();
+    if (upper == 0) return knee.front();
+    if (upper == static_cast<std::ptrdiff_t>(percent.size())) return knee.back();
+    const auto i = static_cast<std::size_t>(upper - 1);
+    return knee[i] + (knee[i + 1] - knee[i]) * (p - percent[i]) / (percent[i + 1] - percent[i]);
+  };
+  for (std::size_t i = 0; i < 800; ++i) {  // 8 strides
+    motion::Frame frame;
+    frame.time_s = static_cast<double>(i) / clip.fps;
+    frame.root.x = a.stride_length_m * static_cast<double>(i) / 100.0;
+    for (int side : {motion::kRight, motion::kLeft}) {
+      const double p = std::fmod(static_cast<double>(i) + (side == motion::kLeft ? 50.0 : 0.0), 100.0);
+      frame.legs[side].knee_deg = knee_at(p);
+      frame.legs[side].contact = p < a.toe_off_percent;
+    }
+    clip.frames.push_back(frame);
+  }
+  return clip;
+}
+
 struct Fit {
   std::string fll;
   std::size_t samples = 0;
@@ -199,21 +261,29 @@ std::string style_json(const gait::Style& s) {
 
 void run_train(const TrainArguments& a) {
   std::error_code ec;
-  if (!fs::is_regular_file(a.bvh, ec)) throw UsageError(a.bvh + ": no such file");
+  if (a.bvh.empty() == a.curves.empty()) throw UsageError("give one of --bvh (a capture) or --curves (a stride table)");
+  const std::string& source = a.bvh.empty() ? a.curves : a.bvh;
+  if (!fs::is_regular_file(source, ec)) throw UsageError(source + ": no such file");
   if (!gait::ControllerSet::is_builtin(a.from) && !fs::is_directory(a.from, ec))
     throw UsageError("--from " + a.from + ": neither a shipped set (default, light, heavy) nor a folder");
   if (a.epochs == 0 || !(a.step_size > 0.0)) throw UsageError("--epochs must be at least 1, --step-size positive");
-  auto bvh = motion::read_bvh(a.bvh);
-  if (!bvh) throw InputError(bvh.errors());
-  auto capture = motion::extract_sagittal(*bvh);
-  if (!capture) throw InputError(capture.errors());
+  motion::Clip clip;
+  if (!a.bvh.empty()) {
+    auto bvh = motion::read_bvh(a.bvh);
+    if (!bvh) throw InputError(bvh.errors());
+    auto capture = motion::extract_sagittal(*bvh);
+    if (!capture) throw InputError(capture.errors());
+    clip = std::move(capture->clip);
+  } else {
+    clip = clip_from_curves(a.curves, a);
+  }
   auto start = gait::ControllerSet::is_builtin(a.from) ? gait::ControllerSet::load_builtin(a.from)
                                                        : gait::ControllerSet::load(a.from);
   if (!start) throw InputError(start.errors());
-  const auto facts = measure(capture->clip, start->style());
+  const auto facts = measure(clip, start->style());
 
   std::ostringstream report;
-  report << "capture " << a.bvh << ": " << facts.strides << " steady strides\n"
+  report << source << ": " << facts.strides << " steady strides\n"
          << "style: tempo " << facts.style.tempo_steps_per_min << " steps/min, step length "
          << facts.style.step_length_leg_lengths << " leg lengths, stance "
          << 50.0 * (1.0 + facts.style.double_support_share) << " % of the stride, swing knee peak "
@@ -235,8 +305,11 @@ void run_train(const TrainArguments& a) {
     }
     const auto fit = fit_controller(text, stem + ".fll", *data, a);
     write(out / (stem + ".fll"), fit.fll);
-    report << stem << ": " << fit.samples << " samples, normalized speed RMSE " << fit.before << " before, "
-           << fit.after << " after\n";
+    if (std::isnan(fit.after))
+      report << stem << ": kept as it was (" << fit.samples << " samples: the source has no swing foot path)\n";
+    else
+      report << stem << ": " << fit.samples << " samples, normalized speed RMSE " << fit.before << " before, "
+             << fit.after << " after\n";
   }
   write(out / "style.json", style_json(facts.style));
   write(out / "report.txt", report.str());
@@ -250,7 +323,13 @@ void run_train(const TrainArguments& a) {
 void add_train_commands(CLI::App& app) {
   auto args = std::make_shared<TrainArguments>();
   auto* train = app.add_subcommand("train", "Learn a controller set (style and swing knee timing) from a capture");
-  train->add_option("--bvh", args->bvh, "The capture (BVH) of a walk")->required();
+  train->add_option("--bvh", args->bvh, "The capture (BVH) of a walk");
+  train->add_option("--curves", args->curves,
+                    "Instead of a capture, a stride table (CSV: percent_stride, knee_flexion_deg), e.g. Winter's");
+  train->add_option("--toe-off-percent", args->toe_off_percent, "With --curves: toe off (default 61, Winter)");
+  train->add_option("--stride-s", args->stride_s, "With --curves: stride duration (default 0.987 s, Winter)");
+  train->add_option("--stride-length-m", args->stride_length_m, "With --curves: stride length (default 1.414 m)");
+  train->add_option("--leg-length-m", args->leg_length_m, "With --curves: the subject's leg length (default 0.80 m)");
   train->add_option("--from", args->from, "Starting set: default, light, heavy or a folder (default: default)");
   train->add_option("--epochs", args->epochs, "Epochs of hybrid learning per controller (default 50)");
   train->add_option("--step-size", args->step_size, "Initial step size of the term updates (default 0.01)");

@@ -80,6 +80,24 @@ TEST_F(TrainCommand, LearnsTheStyleAndTheSwingKneeFromACapture) {
   EXPECT_NE(read_text(dir_ / "w1/motion.csv"), read_text(dir_ / "w2/motion.csv"));
 }
 
+// Winter's stride table instead of a capture: the style of that stride (0.987 s, 1.414 m, toe off 61 %).
+TEST_F(TrainCommand, LearnsTheStyleOfAReferenceStrideTable) {
+  const auto out = dir_ / "winter";
+  const auto run = run_cli("train --curves " + (shared_dir() / "reference/winter2009_stride.csv").string() + " --out " +
+                           out.string());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("knee_lift: kept as it was"), std::string::npos) << run.out;
+  const std::string style = read_text(out / "style.json");
+  EXPECT_NEAR(json_number(style, "tempo_steps_per_min"), 120.0 / 0.987, 0.5);
+  EXPECT_NEAR(json_number(style, "double_support_share"), 2 * 0.61 - 1, 0.011);
+  EXPECT_NEAR(json_number(style, "knee_swing_peak_deg"), 66.5, 1.0);
+  const auto walk = run_cli("walk --controllers " + out.string() + " --steps 4 --out " + (dir_ / "w").string());
+  EXPECT_EQ(walk.exit_code, 0) << walk.err;
+  const auto both = run_cli("train --curves a.csv --bvh b.bvh --out " + out.string());
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_NE(both.err.find("give one of --bvh (a capture) or --curves (a stride table)"), std::string::npos) << both.err;
+}
+
 TEST_F(TrainCommand, MissingCaptureIsAUsageError) {
   const auto run = run_cli("train --bvh " + (dir_ / "none.bvh").string() + " --out " + (dir_ / "set").string());
   EXPECT_EQ(run.exit_code, 2);
