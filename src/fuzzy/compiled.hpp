@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "expression.hpp"
+#include "fast_path.hpp"
 #include "fuzzygait/fuzzy/controller.hpp"
 #include "fuzzygait/fuzzy/engine.hpp"
 
@@ -108,6 +109,9 @@ struct ControllerData {
   // an output: then each fired conclusion adds straight into two sums per output, in firing order (the
   // order fuzzylite sums in), with no list of activated terms.
   bool direct = false;
+  // The flat fast path (fast_path.hpp), when the engine qualifies and the build options allow it.
+  bool fast = false;
+  FastPlan fast_plan;
 
   // Workspace layout, reals: [slots: x, inputs, outputs][input memberships][stack][rule degrees]
   // [activated degrees][aggregate samples][implied samples][direct sums]; indices: [activated terms][activated implication][counts][order]

@@ -32,6 +32,7 @@ class Builder {
     add_rules();
     for (std::size_t o = 0; o < engine_.outputs.size(); ++o) choose_method(o);
     decide_direct();
+    data_->fast = options_.fast_path && detail::make_fast_plan(*data_, data_->fast_plan);
     return data_;
   }
 
@@ -355,5 +356,6 @@ bool Controller::has_exact_form(std::size_t output) const {
   return method == OutputMethod::Weighted || method == OutputMethod::ExactAdditive;
 }
 OutputMethod Controller::output_method(std::size_t output) const { return data_->outputs[output].method; }
+bool Controller::uses_fast_path() const { return data_->fast; }
 
 }  // namespace fuzzygait::fuzzy

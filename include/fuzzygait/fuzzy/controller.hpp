@@ -25,6 +25,10 @@ struct BuildOptions {
   // the defuzzifier's resolution). Takagi-Sugeno and Tsukamoto outputs are always exact. Outputs with
   // no closed form are sampled as fuzzylite does; has_exact_form() tells which.
   bool exact = false;
+  // The flat fast path where the engine allows it (Controller::uses_fast_path): plain `input is term`
+  // chains, no hedges, General activation, every output additive or a weighted sum/average of constants.
+  // The same results as the general path, bit for bit; false forces the general path (tests, comparisons).
+  bool fast_path = true;
 };
 
 // How an output is computed once the rules have fired.
@@ -64,6 +68,7 @@ class Controller {
   bool exact() const;  // every output in closed form
   bool has_exact_form(std::size_t output) const;
   OutputMethod output_method(std::size_t output) const;
+  bool uses_fast_path() const;  // evaluate() takes the flat fast path (BuildOptions::fast_path)
 
  private:
   explicit Controller(std::shared_ptr<const detail::ControllerData> data);
