@@ -92,7 +92,9 @@ Footstep plan_footstep(const world::Terrain& terrain, const body::SegmentLengths
       // One step per tread: the first tread ahead, the foot in the middle of its usable part. On the
       // stairs it is the only choice; on the approach, only if it is nearer the requested step.
       const double lo = std::max(range.lo, stance_heel_x + 0.1 * step_length_m);
-      const double mid = 0.5 * (lo + range.hi);
+      // The last tread runs on into level ground (no edge ahead): its middle is nowhere, so the foot
+      // goes where the step asks, but clear of the riser behind.
+      const double mid = std::isfinite(range.hi) ? 0.5 * (lo + range.hi) : std::max(lo, nominal);
       // Onto stairs going down, stop at the edge first unless that step would be very short: the first
       // tread is then one short step down rather than a long stride into the drop.
       const bool down = features[i].y_begin < features[i - 1].y_end;
