@@ -55,19 +55,20 @@ TEST_F(LearnCommand, ExampleFilesAreTheShippedOnes) {
 }
 
 // Jang's example 2 trained by the command and evaluated by fuzzylite: APE at most 0.05 % on training and
-// 1.1 % on checking (100 epochs here; Jang: 0.043 % and 1.066 %).
+// 1.1 % on checking (200 epochs at k = 0.5 here; Jang: 0.043 % and 1.066 %).
 TEST_F(LearnCommand, TrainsJangsThreeInputExample) {
   const auto data = source_dir() / "data/learn";
   const auto run = run_cli("learn --fll " + (data / "three-input.fll").string() + " --train " +
                            (data / "three-input_training.fld").string() + " --check " +
-                           (data / "three-input_checking.fld").string() + " --epochs 100 --step-size 1 --out " +
-                           path("trained.fll") + " --progress-every 25");
+                           (data / "three-input_checking.fld").string() + " --epochs 200 --step-size 0.5 --out " +
+                           path("trained.fll") + " --progress-every 50");
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  EXPECT_NE(run.err.find("epoch 1/100  training RMSE 0.605402  checking RMSE 0.83187  step size 1\n"), std::string::npos)
+  EXPECT_NE(run.err.find("epoch 1/200  training RMSE 0.605402  checking RMSE 0.83187  step size 0.5\n"),
+            std::string::npos)
       << run.err;
-  EXPECT_NE(run.err.find("epoch 25/100"), std::string::npos);
-  EXPECT_EQ(run.err.find("epoch 26/100"), std::string::npos);
-  EXPECT_NE(run.err.find("epoch 100/100"), std::string::npos);
+  EXPECT_NE(run.err.find("epoch 50/200"), std::string::npos);
+  EXPECT_EQ(run.err.find("epoch 51/200"), std::string::npos);
+  EXPECT_NE(run.err.find("epoch 200/200"), std::string::npos);
   EXPECT_NE(run.out.find("kept epoch "), std::string::npos);
   EXPECT_NE(run.out.find("wrote " + path("trained.fll")), std::string::npos);
   EXPECT_LE(fuzzylite_ape(path("trained.fll"), (data / "three-input_training.fld").string(), path("a.fld")), 0.05);

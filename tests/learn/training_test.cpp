@@ -134,13 +134,14 @@ TEST(HybridTrainer, RejectsDataOfTheWrongShape) {
   EXPECT_NE(to_string(trainer.errors()).find("training data has 3 inputs, the controller 2"), std::string::npos);
 }
 
-// Jang's example 2 at reduced epochs (the full figures are in the report): APE at most 0.05 % on
+// Jang's example 2 at 200 epochs, k = 0.5 (0.016 % and 0.71 % here; k = 1 is on the edge of stability,
+// where the last bits of the least squares decide the path): APE at most 0.05 % on
 // training and 1.1 % on checking (Jang: 0.043 % and 1.066 %).
 TEST(JangExamples, ThreeInputFunction) {
   const auto data = three_input_example();
   auto network = genfis1_network(data.training);
   EXPECT_EQ(network.parameters().size(), 50u);
-  ASSERT_TRUE(train(network, data.training, &data.checking, epochs_and_step(100, 1.0)).ok());
+  ASSERT_TRUE(train(network, data.training, &data.checking, epochs_and_step(200, 0.5)).ok());
   EXPECT_LE(average_percentage_error(predict(network, data.training), data.training.targets), 0.05);
   EXPECT_LE(average_percentage_error(predict(network, data.checking), data.checking.targets), 1.1);
 }
