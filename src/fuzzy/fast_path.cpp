@@ -1,0 +1,216 @@
+// The flat fast path (fast_path.hpp): selection at build time and the evaluation loop.
+#include "fast_path.hpp"
+
+#include <cmath>
+
+#include "compiled.hpp"
+#include "fuzzygait/fuzzy/membership.hpp"
+
+namespace fuzzygait::fuzzy::detail {
+namespace {
+
+bool is_shape(TermType type) {
+  return type != TermType::Function && type != TermType::Linear && type != TermType::Discrete;
+}
+
+void add_reciprocals(FastPlan::Term& term) {
+  const double* p = term.p;
+  switch (term.type) {
+    case TermType::Triangle: term.rise = 1.0 / (p[1] - p[0]), term.fall = 1.0 / (p[2] - p[1]); break;
+    case TermType::Ramp: term.rise = 1.0 / (p[1] - p[0]), term.fall = 1.0 / (p[0] - p[1]); break;
+    case TermType::Trapezoid: term.rise = 1.0 / (p[1] - p[0]), term.fall = 1.0 / (p[3] - p[2]); break;
+    default: break;
+  }
+}
+
+bool add_terms(const ControllerData& d, FastPlan& plan) {
+  if (d.input_term_count > FastPlan::kMaxTerms) return false;
+  for (std::uint32_t t = 0; t < d.input_term_count; ++t) {
+    const CompiledTerm& term = d.terms[t];
+    if (!is_shape(term.type) || term.parameter_count > 4) return false;
+    FastPlan::Term fast;
+    fast.type = term.type;
+    fast.height = term.height;
+    fast.parameter_count = term.parameter_count;
+    for (std::uint32_t k = 0; k < term.parameter_count; ++k) fast.p[k] = d.parameters[term.first_parameter + k];
+    add_reciprocals(fast);
+    plan.terms.push_back(fast);
+  }
+  for (const auto& input : d.inputs)
+    plan.inputs.push_back({input.minimum, input.maximum, input.lock_range, input.first_term, input.term_count});
+  return true;
+}
+
+bool add_rules(const ControllerData& d, FastPlan& plan) {
+  for (const auto& block : d.blocks) {
+    if (block.activation.type != ActivationType::None && block.activation.type != ActivationType::General) return false;
+    for (std::uint32_t r = block.first_rule; r < block.first_rule + block.rule_count; ++r) {
+      const CompiledRule& rule = d.rules[r];
+      if (rule.form == CompiledRule::Form::Steps) return false;
+      FastPlan::Rule fast;
+      fast.op = rule.form == CompiledRule::Form::Single     ? FastPlan::Op::Single
+                : rule.form == CompiledRule::Form::AndChain ? FastPlan::Op::And
+                                                            : FastPlan::Op::Or;
+      fast.conjunction = block.conjunction;
+      fast.disjunction = block.disjunction;
+      fast.weight = rule.weight;
+      fast.first_operand = static_cast<std::uint32_t>(plan.operands.size());
+      fast.operand_count = rule.operand_count;
+      for (std::uint32_t k = 0; k < rule.operand_count; ++k) plan.operands.push_back(d.operands[rule.first_operand + k]);
+      fast.first_conclusion = static_cast<std::uint32_t>(plan.conclusions.size());
+      fast.conclusion_count = rule.conclusion_count;
+      for (std::uint32_t c = rule.first_conclusion; c < rule.first_conclusion + rule.conclusion_count; ++c) {
+        const Conclusion& conclusion = d.conclusions[c];
+        if (conclusion.hedge_count != 0) return false;
+        plan.conclusions.push_back({conclusion.output, conclusion.moment, conclusion.area});
+      }
+      if (fast.conclusion_count == 1) fast.moment = plan.conclusions.back().moment, fast.area = plan.conclusions.back().area;
+      plan.rules.push_back(fast);
+    }
+  }
+  return true;
+}
+
+double bound(double x, double minimum, double maximum) {
+  if (ops::is_gt(x, maximum)) return maximum;
+  if (ops::is_lt(x, minimum)) return minimum;
+  return x;
+}
+
+// shapes::triangle, ramp and trapezoid (same selects, same tolerant edges) with the divisions by edge
+// widths replaced by products with their reciprocals.
+using shapes::select;
+FUZZYGAIT_HOT_INLINE double triangle(const FastPlan::Term& t, double x) {
+  const double a = t.p[0], b = t.p[1], c = t.p[2];
+  const double rise = select(a == -kInf, 1.0, (x - a) * t.rise);
+  const double fall = select(c == kInf, 1.0, (c - x) * t.fall);
+  double v = select(shapes::lt(x, b), rise, fall);
+  v = select(shapes::eq(x, b), 1.0, v);
+  return select(shapes::lt(x, a) | shapes::gt(x, c), 0.0, v);
+}
+FUZZYGAIT_HOT_INLINE double ramp(const FastPlan::Term& t, double x) {
+  const double start = t.p[0], end = t.p[1];
+  const bool rising = shapes::lt(start, end);
+  const double up = select(shapes::ge(x, end), 1.0, (x - start) * t.rise);
+  const double down = select(shapes::le(x, end), 1.0, (start - x) * t.fall);
+  const double v = rising ? select(shapes::le(x, start), 0.0, up) : select(shapes::ge(x, start), 0.0, down);
+  return select(ops::is_eq(start, end), 0.0, v);
+}
+FUZZYGAIT_HOT_INLINE double trapezoid(const FastPlan::Term& t, double x) {
+  const double a = t.p[0], b = t.p[1], c = t.p[2], d = t.p[3];
+  const double rise = select(a == -kInf, 1.0, std::min(1.0, (x - a) * t.rise));
+  const double fall = select(d == kInf, 1.0, (d - x) * t.fall);
+  double v = select(d == kInf, 1.0, 0.0);
+  v = select(shapes::lt(x, d), fall, v);
+  v = select(shapes::le(x, c), 1.0, v);
+  v = select(shapes::lt(x, b), rise, v);
+  return select(shapes::lt(x, a) | shapes::gt(x, d), 0.0, v);
+}
+
+// The common shapes written out (the switch in shape_membership otherwise runs for every term).
+FUZZYGAIT_HOT_INLINE double membership(const FastPlan::Term& term, double x) {
+  if (std::isnan(x)) return kNaN;
+  switch (term.type) {
+    case TermType::Triangle: return term.height * triangle(term, x);
+    case TermType::Ramp: return term.height * ramp(term, x);
+    case TermType::Trapezoid: return term.height * trapezoid(term, x);
+    default: return shape_membership(term.type, std::span<const double>(term.p, term.parameter_count), term.height, x);
+  }
+}
+
+FUZZYGAIT_HOT_INLINE double degree_of(const FastPlan::Rule& rule, const std::uint32_t* operand, const double* mu) {
+  double degree = mu[operand[0]];
+  if (rule.op == FastPlan::Op::And) {
+    for (std::uint32_t k = 1; k < rule.operand_count; ++k) degree = t_norm(rule.conjunction, degree, mu[operand[k]]);
+  } else if (rule.op == FastPlan::Op::Or) {
+    for (std::uint32_t k = 1; k < rule.operand_count; ++k) degree = s_norm(rule.disjunction, degree, mu[operand[k]]);
+  }
+  return rule.weight * degree;
+}
+
+// Several outputs or conclusions: each fired conclusion adds into its output's sums, in firing order.
+void add_conclusions(const FastPlan& plan, const double* mu, double* sums, std::uint32_t* counts) {
+  const std::uint32_t* operands = plan.operands.data();
+  const FastPlan::Conclusion* conclusions = plan.conclusions.data();
+  for (const FastPlan::Rule& rule : plan.rules) {
+    const double degree = degree_of(rule, operands + rule.first_operand, mu);
+    const bool fired = degree >= ops::kEpsilon;  // ops::is_gt(degree, 0.0): fuzzylite's activation threshold
+    for (std::uint32_t c = rule.first_conclusion; c < rule.first_conclusion + rule.conclusion_count; ++c) {
+      const FastPlan::Conclusion& conclusion = conclusions[c];
+      double* sum = sums + 2 * conclusion.output;
+      sum[0] += fired ? degree * conclusion.moment : 0.0;
+      sum[1] += fired ? degree * conclusion.area : 0.0;
+      counts[conclusion.output] += fired ? 1u : 0u;
+    }
+  }
+}
+
+// The outputs from their sums: as the general path's direct evaluation does (default, lock-previous, range).
+void finish(const FastPlan& plan, const double* sums, const std::uint32_t* counts, std::span<double> outputs) {
+  for (std::size_t o = 0; o < plan.outputs.size(); ++o) {
+    const FastPlan::Output& output = plan.outputs[o];
+    if (!output.enabled) continue;
+    double result;
+    if (counts[o] > 0) {
+      result = output.weighted_sum ? sums[2 * o] : sums[2 * o] / sums[2 * o + 1];
+    } else {
+      result = output.lock_previous && std::isfinite(outputs[o]) ? outputs[o] : output.default_value;
+    }
+    if (output.lock_range) result = bound(result, output.minimum, output.maximum);
+    outputs[o] = result;
+  }
+}
+
+}  // namespace
+
+bool make_fast_plan(const ControllerData& d, FastPlan& plan) {
+  plan = FastPlan{};
+  if (!d.direct || d.outputs.size() > FastPlan::kMaxOutputs) return false;
+  if (!add_terms(d, plan) || !add_rules(d, plan)) {
+    plan = FastPlan{};
+    return false;
+  }
+  for (const auto& output : d.outputs)
+    plan.outputs.push_back({output.minimum, output.maximum, output.default_value, output.enabled, output.lock_range,
+                            output.lock_previous, output.defuzzifier == DefuzzifierType::WeightedSum});
+  plan.single_output = plan.outputs.size() == 1;
+  for (const auto& rule : plan.rules) plan.single_output = plan.single_output && rule.conclusion_count == 1;
+  return true;
+}
+
+void evaluate_fast(const FastPlan& plan, std::span<const double> inputs, std::span<double> outputs) noexcept {
+  double mu[FastPlan::kMaxTerms];
+  const FastPlan::Term* terms = plan.terms.data();
+  const std::size_t input_count = plan.inputs.size();
+  for (std::size_t i = 0; i < input_count; ++i) {
+    const FastPlan::Input& input = plan.inputs[i];
+    const double x = input.lock_range ? bound(inputs[i], input.minimum, input.maximum) : inputs[i];
+    for (std::uint32_t t = input.first_term; t < input.first_term + input.term_count; ++t) mu[t] = membership(terms[t], x);
+  }
+  // Zeroed whole by a loop of constant length: a few stores, where a loop over the outputs compiles to a
+  // ladder of branches and a larger array to a slow `rep stos`.
+  double sums[2 * FastPlan::kMaxOutputs];
+  std::uint32_t counts[FastPlan::kMaxOutputs];
+  for (std::uint32_t o = 0; o < FastPlan::kMaxOutputs; ++o) {
+    sums[2 * o] = sums[2 * o + 1] = 0.0;
+    counts[o] = 0;
+  }
+  const std::uint32_t* operands = plan.operands.data();
+  if (plan.single_output) {
+    double moment = 0.0, area = 0.0;
+    std::uint32_t fired_count = 0;
+    for (const FastPlan::Rule& rule : plan.rules) {
+      const double degree = degree_of(rule, operands + rule.first_operand, mu);
+      const bool fired = degree >= ops::kEpsilon;  // ops::is_gt(degree, 0.0): fuzzylite's activation threshold
+      moment += fired ? degree * rule.moment : 0.0;
+      area += fired ? degree * rule.area : 0.0;
+      fired_count += fired ? 1u : 0u;
+    }
+    sums[0] = moment, sums[1] = area, counts[0] = fired_count;
+  } else {
+    add_conclusions(plan, mu, sums, counts);
+  }
+  finish(plan, sums, counts, outputs);
+}
+
+}  // namespace fuzzygait::fuzzy::detail

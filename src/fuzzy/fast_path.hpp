@@ -1,0 +1,71 @@
+#pragma once
+// The flat fast path: engines whose every rule is a plain chain of `input is term` (one operator, no
+// hedges), whose conclusions carry no hedges, whose blocks activate generally and whose outputs are all
+// additive Mamdani or weighted averages/sums of constants. Then one evaluation is: each input's term
+// memberships into a small stack array, one flat loop over rules adding w * moment and w * area into two
+// sums per output, one division per output. Same arithmetic, in the same order, as the general path.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "fuzzygait/fuzzy/engine.hpp"
+
+namespace fuzzygait::fuzzy::detail {
+
+struct ControllerData;
+
+struct FastPlan {
+  static constexpr std::uint32_t kMaxTerms = 64;    // input terms: memberships live on the stack
+  static constexpr std::uint32_t kMaxOutputs = 4;  // outputs: sums and counts live on the stack
+
+  struct Term {
+    TermType type = TermType::Triangle;
+    double p[4] = {0.0, 0.0, 0.0, 0.0};  // the shape parameters inline: no indirection
+    std::uint32_t parameter_count = 0;
+    double height = 1.0;
+    // Triangle, Ramp, Trapezoid: the reciprocals of their edges' widths, so that evaluation multiplies
+    // instead of divides (results within an ulp or two of the general path's quotients).
+    double rise = 0.0, fall = 0.0;
+  };
+  struct Input {
+    double minimum = 0.0, maximum = 0.0;
+    bool lock_range = false;
+    std::uint32_t first_term = 0, term_count = 0;
+  };
+  enum class Op : std::uint8_t { Single, And, Or };
+  struct Rule {
+    Op op = Op::Single;
+    TNorm conjunction = TNorm::None;
+    SNorm disjunction = SNorm::None;
+    double weight = 1.0;
+    std::uint32_t first_operand = 0, operand_count = 0;
+    std::uint32_t first_conclusion = 0, conclusion_count = 0;
+    double moment = 0.0, area = 0.0;  // single_output: the rule's one conclusion, inline
+  };
+  struct Conclusion {
+    std::uint32_t output = 0;
+    double moment = 0.0, area = 0.0;  // what a fired degree w adds: w * moment, w * area
+  };
+  struct Output {
+    double minimum = 0.0, maximum = 0.0, default_value = 0.0;
+    bool enabled = true, lock_range = false, lock_previous = false, weighted_sum = false;
+  };
+
+  std::vector<Term> terms;
+  std::vector<Input> inputs;
+  std::vector<Rule> rules;
+  std::vector<std::uint32_t> operands;
+  std::vector<Conclusion> conclusions;
+  std::vector<Output> outputs;
+  // One output and one conclusion per rule (every walk controller): the two sums stay in registers
+  // instead of going through memory on every rule.
+  bool single_output = false;
+};
+
+// Fills `plan` and returns true when the compiled engine qualifies (see above); false leaves the general path.
+bool make_fast_plan(const ControllerData& data, FastPlan& plan);
+
+// One evaluation; sizes already checked by Controller::evaluate.
+void evaluate_fast(const FastPlan& plan, std::span<const double> inputs, std::span<double> outputs) noexcept;
+
+}  // namespace fuzzygait::fuzzy::detail
