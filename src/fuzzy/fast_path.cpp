@@ -135,12 +135,13 @@ void add_conclusions(const FastPlan& plan, const double* mu, double* sums, std::
   for (const FastPlan::Rule& rule : plan.rules) {
     const double degree = degree_of(rule, operands + rule.first_operand, mu);
     const bool fired = degree >= ops::kEpsilon;  // ops::is_gt(degree, 0.0): fuzzylite's activation threshold
+    const double gate = fired ? degree : 0.0;   // see evaluate_fast
     for (std::uint32_t c = rule.first_conclusion; c < rule.first_conclusion + rule.conclusion_count; ++c) {
       const FastPlan::Conclusion& conclusion = conclusions[c];
       double* sum = sums + 2 * conclusion.output;
-      sum[0] += fired ? degree * conclusion.moment : 0.0;
-      sum[1] += fired ? degree * conclusion.area : 0.0;
-      counts[conclusion.output] += fired ? 1u : 0u;
+      sum[0] += gate * conclusion.moment;
+      sum[1] += gate * conclusion.area;
+      counts[conclusion.output] += static_cast<std::uint32_t>(fired);
     }
   }
 }
@@ -202,9 +203,12 @@ void evaluate_fast(const FastPlan& plan, std::span<const double> inputs, std::sp
     for (const FastPlan::Rule& rule : plan.rules) {
       const double degree = degree_of(rule, operands + rule.first_operand, mu);
       const bool fired = degree >= ops::kEpsilon;  // ops::is_gt(degree, 0.0): fuzzylite's activation threshold
-      moment += fired ? degree * rule.moment : 0.0;
-      area += fired ? degree * rule.area : 0.0;
-      fired_count += fired ? 1u : 0u;
+      // Gated by a select, not a branch (which firing pattern a random input gives is unpredictable);
+      // an unfired rule adds exactly 0 (its moment and area are finite), as in the general path.
+      const double gate = fired ? degree : 0.0;
+      moment += gate * rule.moment;
+      area += gate * rule.area;
+      fired_count += static_cast<std::uint32_t>(fired);
     }
     sums[0] = moment, sums[1] = area, counts[0] = fired_count;
   } else {
