@@ -128,6 +128,20 @@ void Gait::advance_swing(CharacterState& s, ControllerSet::Workspace& ws, double
   if (s.step_time_s > step_period_) reach_for_ground(s, dt);
   place_swing_leg(s);
   guard_clearance(s, dt);
+  keep_out_of_ground(s);
+}
+
+// In the first half of the swing no foot point may be in the ground (there it is never a landing): a toe
+// still bent from push off would dig in as the foot lifts. Raise the swing path by the depth, a few passes
+// since the foot turns with the shank as the ankle rises.
+void Gait::keep_out_of_ground(CharacterState& s) const noexcept {
+  if (s.swing_value[kSwingProgress] >= 0.5) return;
+  for (int pass = 0; pass < 16; ++pass) {
+    const double depth = landing_depth(s, nullptr);
+    if (depth <= 0.0) return;
+    s.swing_value[kSwingLift] += 1.5 * depth + 1e-8;
+    place_swing_leg(s);
+  }
 }
 
 // The ground the footstep lies on, extended along its own line (a slope keeps rising, a tread stays level).

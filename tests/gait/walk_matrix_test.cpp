@@ -60,20 +60,19 @@ struct MatrixCase {
 // Cases the walk does not yet meet, kept out of the passing matrix and run as a disabled suite below so
 // that they are reported as disabled, never as passed. Each is a named shortcoming, not a tolerance:
 // - child stairs down 18 cm at 0.5 L: at toe off the trailing leg is too bent (knee ~130 deg) for the hip
-//   to reach the swing path; the clamped hip puts the toe ~20 cm into the tread behind;
-// - child stairs down 18 cm at 1.05 L, long thighs stairs down 18 cm at 0.7 and 1.05 L, 1.5 m adult slope
-//   -15 deg at 1.05 L: the landing goes 5-12 mm into the ground;
-// - long thighs slope +15 deg at 0.7 and 0.85 L: mid-swing toe clearance about 2 mm.
+//   to reach the swing path; the hip, clamped at its limit, puts the toe ~30 cm into the tread behind;
+// - child stairs down 18 cm at 1.05 L and long thighs slope +15 deg at 0.7 and 0.85 L: mid-swing toe
+//   clearance about 2 mm (5 mm required).
 struct KnownShort {
   const char* body;
   const char* terrain;
   int step_percent;
 };
 constexpr KnownShort kKnownShort[] = {
-    {"child_1_20", "stairs_down_18", 50},  {"child_1_20", "stairs_down_18", 105},
-    {"adult_1_50", "slope_down_15", 105},  {"long_thighs", "slope_up_15", 70},
-    {"long_thighs", "slope_up_15", 85},    {"long_thighs", "stairs_down_18", 70},
-    {"long_thighs", "stairs_down_18", 105},
+    {"child_1_20", "stairs_down_18", 50},
+    {"child_1_20", "stairs_down_18", 105},
+    {"long_thighs", "slope_up_15", 70},
+    {"long_thighs", "slope_up_15", 85},
 };
 
 bool known_short(const MatrixCase& c) {

@@ -138,6 +138,7 @@ class Gait {
   void begin_swing(CharacterState& s) const noexcept;
   void advance_swing(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept;
   void guard_clearance(CharacterState& s, double dt) const noexcept;
+  void keep_out_of_ground(CharacterState& s) const noexcept;
   void reach_for_ground(CharacterState& s, double dt) const noexcept;
   void place_swing_leg(CharacterState& s) const noexcept;
   double footstep_ground(const CharacterState& s, double x) const noexcept;
