@@ -117,6 +117,8 @@ void Gait::place_swing_leg(CharacterState& s) const noexcept {
   leg.angles = body::clamp_to_limits(angles, limits_);
 }
 
+constexpr double kArrivedProgress = 0.97;
+
 void Gait::advance_swing(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept {
   for (int dof = 1; dof < 4; ++dof) {
     auto& m = s.swing[static_cast<std::size_t>(dof)];
@@ -125,7 +127,11 @@ void Gait::advance_swing(CharacterState& s, ControllerSet::Workspace& ws, double
   for (std::size_t k = 0; k < 3; ++k) s.swing_value[k] = advance_move(s.swing[k], s.swing_value[k], ws, dt);
   auto& ball = s.legs[1 - s.lead].angles.ball;
   ball = std::clamp(advance_move(s.swing[kSwingBall], ball, ws, dt), limits_.min.ball, limits_.max.ball);
-  if (s.step_time_s > step_period_) reach_for_ground(s, dt);
+  // A heel arrived above its footstep before the tempo's time is up (the pelvis lower than planned, on a
+  // steep slope with long thighs): reach down now rather than hover a few mm above the ground. Not on a
+  // forefoot landing (stairs): there the foot may still be passing a nosing.
+  const bool arrived = s.target.landing == LandingPoint::kHeel && s.swing_value[kSwingProgress] > kArrivedProgress;
+  if (s.step_time_s > step_period_ || arrived) reach_for_ground(s, dt);
   place_swing_leg(s);
   guard_clearance(s, dt);
   keep_out_of_ground(s);

@@ -61,8 +61,7 @@ struct MatrixCase {
 // that they are reported as disabled, never as passed. Each is a named shortcoming, not a tolerance:
 // - child stairs down 18 cm at 0.5 L: at toe off the trailing leg is too bent (knee ~130 deg) for the hip
 //   to reach the swing path; the hip, clamped at its limit, puts the toe ~30 cm into the tread behind;
-// - child stairs down 18 cm at 1.05 L and long thighs slope +15 deg at 0.7 and 0.85 L: mid-swing toe
-//   clearance about 2 mm (5 mm required).
+// - child stairs down 18 cm at 1.05 L: mid-swing toe clearance about 2 mm (5 mm required).
 struct KnownShort {
   const char* body;
   const char* terrain;
@@ -71,8 +70,6 @@ struct KnownShort {
 constexpr KnownShort kKnownShort[] = {
     {"child_1_20", "stairs_down_18", 50},
     {"child_1_20", "stairs_down_18", 105},
-    {"long_thighs", "slope_up_15", 70},
-    {"long_thighs", "slope_up_15", 85},
 };
 
 bool known_short(const MatrixCase& c) {
