@@ -41,22 +41,53 @@ bool add_terms(const ControllerData& d, FastPlan& plan) {
   return true;
 }
 
+// One proposition's steps from `s`: an input term or `any`, then its hedges. Returns its membership slot
+// (a derived one when hedged or `any`), or kNoBase when the steps are something else.
+std::uint32_t read_operand(const ControllerData& d, const CompiledRule& rule, std::uint32_t& s, FastPlan& plan) {
+  const std::uint32_t end = rule.first_step + rule.step_count;
+  if (s >= end) return FastPlan::kNoBase;
+  const Step& first = d.steps[s];
+  if (first.kind != Step::Kind::InputTerm && first.kind != Step::Kind::One) return FastPlan::kNoBase;
+  FastPlan::Derived derived;
+  derived.base = first.kind == Step::Kind::InputTerm ? first.index : FastPlan::kNoBase;
+  derived.first_hedge = static_cast<std::uint32_t>(plan.hedges.size());
+  for (++s; s < end && d.steps[s].kind == Step::Kind::Hedge; ++s) plan.hedges.push_back(d.steps[s].hedge);
+  derived.hedge_count = static_cast<std::uint32_t>(plan.hedges.size()) - derived.first_hedge;
+  if (first.kind == Step::Kind::InputTerm && derived.hedge_count == 0) return first.index;
+  plan.derived.push_back(derived);
+  return d.input_term_count + static_cast<std::uint32_t>(plan.derived.size() - 1);
+}
+
+// A left-deep chain `p p op p op ...` of propositions, all with the same operator.
+bool add_operands(const ControllerData& d, const CompiledRule& rule, FastPlan& plan, FastPlan::Rule& fast) {
+  std::uint32_t s = rule.first_step;
+  const std::uint32_t end = rule.first_step + rule.step_count;
+  fast.first_operand = static_cast<std::uint32_t>(plan.operands.size());
+  fast.op = FastPlan::Op::Single;
+  for (bool first = true; first || s < end; first = false) {
+    const std::uint32_t slot = read_operand(d, rule, s, plan);
+    if (slot == FastPlan::kNoBase) return false;
+    plan.operands.push_back(slot);
+    if (first) continue;
+    if (s >= end || (d.steps[s].kind != Step::Kind::And && d.steps[s].kind != Step::Kind::Or)) return false;
+    const auto op = d.steps[s++].kind == Step::Kind::And ? FastPlan::Op::And : FastPlan::Op::Or;
+    if (fast.op != FastPlan::Op::Single && fast.op != op) return false;
+    fast.op = op;
+  }
+  fast.operand_count = static_cast<std::uint32_t>(plan.operands.size()) - fast.first_operand;
+  return d.input_term_count + plan.derived.size() <= FastPlan::kMaxTerms;
+}
+
 bool add_rules(const ControllerData& d, FastPlan& plan) {
   for (const auto& block : d.blocks) {
     if (block.activation.type != ActivationType::None && block.activation.type != ActivationType::General) return false;
     for (std::uint32_t r = block.first_rule; r < block.first_rule + block.rule_count; ++r) {
       const CompiledRule& rule = d.rules[r];
-      if (rule.form == CompiledRule::Form::Steps) return false;
       FastPlan::Rule fast;
-      fast.op = rule.form == CompiledRule::Form::Single     ? FastPlan::Op::Single
-                : rule.form == CompiledRule::Form::AndChain ? FastPlan::Op::And
-                                                            : FastPlan::Op::Or;
+      if (!add_operands(d, rule, plan, fast)) return false;
       fast.conjunction = block.conjunction;
       fast.disjunction = block.disjunction;
       fast.weight = rule.weight;
-      fast.first_operand = static_cast<std::uint32_t>(plan.operands.size());
-      fast.operand_count = rule.operand_count;
-      for (std::uint32_t k = 0; k < rule.operand_count; ++k) plan.operands.push_back(d.operands[rule.first_operand + k]);
       fast.first_conclusion = static_cast<std::uint32_t>(plan.conclusions.size());
       fast.conclusion_count = rule.conclusion_count;
       for (std::uint32_t c = rule.first_conclusion; c < rule.first_conclusion + rule.conclusion_count; ++c) {
@@ -187,6 +218,12 @@ void evaluate_fast(const FastPlan& plan, std::span<const double> inputs, std::sp
     const FastPlan::Input& input = plan.inputs[i];
     const double x = input.lock_range ? bound(inputs[i], input.minimum, input.maximum) : inputs[i];
     for (std::uint32_t t = input.first_term; t < input.first_term + input.term_count; ++t) mu[t] = membership(terms[t], x);
+  }
+  double* derived = mu + plan.terms.size();
+  for (const FastPlan::Derived& slot : plan.derived) {
+    double v = slot.base == FastPlan::kNoBase ? 1.0 : mu[slot.base];
+    for (std::uint32_t h = slot.first_hedge; h < slot.first_hedge + slot.hedge_count; ++h) v = hedge(plan.hedges[h], v);
+    *derived++ = v;
   }
   // Zeroed whole by a loop of constant length: a few stores, where a loop over the outputs compiles to a
   // ladder of branches and a larger array to a slow `rep stos`.

@@ -1,6 +1,6 @@
 #pragma once
-// The flat fast path: engines whose every rule is a plain chain of `input is term` (one operator, no
-// hedges), whose conclusions carry no hedges, whose blocks activate generally and whose outputs are all
+// The flat fast path: engines whose every rule is a plain chain of `input is [hedges] term` or `any`
+// (one operator, left to right), whose conclusions carry no hedges, whose blocks activate generally and whose outputs are all
 // additive Mamdani or weighted averages/sums of constants. Then one evaluation is: each input's term
 // memberships into a small stack array, one flat loop over rules adding w * moment and w * area into two
 // sums per output, one division per output. Same arithmetic, in the same order, as the general path.
@@ -42,6 +42,13 @@ struct FastPlan {
     std::uint32_t first_conclusion = 0, conclusion_count = 0;
     double moment = 0.0, area = 0.0;  // single_output: the rule's one conclusion, inline
   };
+  // A hedged proposition (`very end`, `not ahead`) or `any`: a membership slot after the input terms,
+  // the base term's membership (1 for `any`) with the hedges applied in fuzzylite's order.
+  static constexpr std::uint32_t kNoBase = ~0u;
+  struct Derived {
+    std::uint32_t base = kNoBase;
+    std::uint32_t first_hedge = 0, hedge_count = 0;
+  };
   struct Conclusion {
     std::uint32_t output = 0;
     double moment = 0.0, area = 0.0;  // what a fired degree w adds: w * moment, w * area
@@ -54,7 +61,9 @@ struct FastPlan {
   std::vector<Term> terms;
   std::vector<Input> inputs;
   std::vector<Rule> rules;
-  std::vector<std::uint32_t> operands;
+  std::vector<std::uint32_t> operands;  // membership slots: input terms, then derived ones
+  std::vector<Derived> derived;
+  std::vector<Hedge> hedges;
   std::vector<Conclusion> conclusions;
   std::vector<Output> outputs;
   // One output and one conclusion per rule (every walk controller): the two sums stay in registers

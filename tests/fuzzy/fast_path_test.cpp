@@ -28,6 +28,7 @@ void expect_same_results(const Engine& engine, bool exact, const std::string& wh
   std::mt19937 random(7);
   std::vector<double> inputs(engine.inputs.size());
   std::vector<double> a(engine.outputs.size(), kNaN), b(engine.outputs.size(), kNaN);
+  int compared = 0;  // finite results: the comparison must not be NaN against NaN throughout
   for (int row = 0; row < 2000; ++row) {
     for (std::size_t i = 0; i < inputs.size(); ++i) {
       const auto& input = engine.inputs[i];
@@ -43,9 +44,11 @@ void expect_same_results(const Engine& engine, bool exact, const std::string& wh
         EXPECT_TRUE(std::isnan(a[o])) << what << " row " << row;
       } else {
         EXPECT_NEAR(a[o], b[o], 1e-12 * (1.0 + std::abs(b[o]))) << what << " row " << row;
+        ++compared;
       }
     }
   }
+  EXPECT_GT(compared, 100) << what;
 }
 
 TEST(FastPath, SelectedForEveryWalkControllerWithTheSameResults) {
@@ -67,7 +70,7 @@ TEST(FastPath, SelectedForEveryWalkControllerWithTheSameResults) {
 }
 
 // A random engine: 1-3 inputs of Ramp/Triangle/Trapezoid/Gaussian terms (some lock-range), rules that
-// chain one operator, weights, and outputs either additive Mamdani or Takagi-Sugeno constants.
+// chain one operator over propositions with hedges or `any`, weights, and outputs either additive Mamdani or Takagi-Sugeno constants.
 std::string random_engine(std::mt19937& random, bool takagi_sugeno) {
   auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(random); };
   auto pick = [&](int n) { return std::uniform_int_distribution<int>(0, n - 1)(random); };
@@ -115,7 +118,13 @@ std::string random_engine(std::mt19937& random, bool takagi_sugeno) {
     fll << "  rule: if ";
     for (int k = 0; k < operands; ++k) {
       const int i = pick(inputs);
-      fll << (k ? op : "") << "in" << i << " is t" << pick(term_counts[static_cast<std::size_t>(i)]);
+      const char* hedges[] = {"", "", "", "very ", "not ", "somewhat ", "seldom ", "extremely very "};
+      fll << (k ? op : "") << "in" << i << " is ";
+      if (pick(12) == 0) {
+        fll << "any";
+      } else {
+        fll << hedges[pick(8)] << "t" << pick(term_counts[static_cast<std::size_t>(i)]);
+      }
     }
     fll << " then out" << pick(outputs) << " is o" << pick(4);
     if (outputs > 1 && pick(2)) fll << " and out" << (outputs - 1) << " is o" << pick(4);
@@ -144,15 +153,17 @@ TEST(FastPath, GeneralPathWhereTheEngineNeedsIt) {
       "Engine: e\nInputVariable: a\n  range: 0 1\n  term: lo Ramp 1 0\n  term: hi Ramp 0 1\n"
       "OutputVariable: z\n  range: 0 1\n  aggregation: UnboundedSum\n  defuzzifier: Centroid 100\n"
       "  term: lo Triangle 0 0.25 0.5\n  term: hi Triangle 0.5 0.75 1\n"
-      "RuleBlock: b\n  implication: AlgebraicProduct\n";
+      "RuleBlock: b\n  conjunction: Minimum\n  disjunction: Maximum\n  implication: AlgebraicProduct\n";
   const auto uses_fast_path = [&](const std::string& rules) {
-    auto controller = Controller::build(parse(base + rules), BuildOptions{true});
+    const Engine engine = parse(base + rules);
+    auto controller = Controller::build(engine, BuildOptions{true});
+    EXPECT_TRUE(controller.ok() && !engine.rule_blocks.empty()) << rules;
     return controller.ok() && controller->uses_fast_path();
   };
   EXPECT_TRUE(uses_fast_path("  rule: if a is lo then z is lo\n  rule: if a is hi then z is hi with 0.5\n"));
-  EXPECT_FALSE(uses_fast_path("  rule: if a is very lo then z is lo\n"));      // antecedent hedge
+  EXPECT_TRUE(uses_fast_path("  rule: if a is very not lo or a is any then z is lo\n"));  // hedges, `any`
   EXPECT_FALSE(uses_fast_path("  rule: if a is lo then z is very lo\n"));      // consequent hedge
-  EXPECT_FALSE(uses_fast_path("  rule: if a is any then z is lo\n"));          // `any`
+  EXPECT_FALSE(uses_fast_path("  rule: if a is lo and a is hi or a is lo then z is lo\n"));  // two operators
   EXPECT_FALSE(uses_fast_path("  activation: Highest 1\n  rule: if a is lo then z is lo\n"));
   EXPECT_FALSE(uses_fast_path("  rule: if z is lo then z is hi\n"));           // reads an output
 }
