@@ -139,8 +139,8 @@ FUZZYGAIT_HOT_INLINE double trapezoid(const FastPlan::Term& t, double x) {
 }
 
 // The common shapes written out (the switch in shape_membership otherwise runs for every term).
+// x is a number (evaluate_fast handles NaN per input).
 FUZZYGAIT_HOT_INLINE double membership(const FastPlan::Term& term, double x) {
-  if (std::isnan(x)) return kNaN;
   switch (term.type) {
     case TermType::Triangle: return term.height * triangle(term, x);
     case TermType::Ramp: return term.height * ramp(term, x);
@@ -217,7 +217,12 @@ void evaluate_fast(const FastPlan& plan, std::span<const double> inputs, std::sp
   for (std::size_t i = 0; i < input_count; ++i) {
     const FastPlan::Input& input = plan.inputs[i];
     const double x = input.lock_range ? bound(inputs[i], input.minimum, input.maximum) : inputs[i];
-    for (std::uint32_t t = input.first_term; t < input.first_term + input.term_count; ++t) mu[t] = membership(terms[t], x);
+    const std::uint32_t end = input.first_term + input.term_count;
+    if (std::isnan(x)) {  // every shape gives NaN for NaN: checked once per input, not once per term
+      for (std::uint32_t t = input.first_term; t < end; ++t) mu[t] = kNaN;
+    } else {
+      for (std::uint32_t t = input.first_term; t < end; ++t) mu[t] = membership(terms[t], x);
+    }
   }
   double* derived = mu + plan.terms.size();
   for (const FastPlan::Derived& slot : plan.derived) {
