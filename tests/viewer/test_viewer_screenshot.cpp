@@ -18,8 +18,13 @@ TEST(ViewerScreenshot, ShowsCharacterTerrainAndPanels) {
   if (!have("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (Debian package xvfb)";
   const auto png = fs::temp_directory_path() / "fuzzygait_test_viewer.png";
   fs::remove(png);
-  // Mesa's software renderer, so no GPU is needed.
-  const auto result = testing::run_command("LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a -s '-screen 0 1280x800x24' " +
+  // Mesa's software renderer, so no GPU is needed. Under the sanitized suite, leak checking is off for this
+  // one child process: Mesa's driver, unloaded at exit, leaves allocations LeakSanitizer can only report as
+  // "<unknown module>" (so tests/hardening/lsan.supp cannot name them); address and UB checks stay on, and
+  // the viewer's own model is leak-checked in-process by the ViewerModel tests.
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  const std::string asan_options = "ASAN_OPTIONS='" + std::string(asan ? asan : "") + ":detect_leaks=0' ";
+  const auto result = testing::run_command(asan_options + "LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a -s '-screen 0 1280x800x24' " +
                                            std::string(FUZZYGAIT_VIEWER) + " --screenshot " + png.string() +
                                            " --frames 40 --width 1280 --window-height 800");
   ASSERT_EQ(result.exit_code, 0) << result.out << result.err;
