@@ -16,9 +16,19 @@ bool is_shape(TermType type) {
 void add_reciprocals(FastPlan::Term& term) {
   const double* p = term.p;
   switch (term.type) {
-    case TermType::Triangle: term.rise = 1.0 / (p[1] - p[0]), term.fall = 1.0 / (p[2] - p[1]); break;
-    case TermType::Ramp: term.rise = 1.0 / (p[1] - p[0]), term.fall = 1.0 / (p[0] - p[1]); break;
-    case TermType::Trapezoid: term.rise = 1.0 / (p[1] - p[0]), term.fall = 1.0 / (p[3] - p[2]); break;
+    case TermType::Triangle:
+      term.shape = FastPlan::Shape::Triangle;
+      term.rise = 1.0 / (p[1] - p[0]), term.fall = 1.0 / (p[2] - p[1]);
+      break;
+    case TermType::Ramp:
+      // shapes::ramp: 0 everywhere when start == end (within the tolerance), else rising or falling.
+      if (!ops::is_eq(p[0], p[1])) term.shape = shapes::lt(p[0], p[1]) ? FastPlan::Shape::RampUp : FastPlan::Shape::RampDown;
+      term.rise = 1.0 / (p[1] - p[0]), term.fall = 1.0 / (p[0] - p[1]);
+      break;
+    case TermType::Trapezoid:
+      term.shape = FastPlan::Shape::Trapezoid;
+      term.rise = 1.0 / (p[1] - p[0]), term.fall = 1.0 / (p[3] - p[2]);
+      break;
     default: break;
   }
 }
@@ -119,13 +129,13 @@ FUZZYGAIT_HOT_INLINE double triangle(const FastPlan::Term& t, double x) {
   v = select(shapes::eq(x, b), 1.0, v);
   return select(shapes::lt(x, a) | shapes::gt(x, c), 0.0, v);
 }
-FUZZYGAIT_HOT_INLINE double ramp(const FastPlan::Term& t, double x) {
+FUZZYGAIT_HOT_INLINE double ramp_up(const FastPlan::Term& t, double x) {
   const double start = t.p[0], end = t.p[1];
-  const bool rising = shapes::lt(start, end);
-  const double up = select(shapes::ge(x, end), 1.0, (x - start) * t.rise);
-  const double down = select(shapes::le(x, end), 1.0, (start - x) * t.fall);
-  const double v = rising ? select(shapes::le(x, start), 0.0, up) : select(shapes::ge(x, start), 0.0, down);
-  return select(ops::is_eq(start, end), 0.0, v);
+  return select(shapes::le(x, start), 0.0, select(shapes::ge(x, end), 1.0, (x - start) * t.rise));
+}
+FUZZYGAIT_HOT_INLINE double ramp_down(const FastPlan::Term& t, double x) {
+  const double start = t.p[0], end = t.p[1];
+  return select(shapes::ge(x, start), 0.0, select(shapes::le(x, end), 1.0, (start - x) * t.fall));
 }
 FUZZYGAIT_HOT_INLINE double trapezoid(const FastPlan::Term& t, double x) {
   const double a = t.p[0], b = t.p[1], c = t.p[2], d = t.p[3];
@@ -141,12 +151,14 @@ FUZZYGAIT_HOT_INLINE double trapezoid(const FastPlan::Term& t, double x) {
 // The common shapes written out (the switch in shape_membership otherwise runs for every term).
 // x is a number (evaluate_fast handles NaN per input).
 FUZZYGAIT_HOT_INLINE double membership(const FastPlan::Term& term, double x) {
-  switch (term.type) {
-    case TermType::Triangle: return term.height * triangle(term, x);
-    case TermType::Ramp: return term.height * ramp(term, x);
-    case TermType::Trapezoid: return term.height * trapezoid(term, x);
-    default: return shape_membership(term.type, std::span<const double>(term.p, term.parameter_count), term.height, x);
+  switch (term.shape) {
+    case FastPlan::Shape::Triangle: return term.height * triangle(term, x);
+    case FastPlan::Shape::RampUp: return term.height * ramp_up(term, x);
+    case FastPlan::Shape::RampDown: return term.height * ramp_down(term, x);
+    case FastPlan::Shape::Trapezoid: return term.height * trapezoid(term, x);
+    case FastPlan::Shape::Other: return shape_membership(term.type, std::span<const double>(term.p, term.parameter_count), term.height, x);
   }
+  return kNaN;
 }
 
 FUZZYGAIT_HOT_INLINE double degree_of(const FastPlan::Rule& rule, const std::uint32_t* operand, const double* mu) {

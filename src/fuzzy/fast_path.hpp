@@ -18,8 +18,11 @@ struct FastPlan {
   static constexpr std::uint32_t kMaxTerms = 64;    // input terms: memberships live on the stack
   static constexpr std::uint32_t kMaxOutputs = 4;  // outputs: sums and counts live on the stack
 
+  // The shapes written out in evaluate_fast; Other goes through shape_membership.
+  enum class Shape : std::uint8_t { Triangle, RampUp, RampDown, Trapezoid, Other };
   struct Term {
     TermType type = TermType::Triangle;
+    Shape shape = Shape::Other;  // Ramp: its direction known at build time (start == end: Other)
     double p[4] = {0.0, 0.0, 0.0, 0.0};  // the shape parameters inline: no indirection
     std::uint32_t parameter_count = 0;
     double height = 1.0;
