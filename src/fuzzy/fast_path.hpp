@@ -3,7 +3,7 @@
 // (one operator, left to right), whose conclusions carry no hedges, whose blocks activate generally and whose outputs are all
 // additive Mamdani or weighted averages/sums of constants. Then one evaluation is: each input's term
 // memberships into a small stack array, one flat loop over rules adding w * moment and w * area into two
-// sums per output, one division per output. Same arithmetic, in the same order, as the general path.
+// sums per output, one division per output. The general path's sums in its order (edges by reciprocals: within ulps).
 #include <cstdint>
 #include <span>
 #include <vector>

@@ -27,7 +27,7 @@ struct BuildOptions {
   bool exact = false;
   // The flat fast path where the engine allows it (Controller::uses_fast_path): plain `input is term`
   // chains, no hedges, General activation, every output additive or a weighted sum/average of constants.
-  // The same results as the general path, bit for bit; false forces the general path (tests, comparisons).
+  // The general path's results within an ulp or two (edge widths as reciprocals); false forces the general path.
   bool fast_path = true;
 };
 
