@@ -1,9 +1,10 @@
 #pragma once
-// The flat fast path: engines whose every rule is a plain chain of `input is [hedges] term` or `any`
-// (one operator, left to right), whose conclusions carry no hedges, whose blocks activate generally and whose outputs are all
-// additive Mamdani or weighted averages/sums of constants. Then one evaluation is: each input's term
-// memberships into a small stack array, one flat loop over rules adding w * moment and w * area into two
-// sums per output, one division per output. The general path's sums in its order (edges by reciprocals: within ulps).
+// The flat fast path: engines whose every rule is a chain of `input is [hedges] term` or `any` (one
+// operator, left to right), whose conclusions carry no hedges, whose blocks activate generally and whose
+// outputs are all additive Mamdani or weighted averages/sums of constants. Then one evaluation is: each
+// input's term memberships into a small stack array, one flat loop over rules adding w * moment and
+// w * area into two sums per output, one division per output. The general path's sums in its order;
+// edge widths as reciprocals, so memberships agree within ulps.
 #include <cstdint>
 #include <span>
 #include <vector>

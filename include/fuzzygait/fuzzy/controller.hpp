@@ -25,9 +25,10 @@ struct BuildOptions {
   // the defuzzifier's resolution). Takagi-Sugeno and Tsukamoto outputs are always exact. Outputs with
   // no closed form are sampled as fuzzylite does; has_exact_form() tells which.
   bool exact = false;
-  // The flat fast path where the engine allows it (Controller::uses_fast_path): plain `input is term`
-  // chains, no hedges, General activation, every output additive or a weighted sum/average of constants.
-  // The general path's results within an ulp or two (edge widths as reciprocals); false forces the general path.
+  // The flat fast path where the engine allows it (Controller::uses_fast_path): rules that chain one
+  // operator over `input is [hedges] term` or `any`, no consequent hedges, General activation, every
+  // output additive or a weighted sum/average of constants. Its results are the general path's within
+  // an ulp or two (edge widths as reciprocals); false forces the general path.
   bool fast_path = true;
 };
 
