@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "fuzzygait/text_position.hpp"
+
 namespace fuzzygait::gait {
 namespace {
 
@@ -43,19 +45,6 @@ constexpr std::array kStyleKeys{
     StyleKey{"stair_ascent_trunk_deg", &Style::stair_ascent_trunk_deg, 0.0, 20.0},
 };
 
-Diagnostic at_offset(const std::string& file, std::string_view text, std::size_t offset, std::string message) {
-  std::size_t line = 1, column = 1;
-  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return {file, line, column, std::move(message)};
-}
-
 // Where "key" first appears as a key in the text (good enough for a flat object).
 std::size_t key_offset(std::string_view text, const std::string& key) {
   const auto at = text.find("\"" + key + "\"");
@@ -75,11 +64,11 @@ Result<Style> read_style_json(std::string_view text, const std::string& file_nam
   try {
     root = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
-    return Diagnostics{at_offset(file_name, text, e.byte > 0 ? e.byte - 1 : 0,
+    return Diagnostics{diagnostic_at(file_name, text, e.byte > 0 ? e.byte - 1 : 0,
                                  std::string("not valid JSON: ") + e.what())};
   }
   if (!root.is_object()) {
-    return Diagnostics{at_offset(file_name, text, 0, "expected an object of style parameters, e.g. {\"knee_lift\": 1.2}")};
+    return Diagnostics{diagnostic_at(file_name, text, 0, "expected an object of style parameters, e.g. {\"knee_lift\": 1.2}")};
   }
   Style style = defaults;
   Diagnostics problems;
@@ -90,16 +79,16 @@ Result<Style> read_style_json(std::string_view text, const std::string& file_nam
     }
     const auto where = key_offset(text, key);
     if (known == nullptr) {
-      problems.push_back(at_offset(file_name, text, where, "unknown style parameter \"" + key + "\""));
+      problems.push_back(diagnostic_at(file_name, text, where, "unknown style parameter \"" + key + "\""));
       continue;
     }
     if (!value.is_number()) {
-      problems.push_back(at_offset(file_name, text, where, key + ": expected a number"));
+      problems.push_back(diagnostic_at(file_name, text, where, key + ": expected a number"));
       continue;
     }
     const double v = value.get<double>();
     if (!std::isfinite(v) || v < known->min || v > known->max) {
-      problems.push_back(at_offset(file_name, text, where,
+      problems.push_back(diagnostic_at(file_name, text, where,
                                    key + ": expected " + format_double(known->min) + " to " +
                                        format_double(known->max) + ", got " + format_double(v)));
       continue;

@@ -8,6 +8,7 @@
 #include "fuzzygait/body/anthropometry.hpp"
 #include "fuzzygait/io/atomic_file.hpp"
 #include "fuzzygait/motion/text_file.hpp"
+#include "fuzzygait/text_position.hpp"
 
 namespace fuzzygait::motion {
 namespace {
@@ -22,33 +23,18 @@ const std::array<std::pair<const char*, Member>, 6> kMembers = {{
     {"toe_m", &body::SegmentLengths::toe_m},
 }};
 
-// nlohmann reports a byte offset; editors want line and column.
-Diagnostic at_byte(const std::string& file, std::string_view text, std::size_t byte, std::string message) {
-  std::size_t line = 1;
-  std::size_t column = 1;
-  for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return {file, line, column, std::move(message)};
-}
-
 // Where a key's value starts ("thigh_m": 0.4 -> the 0), for diagnostics; the object's start when absent.
 Diagnostic at_key(const std::string& file, std::string_view text, const std::string& key,
                   std::string message) {
   const std::string quoted = "\"" + key + "\"";
   std::size_t at = text.find(quoted);
-  if (at == std::string_view::npos) return at_byte(file, text, text.find('{'), std::move(message));
+  if (at == std::string_view::npos) return diagnostic_at(file, text, text.find('{'), std::move(message));
   at += quoted.size();
   while (at < text.size() &&
          (text[at] == ' ' || text[at] == '\t' || text[at] == '\n' || text[at] == '\r' || text[at] == ':')) {
     ++at;
   }
-  return at_byte(file, text, at, std::move(message));
+  return diagnostic_at(file, text, at, std::move(message));
 }
 
 // nlohmann's parser recurses per nesting level: a hostile "[[[[..." would overflow the stack.
@@ -91,7 +77,7 @@ std::string write_body_json(const std::filesystem::path& path, const body::Segme
 Result<body::SegmentLengths> parse_body_json(std::string_view text, const std::string& file_name) {
   if (const auto deep = too_deep_at(text)) {
     return Diagnostics{
-        at_byte(file_name, text, *deep, "expected a flat JSON object (nesting deeper than 64 levels)")};
+        diagnostic_at(file_name, text, *deep, "expected a flat JSON object (nesting deeper than 64 levels)")};
   }
   nlohmann::json json;
   try {
@@ -99,13 +85,13 @@ Result<body::SegmentLengths> parse_body_json(std::string_view text, const std::s
   } catch (const nlohmann::json::parse_error& e) {
     // e.byte is 1-based and points just past the offending character.
     const std::size_t byte = e.byte > 0 ? e.byte - 1 : 0;
-    return Diagnostics{at_byte(file_name, text, byte, "expected valid JSON (" + std::string(e.what()) + ")")};
+    return Diagnostics{diagnostic_at(file_name, text, byte, "expected valid JSON (" + std::string(e.what()) + ")")};
   } catch (const nlohmann::json::exception& e) {  // e.g. a number too large for a double
     return Diagnostics{
         {file_name, 1, 1, "expected a JSON object of finite numbers (" + std::string(e.what()) + ")"}};
   }
   if (!json.is_object())
-    return Diagnostics{at_byte(file_name, text, 0, "expected a JSON object of segment lengths")};
+    return Diagnostics{diagnostic_at(file_name, text, 0, "expected a JSON object of segment lengths")};
   Diagnostics errors;
   body::SegmentLengths body;
   for (const auto& [name, member] : kMembers) {

@@ -1,5 +1,7 @@
 #include "json_locations.hpp"
 
+#include "fuzzygait/text_position.hpp"
+
 #include <set>
 
 namespace fuzzygait::world::detail {
@@ -128,17 +130,8 @@ class Locator {
 }  // namespace
 
 LineColumn line_column(std::string_view text, std::size_t offset) {
-  LineColumn at;
-  const std::size_t end = offset < text.size() ? offset : text.size();
-  for (std::size_t i = 0; i < end; ++i) {
-    if (text[i] == '\n') {
-      ++at.line;
-      at.column = 1;
-    } else {
-      ++at.column;
-    }
-  }
-  return at;
+  const TextPosition at = text_position(text, offset);
+  return {at.line, at.column};
 }
 
 std::optional<std::size_t> find_excess_depth(std::string_view text, int max_depth) {
