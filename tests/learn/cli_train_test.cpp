@@ -3,7 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
+#include <cstdlib>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -34,11 +34,14 @@ std::vector<std::string> rule_lines(const std::string& fll) {
   return rules;
 }
 
+// The number after "key": in a flat JSON text (std::regex is avoided: GCC 12 under the sanitizers warns
+// inside its internals with -Wmaybe-uninitialized).
 double json_number(const std::string& json, const std::string& key) {
-  const std::regex pattern("\"" + key + "\": ([-0-9.e]+)");
-  std::smatch match;
-  EXPECT_TRUE(std::regex_search(json, match, pattern)) << key;
-  return match.size() > 1 ? std::stod(match[1]) : 0.0;
+  const std::string quoted = "\"" + key + "\":";
+  const auto at = json.find(quoted);
+  EXPECT_NE(at, std::string::npos) << key;
+  if (at == std::string::npos) return 0.0;
+  return std::strtod(json.c_str() + at + quoted.size(), nullptr);
 }
 
 TEST_F(TrainCommand, LearnsTheStyleAndTheSwingKneeFromACapture) {
