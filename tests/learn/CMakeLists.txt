@@ -3,5 +3,5 @@ fuzzygait_add_test(test_learn
           benchmarks_test.cpp cli_learn_test.cpp cli_train_test.cpp
   LIBS fuzzygait_learn)
 # Its own binary: it replaces the global operator new to count allocations.
-fuzzygait_add_test(test_learn_allocation SOURCES allocation_test.cpp LIBS fuzzygait_learn)
+fuzzygait_add_test(test_learn_allocation SOURCES allocation_test.cpp ../support/allocation_counter.cpp LIBS fuzzygait_learn)
 add_dependencies(test_learn fuzzygait)

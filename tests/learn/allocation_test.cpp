@@ -1,24 +1,12 @@
 // Training allocates nothing per epoch: every buffer is sized when the trainer is created.
+// The counter (tests/support) replaces every form of operator new, so it is sanitizer-clean.
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cstdlib>
-#include <new>
 
 #include "fuzzygait/learn/benchmarks.hpp"
 #include "fuzzygait/learn/training.hpp"
-
-namespace {
-std::atomic<long> allocations{0};
-}
-
-void* operator new(std::size_t size) {
-  ++allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "support/allocation_counter.hpp"
 
 namespace fuzzygait::learn {
 namespace {
@@ -29,9 +17,9 @@ long allocations_of_run(std::size_t epochs) {
   TrainingOptions options;
   options.epochs = epochs;
   auto trainer = HybridTrainer::create(network, data.training, &data.checking, options).value();
-  const long before = allocations.load();
+  const long before = fuzzygait::testing::allocation_count();
   const auto summary = trainer.run(network);
-  const long count = allocations.load() - before;
+  const long count = fuzzygait::testing::allocation_count() - before;
   EXPECT_EQ(summary.epochs.size(), epochs);
   return count;
 }
