@@ -1,72 +1,127 @@
-// A register-blocked rank update: four rows at a time, each Gram entry loaded and stored once per block,
-// the loop over j vectorized (no reduction is reordered, so every path gives the same bits).
+// Register-blocked sums: two pairs against up to eight weight columns per pass over the samples, each
+// sum kept in kLanes partial sums (the loop over the lanes vectorizes at every width and no reduction is
+// reordered, so every path gives the same bits).
 #include "gram.hpp"
+
 
 namespace fuzzygait::learn {
 namespace {
 
-[[gnu::always_inline]] inline void gram_block4(const double* a0, const double* a1, const double* a2, const double* a3,
-                                               std::size_t columns, double* gram) noexcept {
-  for (std::size_t i = 0; i < columns; ++i) {
-    const double s0 = a0[i], s1 = a1[i], s2 = a2[i], s3 = a3[i];
-    double* g = gram + i * columns;
-    for (std::size_t j = 0; j <= i; ++j) g[j] += ((s0 * a0[j] + s1 * a1[j]) + s2 * a2[j]) + s3 * a3[j];
+// kLanes doubles; GCC lowers the operations to one AVX-512, two AVX2 or four SSE2 instructions, each lane
+// computing the same thing.
+typedef double Lanes __attribute__((vector_size(kLanes * sizeof(double))));
+
+#define FUZZYGAIT_LOAD(v, p) __builtin_memcpy(&(v), (p), sizeof(Lanes))
+
+[[gnu::always_inline]] inline double lane_total(const Lanes& s) noexcept {
+  return ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7]));
+}
+
+// P pairs against W weight columns.
+template <std::size_t P, std::size_t W>
+[[gnu::always_inline]] inline void pair_block(const double* const* first, const double* const* second,
+                                              const double* const* weight, std::size_t stride, double* out,
+                                              std::size_t out_stride) noexcept {
+  Lanes sum[P][W] = {};
+  for (std::size_t r = 0; r < stride; r += kLanes) {
+    Lanes product[P];
+    for (std::size_t p = 0; p < P; ++p) {
+      Lanes a, b;
+      FUZZYGAIT_LOAD(a, first[p] + r);
+      FUZZYGAIT_LOAD(b, second[p] + r);
+      product[p] = a * b;
+    }
+    for (std::size_t s = 0; s < W; ++s) {
+      Lanes w;
+      FUZZYGAIT_LOAD(w, weight[s] + r);
+      for (std::size_t p = 0; p < P; ++p) sum[p][s] += product[p] * w;
+    }
   }
+  for (std::size_t p = 0; p < P; ++p)
+    for (std::size_t s = 0; s < W; ++s) out[p * out_stride + s] = lane_total(sum[p][s]);
 }
 
-[[gnu::always_inline]] inline void gram_block8(const double* a, std::size_t columns, double* gram) noexcept {
-  const double *a0 = a, *a1 = a0 + columns, *a2 = a1 + columns, *a3 = a2 + columns;
-  const double *a4 = a3 + columns, *a5 = a4 + columns, *a6 = a5 + columns, *a7 = a6 + columns;
-  for (std::size_t i = 0; i < columns; ++i) {
-    const double s0 = a0[i], s1 = a1[i], s2 = a2[i], s3 = a3[i], s4 = a4[i], s5 = a5[i], s6 = a6[i], s7 = a7[i];
-    double* g = gram + i * columns;
-    for (std::size_t j = 0; j <= i; ++j)
-      g[j] += ((s0 * a0[j] + s1 * a1[j]) + (s2 * a2[j] + s3 * a3[j])) +
-              ((s4 * a4[j] + s5 * a5[j]) + (s6 * a6[j] + s7 * a7[j]));
+template <std::size_t P>
+[[gnu::always_inline]] inline void pair_row(const double* const* first, const double* const* second,
+                                            const double* weight, std::size_t weight_count, std::size_t stride,
+                                            double* out) noexcept {
+  const double* columns[8];
+  std::size_t s = 0;
+  auto block = [&]<std::size_t W>() {
+    for (std::size_t i = 0; i < W; ++i) columns[i] = weight + (s + i) * stride;
+    pair_block<P, W>(first, second, columns, stride, out + s, weight_count);
+    s += W;
+  };
+  while (s + 8 <= weight_count) block.template operator()<8>();
+  if (s + 4 <= weight_count) block.template operator()<4>();
+  if (s + 2 <= weight_count) block.template operator()<2>();
+  if (s < weight_count) block.template operator()<1>();
+}
+
+[[gnu::always_inline]] inline void pair_sums_all(const double* const* first, const double* const* second,
+                                                 std::size_t pair_count, const double* weight,
+                                                 std::size_t weight_count, std::size_t stride, double* out) noexcept {
+  std::size_t p = 0;
+  for (; p + 2 <= pair_count; p += 2)
+    pair_row<2>(first + p, second + p, weight, weight_count, stride, out + p * weight_count);
+  if (p < pair_count) pair_row<1>(first + p, second + p, weight, weight_count, stride, out + p * weight_count);
+}
+
+[[gnu::always_inline]] inline double lane_dot_all(const double* a, const double* b, std::size_t stride) noexcept {
+  Lanes sum = {};
+  for (std::size_t r = 0; r < stride; r += kLanes) {
+    Lanes x, y;
+    FUZZYGAIT_LOAD(x, a + r);
+    FUZZYGAIT_LOAD(y, b + r);
+    sum += x * y;
   }
+  return lane_total(sum);
 }
 
-[[gnu::always_inline]] inline void gram_row(const double* a, std::size_t columns, double* gram) noexcept {
-  for (std::size_t i = 0; i < columns; ++i) {
-    const double s = a[i];
-    double* g = gram + i * columns;
-    for (std::size_t j = 0; j <= i; ++j) g[j] += s * a[j];
-  }
+[[gnu::target("avx512f")]] void pair_sums_avx512(const double* const* first, const double* const* second,
+                                                 std::size_t pair_count, const double* weight,
+                                                 std::size_t weight_count, std::size_t stride, double* out) noexcept {
+  pair_sums_all(first, second, pair_count, weight, weight_count, stride, out);
 }
 
-[[gnu::always_inline]] inline void gram_all(const double* rows, std::size_t count, std::size_t columns,
-                                            double* gram) noexcept {
-  std::size_t r = 0;
-  for (; r + 8 <= count; r += 8) gram_block8(rows + r * columns, columns, gram);
-  for (; r + 4 <= count; r += 4) {
-    const double* a = rows + r * columns;
-    gram_block4(a, a + columns, a + 2 * columns, a + 3 * columns, columns, gram);
-  }
-  for (; r < count; ++r) gram_row(rows + r * columns, columns, gram);
+[[gnu::target("avx2")]] void pair_sums_avx2(const double* const* first, const double* const* second,
+                                            std::size_t pair_count, const double* weight, std::size_t weight_count,
+                                            std::size_t stride, double* out) noexcept {
+  pair_sums_all(first, second, pair_count, weight, weight_count, stride, out);
 }
 
-[[gnu::target("avx512f")]] void gram_avx512(const double* rows, std::size_t count, std::size_t columns,
-                                            double* gram) noexcept {
-  gram_all(rows, count, columns, gram);
+[[gnu::target("avx512f")]] double lane_dot_avx512(const double* a, const double* b, std::size_t stride) noexcept {
+  return lane_dot_all(a, b, stride);
 }
 
-[[gnu::target("avx2")]] void gram_avx2(const double* rows, std::size_t count, std::size_t columns,
-                                       double* gram) noexcept {
-  gram_all(rows, count, columns, gram);
+[[gnu::target("avx2")]] double lane_dot_avx2(const double* a, const double* b, std::size_t stride) noexcept {
+  return lane_dot_all(a, b, stride);
 }
 
-void gram_generic(const double* rows, std::size_t count, std::size_t columns, double* gram) noexcept {
-  gram_all(rows, count, columns, gram);
+// Function-local: the processor is asked on first use, after the run time has initialized its model.
+bool has_avx512() {
+  static const bool has = __builtin_cpu_supports("avx512f");
+  return has;
+}
+
+bool has_avx2() {
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has;
 }
 
 }  // namespace
 
-void add_gram(const double* rows, std::size_t count, std::size_t columns, double* gram) noexcept {
-  static const bool has_avx512 = __builtin_cpu_supports("avx512f");
-  static const bool has_avx2 = __builtin_cpu_supports("avx2");
-  if (has_avx512) gram_avx512(rows, count, columns, gram);
-  else if (has_avx2) gram_avx2(rows, count, columns, gram);
-  else gram_generic(rows, count, columns, gram);
+void pair_sums(const double* const* first, const double* const* second, std::size_t pair_count,
+               const double* weight, std::size_t weight_count, std::size_t stride, double* out) noexcept {
+  if (has_avx512()) pair_sums_avx512(first, second, pair_count, weight, weight_count, stride, out);
+  else if (has_avx2()) pair_sums_avx2(first, second, pair_count, weight, weight_count, stride, out);
+  else pair_sums_all(first, second, pair_count, weight, weight_count, stride, out);
+}
+
+double lane_dot(const double* a, const double* b, std::size_t stride) noexcept {
+  if (has_avx512()) return lane_dot_avx512(a, b, stride);
+  if (has_avx2()) return lane_dot_avx2(a, b, stride);
+  return lane_dot_all(a, b, stride);
 }
 
 }  // namespace fuzzygait::learn

@@ -1,12 +1,25 @@
 #pragma once
-// The Gram matrix of the least-squares design, the largest cost of an epoch (Mackey-Glass: 500 x 80).
+// The sums over the samples that the least-squares solve needs, the largest cost of an epoch. The design
+// matrix of the consequents is v (x) z row by row (v: the rules' normalized strengths summed per consequent,
+// z = [x, 1]), so its Gram matrix needs only sum_r v_k v_l z_a z_b for every pair k <= l and a <= b:
+// 136 x 15 sums for Mackey-Glass instead of the 80 x 81 / 2 entries of the full Gram matrix.
 #include <cstddef>
 
 namespace fuzzygait::learn {
 
-// gram (columns x columns, row-major; only j <= i is written) += sum over the rows of row^T row.
-// rows: count x columns, row-major. Uses AVX-512 or AVX2 where the processor has them; the sums are formed in the
-// same order either way, so the result is the same bits on every machine.
-void add_gram(const double* rows, std::size_t count, std::size_t columns, double* gram) noexcept;
+// Columns are stored sample-contiguous with a stride that is a multiple of kLanes, zero past the last row.
+constexpr std::size_t kLanes = 8;
+
+constexpr std::size_t padded_rows(std::size_t rows) { return (rows + kLanes - 1) / kLanes * kLanes; }
+
+// out[p * weight_count + s] = sum_r first[p][r] * second[p][r] * weight[s][r] for every pair p (first and
+// second: arrays of pair_count column pointers) and every weight column s (weight: weight_count columns of
+// `stride` values). Each sum is formed in kLanes partial sums in a fixed order, on AVX-512, AVX2 or plain
+// code alike, so the result is the same bits on every x86-64.
+void pair_sums(const double* const* first, const double* const* second, std::size_t pair_count,
+               const double* weight, std::size_t weight_count, std::size_t stride, double* out) noexcept;
+
+// sum_r a[r] * b[r] over `stride` values, in the same fixed order.
+double lane_dot(const double* a, const double* b, std::size_t stride) noexcept;
 
 }  // namespace fuzzygait::learn

@@ -123,6 +123,8 @@ class Network {
   double default_output() const { return default_output_; }
 
  private:
+  friend class BatchEvaluation;  // training's all-rows-at-once form of the same layers (src/learn/batch.cpp)
+
   double strengths(std::span<const double> membership, Workspace& ws) const noexcept;
   void consequent_values(std::span<const double> x, Workspace& ws) const noexcept;
   void constrain_term(std::size_t term) noexcept;
