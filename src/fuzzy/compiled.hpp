@@ -7,6 +7,7 @@
 
 #include "expression.hpp"
 #include "fast_path.hpp"
+#include "sugeno_path.hpp"
 #include "fuzzygait/fuzzy/controller.hpp"
 #include "fuzzygait/fuzzy/engine.hpp"
 
@@ -112,6 +113,9 @@ struct ControllerData {
   // The flat fast path (fast_path.hpp), when the engine qualifies and the build options allow it.
   bool fast = false;
   FastPlan fast_plan;
+  // The flat Takagi-Sugeno path (sugeno_path.hpp), tried first; `fast` only when it does not qualify.
+  bool sugeno = false;
+  SugenoPlan sugeno_plan;
 
   // Workspace layout, reals: [slots: x, inputs, outputs][input memberships][stack][rule degrees]
   // [activated degrees][aggregate samples][implied samples][direct sums]; indices: [activated terms][activated implication][counts][order]

@@ -32,7 +32,8 @@ class Builder {
     add_rules();
     for (std::size_t o = 0; o < engine_.outputs.size(); ++o) choose_method(o);
     decide_direct();
-    data_->fast = options_.fast_path && detail::make_fast_plan(*data_, data_->fast_plan);
+    data_->sugeno = options_.fast_path && detail::make_sugeno_plan(*data_, data_->sugeno_plan);
+    data_->fast = options_.fast_path && !data_->sugeno && detail::make_fast_plan(*data_, data_->fast_plan);
     return data_;
   }
 
@@ -356,6 +357,7 @@ bool Controller::has_exact_form(std::size_t output) const {
   return method == OutputMethod::Weighted || method == OutputMethod::ExactAdditive;
 }
 OutputMethod Controller::output_method(std::size_t output) const { return data_->outputs[output].method; }
-bool Controller::uses_fast_path() const { return data_->fast; }
+bool Controller::uses_fast_path() const { return data_->fast || data_->sugeno; }
+bool Controller::uses_sugeno_path() const { return data_->sugeno; }
 
 }  // namespace fuzzygait::fuzzy

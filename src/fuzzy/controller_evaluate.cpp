@@ -366,6 +366,7 @@ void Controller::evaluate(std::span<const double> inputs, std::span<double> outp
     std::fill(outputs.begin(), outputs.end(), kNaN);
     return;
   }
+  if (d.sugeno) return detail::evaluate_sugeno(d.sugeno_plan, d.programs, inputs, outputs);
   if (d.fast) return detail::evaluate_fast(d.fast_plan, inputs, outputs);
   Evaluation(d, ws.reals_, ws.indices_, outputs).run(inputs);
 }

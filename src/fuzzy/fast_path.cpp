@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "compiled.hpp"
+#include "fast_shapes.hpp"
 #include "fuzzygait/fuzzy/membership.hpp"
 
 namespace fuzzygait::fuzzy::detail {
@@ -46,8 +47,23 @@ bool add_terms(const ControllerData& d, FastPlan& plan) {
     add_reciprocals(fast);
     plan.terms.push_back(fast);
   }
-  for (const auto& input : d.inputs)
-    plan.inputs.push_back({input.minimum, input.maximum, input.lock_range, input.first_term, input.term_count});
+  for (const auto& input : d.inputs) {
+    FastPlan::Input fast{input.minimum, input.maximum, input.lock_range, input.first_term, input.term_count,
+                         static_cast<std::uint32_t>(plan.groups.size()), 0};
+    for (std::uint32_t t = input.first_term; t < input.first_term + input.term_count; ++t) {
+      const FastPlan::Shape shape = plan.terms[t].shape;
+      if (t == input.first_term || plan.groups.back().shape != shape) plan.groups.push_back({shape, t, 0});
+      ++plan.groups.back().term_count;
+    }
+    fast.group_count = static_cast<std::uint32_t>(plan.groups.size()) - fast.first_group;
+    plan.inputs.push_back(fast);
+  }
+  auto& columns = plan.columns;
+  for (const FastPlan::Term& term : plan.terms) {
+    columns.a.push_back(term.p[0]), columns.b.push_back(term.p[1]);
+    columns.c.push_back(term.p[2]), columns.d.push_back(term.p[3]);
+    columns.rise.push_back(term.rise), columns.fall.push_back(term.fall), columns.height.push_back(term.height);
+  }
   return true;
 }
 
@@ -88,7 +104,7 @@ bool add_operands(const ControllerData& d, const CompiledRule& rule, FastPlan& p
   return d.input_term_count + plan.derived.size() <= FastPlan::kMaxTerms;
 }
 
-bool add_rules(const ControllerData& d, FastPlan& plan) {
+bool add_rules(const ControllerData& d, FastPlan& plan, bool with_conclusions) {
   for (const auto& block : d.blocks) {
     if (block.activation.type != ActivationType::None && block.activation.type != ActivationType::General) return false;
     for (std::uint32_t r = block.first_rule; r < block.first_rule + block.rule_count; ++r) {
@@ -100,6 +116,10 @@ bool add_rules(const ControllerData& d, FastPlan& plan) {
       fast.weight = rule.weight;
       fast.first_conclusion = static_cast<std::uint32_t>(plan.conclusions.size());
       fast.conclusion_count = rule.conclusion_count;
+      if (!with_conclusions) {
+        plan.rules.push_back(fast);
+        continue;
+      }
       for (std::uint32_t c = rule.first_conclusion; c < rule.first_conclusion + rule.conclusion_count; ++c) {
         const Conclusion& conclusion = d.conclusions[c];
         if (conclusion.hedge_count != 0) return false;
@@ -112,54 +132,7 @@ bool add_rules(const ControllerData& d, FastPlan& plan) {
   return true;
 }
 
-double bound(double x, double minimum, double maximum) {
-  if (ops::is_gt(x, maximum)) return maximum;
-  if (ops::is_lt(x, minimum)) return minimum;
-  return x;
-}
-
-// shapes::triangle, ramp and trapezoid (same selects, same tolerant edges) with the divisions by edge
-// widths replaced by products with their reciprocals.
-using shapes::select;
-FUZZYGAIT_HOT_INLINE double triangle(const FastPlan::Term& t, double x) {
-  const double a = t.p[0], b = t.p[1], c = t.p[2];
-  const double rise = select(a == -kInf, 1.0, (x - a) * t.rise);
-  const double fall = select(c == kInf, 1.0, (c - x) * t.fall);
-  double v = select(shapes::lt(x, b), rise, fall);
-  v = select(shapes::eq(x, b), 1.0, v);
-  return select(shapes::lt(x, a) | shapes::gt(x, c), 0.0, v);
-}
-FUZZYGAIT_HOT_INLINE double ramp_up(const FastPlan::Term& t, double x) {
-  const double start = t.p[0], end = t.p[1];
-  return select(shapes::le(x, start), 0.0, select(shapes::ge(x, end), 1.0, (x - start) * t.rise));
-}
-FUZZYGAIT_HOT_INLINE double ramp_down(const FastPlan::Term& t, double x) {
-  const double start = t.p[0], end = t.p[1];
-  return select(shapes::ge(x, start), 0.0, select(shapes::le(x, end), 1.0, (start - x) * t.fall));
-}
-FUZZYGAIT_HOT_INLINE double trapezoid(const FastPlan::Term& t, double x) {
-  const double a = t.p[0], b = t.p[1], c = t.p[2], d = t.p[3];
-  const double rise = select(a == -kInf, 1.0, std::min(1.0, (x - a) * t.rise));
-  const double fall = select(d == kInf, 1.0, (d - x) * t.fall);
-  double v = select(d == kInf, 1.0, 0.0);
-  v = select(shapes::lt(x, d), fall, v);
-  v = select(shapes::le(x, c), 1.0, v);
-  v = select(shapes::lt(x, b), rise, v);
-  return select(shapes::lt(x, a) | shapes::gt(x, d), 0.0, v);
-}
-
-// The common shapes written out (the switch in shape_membership otherwise runs for every term).
-// x is a number (evaluate_fast handles NaN per input).
-FUZZYGAIT_HOT_INLINE double membership(const FastPlan::Term& term, double x) {
-  switch (term.shape) {
-    case FastPlan::Shape::Triangle: return term.height * triangle(term, x);
-    case FastPlan::Shape::RampUp: return term.height * ramp_up(term, x);
-    case FastPlan::Shape::RampDown: return term.height * ramp_down(term, x);
-    case FastPlan::Shape::Trapezoid: return term.height * trapezoid(term, x);
-    case FastPlan::Shape::Other: return shape_membership(term.type, std::span<const double>(term.p, term.parameter_count), term.height, x);
-  }
-  return kNaN;
-}
+using fast::bound;
 
 FUZZYGAIT_HOT_INLINE double degree_of(const FastPlan::Rule& rule, const std::uint32_t* operand, const double* mu) {
   double degree = mu[operand[0]];
@@ -210,7 +183,7 @@ void finish(const FastPlan& plan, const double* sums, const std::uint32_t* count
 bool make_fast_plan(const ControllerData& d, FastPlan& plan) {
   plan = FastPlan{};
   if (!d.direct || d.outputs.size() > FastPlan::kMaxOutputs) return false;
-  if (!add_terms(d, plan) || !add_rules(d, plan)) {
+  if (!add_terms(d, plan) || !add_rules(d, plan, true)) {
     plan = FastPlan{};
     return false;
   }
@@ -222,26 +195,16 @@ bool make_fast_plan(const ControllerData& d, FastPlan& plan) {
   return true;
 }
 
+bool make_antecedent_plan(const ControllerData& d, FastPlan& plan) {
+  plan = FastPlan{};
+  if (add_terms(d, plan) && add_rules(d, plan, false)) return true;
+  plan = FastPlan{};
+  return false;
+}
+
 void evaluate_fast(const FastPlan& plan, std::span<const double> inputs, std::span<double> outputs) noexcept {
   double mu[FastPlan::kMaxTerms];
-  const FastPlan::Term* terms = plan.terms.data();
-  const std::size_t input_count = plan.inputs.size();
-  for (std::size_t i = 0; i < input_count; ++i) {
-    const FastPlan::Input& input = plan.inputs[i];
-    const double x = input.lock_range ? bound(inputs[i], input.minimum, input.maximum) : inputs[i];
-    const std::uint32_t end = input.first_term + input.term_count;
-    if (std::isnan(x)) {  // every shape gives NaN for NaN: checked once per input, not once per term
-      for (std::uint32_t t = input.first_term; t < end; ++t) mu[t] = kNaN;
-    } else {
-      for (std::uint32_t t = input.first_term; t < end; ++t) mu[t] = membership(terms[t], x);
-    }
-  }
-  double* derived = mu + plan.terms.size();
-  for (const FastPlan::Derived& slot : plan.derived) {
-    double v = slot.base == FastPlan::kNoBase ? 1.0 : mu[slot.base];
-    for (std::uint32_t h = slot.first_hedge; h < slot.first_hedge + slot.hedge_count; ++h) v = hedge(plan.hedges[h], v);
-    *derived++ = v;
-  }
+  fast::memberships(plan, inputs, mu, nullptr);
   // Zeroed whole by a loop of constant length: a few stores, where a loop over the outputs compiles to a
   // ladder of branches and a larger array to a slow `rep stos`.
   double sums[2 * FastPlan::kMaxOutputs];

@@ -35,6 +35,17 @@ struct FastPlan {
     double minimum = 0.0, maximum = 0.0;
     bool lock_range = false;
     std::uint32_t first_term = 0, term_count = 0;
+    std::uint32_t first_group = 0, group_count = 0;  // into groups
+  };
+  // Consecutive terms of one input with the same shape: evaluated by one loop over the columns below,
+  // which the compiler vectorizes (the shapes are selects, not branches).
+  struct Group {
+    Shape shape = Shape::Other;
+    std::uint32_t first_term = 0, term_count = 0;
+  };
+  // The terms' parameters by column (structure of arrays), indexed by input term.
+  struct Columns {
+    std::vector<double> a, b, c, d, rise, fall, height;
   };
   enum class Op : std::uint8_t { Single, And, Or };
   struct Rule {
@@ -64,6 +75,8 @@ struct FastPlan {
 
   std::vector<Term> terms;
   std::vector<Input> inputs;
+  std::vector<Group> groups;
+  Columns columns;
   std::vector<Rule> rules;
   std::vector<std::uint32_t> operands;  // membership slots: input terms, then derived ones
   std::vector<Derived> derived;
@@ -77,6 +90,10 @@ struct FastPlan {
 
 // Fills `plan` and returns true when the compiled engine qualifies (see above); false leaves the general path.
 bool make_fast_plan(const ControllerData& data, FastPlan& plan);
+
+// The input stage and rule antecedents alone (terms, inputs, derived propositions, rules' operands, norms
+// and weights; no conclusions, so any outputs): what the Takagi-Sugeno path (sugeno_path.hpp) builds on.
+bool make_antecedent_plan(const ControllerData& data, FastPlan& plan);
 
 // One evaluation; sizes already checked by Controller::evaluate.
 void evaluate_fast(const FastPlan& plan, std::span<const double> inputs, std::span<double> outputs) noexcept;

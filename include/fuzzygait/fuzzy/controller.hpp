@@ -27,7 +27,8 @@ struct BuildOptions {
   bool exact = false;
   // The flat fast path where the engine allows it (Controller::uses_fast_path): rules that chain one
   // operator over `input is [hedges] term` or `any`, no consequent hedges, General activation, every
-  // output additive or a weighted sum/average of constants. Its results are the general path's within
+  // output additive or a weighted sum/average of constants; or, for engines whose outputs are all
+  // weighted sums/averages of Constant, Linear or Function terms, the flat Takagi-Sugeno path. Its results are the general path's within
   // an ulp or two (edge widths as reciprocals); false forces the general path.
   bool fast_path = true;
 };
@@ -69,7 +70,8 @@ class Controller {
   bool exact() const;  // every output in closed form
   bool has_exact_form(std::size_t output) const;
   OutputMethod output_method(std::size_t output) const;
-  bool uses_fast_path() const;  // evaluate() takes the flat fast path (BuildOptions::fast_path)
+  bool uses_fast_path() const;  // evaluate() takes a flat path (BuildOptions::fast_path): either below
+  bool uses_sugeno_path() const;  // the flat Takagi-Sugeno path (weighted constant/Linear/Function outputs)
 
  private:
   explicit Controller(std::shared_ptr<const detail::ControllerData> data);

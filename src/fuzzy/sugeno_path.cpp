@@ -1,0 +1,329 @@
+// The flat Takagi-Sugeno path (sugeno_path.hpp): selection at build time and the evaluation loops.
+#include "sugeno_path.hpp"
+
+#include <cmath>
+
+#include "compiled.hpp"
+#include "fast_shapes.hpp"
+#include "fuzzygait/fuzzy/membership.hpp"
+
+namespace fuzzygait::fuzzy::detail {
+namespace {
+
+using Kernel = SugenoPlan::Kernel;
+using Consequent = SugenoPlan::Consequent;
+
+Kernel kernel_of(const FastPlan::Rule& rule) {
+  if (rule.op == FastPlan::Op::Single || rule.operand_count == 1) return Kernel::Single;
+  if (rule.op == FastPlan::Op::And) {
+    if (rule.conjunction == TNorm::Minimum) return Kernel::AndMinimum;
+    return rule.conjunction == TNorm::AlgebraicProduct ? Kernel::AndProduct : Kernel::AndOther;
+  }
+  if (rule.disjunction == SNorm::Maximum) return Kernel::OrMaximum;
+  return rule.disjunction == SNorm::AlgebraicSum ? Kernel::OrAlgebraicSum : Kernel::OrOther;
+}
+
+// Consecutive rules with the same kernel, norms and arity share one run (their operands are already
+// laid out one rule after another).
+void add_runs(SugenoPlan& plan) {
+  const auto& rules = plan.antecedents.rules;
+  for (std::uint32_t r = 0; r < rules.size(); ++r) {
+    const FastPlan::Rule& rule = rules[r];
+    SugenoPlan::Run run;
+    run.kernel = kernel_of(rule);
+    run.conjunction = rule.conjunction;
+    run.disjunction = rule.disjunction;
+    run.arity = rule.operand_count;
+    run.first_rule = r;
+    run.rule_count = 1;
+    run.first_operand = rule.first_operand;
+    plan.weights.push_back(rule.weight);
+    if (!plan.runs.empty()) {
+      SugenoPlan::Run& last = plan.runs.back();
+      if (last.kernel == run.kernel && last.conjunction == run.conjunction && last.disjunction == run.disjunction &&
+          last.arity == run.arity) {
+        ++last.rule_count;
+        continue;
+      }
+    }
+    plan.runs.push_back(run);
+  }
+}
+
+std::uint32_t add_linear(const ControllerData& d, const CompiledTerm& term, SugenoPlan& plan) {
+  const auto first = static_cast<std::uint32_t>(plan.coefficients.size());
+  plan.coefficients.insert(plan.coefficients.end(), d.parameters.begin() + term.first_parameter,
+                           d.parameters.begin() + term.first_parameter + term.parameter_count);
+  plan.linears.push_back({first, term.parameter_count});
+  return static_cast<std::uint32_t>(plan.linears.size() - 1);
+}
+
+// A degree slot for every conclusion of a rule with consequent hedges; slot_of[c] for conclusion c.
+void add_hedged_rules(const ControllerData& d, SugenoPlan& plan, std::vector<std::uint32_t>& slot_of) {
+  slot_of.assign(d.conclusions.size(), ~0u);
+  auto next = static_cast<std::uint32_t>(d.rules.size());
+  for (std::uint32_t r = 0; r < d.rules.size(); ++r) {
+    const CompiledRule& rule = d.rules[r];
+    const std::uint32_t end = rule.first_conclusion + rule.conclusion_count;
+    bool hedged = false;
+    for (std::uint32_t c = rule.first_conclusion; c < end; ++c) hedged = hedged || d.conclusions[c].hedge_count > 0;
+    if (!hedged) continue;
+    SugenoPlan::HedgedRule entry{r, static_cast<std::uint32_t>(plan.hedged_conclusions.size()), rule.conclusion_count};
+    for (std::uint32_t c = rule.first_conclusion; c < end; ++c) {
+      const Conclusion& conclusion = d.conclusions[c];
+      SugenoPlan::HedgedConclusion hedged_conclusion{static_cast<std::uint32_t>(plan.hedges.size()), conclusion.hedge_count,
+                                                     next};
+      plan.hedges.insert(plan.hedges.end(), d.conclusion_hedges.begin() + conclusion.first_hedge,
+                         d.conclusion_hedges.begin() + conclusion.first_hedge + conclusion.hedge_count);
+      plan.hedged_conclusions.push_back(hedged_conclusion);
+      slot_of[c] = next++;
+    }
+    plan.hedged_rules.push_back(entry);
+  }
+}
+
+// One output's conclusions in rule order; false when one has no flat form.
+bool add_conclusions(const ControllerData& d, std::uint32_t o, const std::vector<std::uint32_t>& slot_of,
+                     SugenoPlan& plan, SugenoPlan::Output& output) {
+  const CompiledOutput& compiled = d.outputs[o];
+  output.first_conclusion = static_cast<std::uint32_t>(plan.conclusion_rules.size());
+  std::vector<std::uint32_t> linear_of_term(compiled.term_count, ~0u);  // each Linear term computed once
+  for (std::uint32_t r = 0; r < d.rules.size(); ++r) {
+    const CompiledRule& rule = d.rules[r];
+    for (std::uint32_t c = rule.first_conclusion; c < rule.first_conclusion + rule.conclusion_count; ++c) {
+      const Conclusion& conclusion = d.conclusions[c];
+      if (conclusion.output != o) continue;
+      const std::uint32_t slot = slot_of[c] != ~0u ? slot_of[c] : r;
+      output.constants_only = output.constants_only && slot == r;
+      const CompiledTerm& term = d.terms[compiled.first_term + conclusion.term];
+      Consequent kind = Consequent::Constant;
+      double value = 0.0;
+      std::uint32_t index = 0;
+      if (term.type == TermType::Constant) {
+        value = d.parameters[term.first_parameter];
+        output.constants_only = output.constants_only && std::isfinite(value);
+      } else if (term.type == TermType::Linear && term.parameter_count > 0) {
+        kind = Consequent::Linear;
+        if (linear_of_term[conclusion.term] == ~0u) linear_of_term[conclusion.term] = add_linear(d, term, plan);
+        index = linear_of_term[conclusion.term];
+        output.constants_only = false;
+      } else if (term.type == TermType::Function) {
+        kind = Consequent::Function;
+        index = term.program;
+        output.constants_only = false;
+        plan.has_functions = true;
+      } else {
+        return false;  // other shapes (membership of the degree, Tsukamoto's inverse): the general path
+      }
+      plan.conclusion_rules.push_back(r);
+      plan.conclusion_degrees.push_back(slot);
+      plan.conclusion_kinds.push_back(kind);
+      plan.conclusion_values.push_back(value);
+      plan.conclusion_index.push_back(index);
+    }
+  }
+  output.conclusion_count = static_cast<std::uint32_t>(plan.conclusion_rules.size()) - output.first_conclusion;
+  return true;
+}
+
+bool add_outputs(const ControllerData& d, SugenoPlan& plan) {
+  std::vector<std::uint32_t> slot_of;
+  add_hedged_rules(d, plan, slot_of);
+  if (d.rules.size() + plan.hedged_conclusions.size() > SugenoPlan::kMaxDegrees) return false;
+  for (std::uint32_t o = 0; o < d.outputs.size(); ++o) {
+    const CompiledOutput& compiled = d.outputs[o];
+    if (compiled.method != OutputMethod::Weighted) return false;
+    SugenoPlan::Output output;
+    output.minimum = compiled.minimum, output.maximum = compiled.maximum;
+    output.default_value = compiled.default_value;
+    output.enabled = compiled.enabled, output.lock_range = compiled.lock_range;
+    output.lock_previous = compiled.lock_previous;
+    output.weighted_sum = compiled.defuzzifier == DefuzzifierType::WeightedSum;
+    if (!add_conclusions(d, o, slot_of, plan, output)) return false;
+    plan.outputs.push_back(output);
+  }
+  return plan.linears.size() <= SugenoPlan::kMaxLinear;
+}
+
+// ---- evaluation ----
+
+// The gated degrees of one run's rules: w * (mu op mu op ...), or 0 when below fuzzylite's activation
+// threshold (ops::is_gt(degree, 0.0), which for a number or NaN is exactly degree >= kEpsilon).
+template <std::uint32_t Arity, class Norm>
+FUZZYGAIT_HOT_INLINE void run_degrees(const SugenoPlan::Run& run, const std::uint32_t* operands, const double* weights,
+                                      const double* mu, double* gated, Norm norm) {
+  const std::uint32_t arity = Arity > 0 ? Arity : run.arity;
+  const std::uint32_t* operand = operands + run.first_operand;
+  for (std::uint32_t r = run.first_rule; r < run.first_rule + run.rule_count; ++r, operand += arity) {
+    double degree = mu[operand[0]];
+    for (std::uint32_t k = 1; k < arity; ++k) degree = norm(degree, mu[operand[k]]);
+    degree = weights[r] * degree;
+    gated[r] = degree >= ops::kEpsilon ? degree : 0.0;
+  }
+}
+
+template <class Norm>
+FUZZYGAIT_HOT_INLINE void arity_degrees(const SugenoPlan::Run& run, const std::uint32_t* operands,
+                                        const double* weights, const double* mu, double* gated, Norm norm) {
+  switch (run.arity) {
+    case 2: return run_degrees<2>(run, operands, weights, mu, gated, norm);
+    case 3: return run_degrees<3>(run, operands, weights, mu, gated, norm);
+    default: return run_degrees<0>(run, operands, weights, mu, gated, norm);
+  }
+}
+
+void degrees(const SugenoPlan& plan, const double* mu, double* gated) {
+  const std::uint32_t* operands = plan.antecedents.operands.data();
+  const double* weights = plan.weights.data();
+  for (const SugenoPlan::Run& run : plan.runs) {
+    const TNorm t = run.conjunction;
+    const SNorm s = run.disjunction;
+    switch (run.kernel) {
+      case Kernel::Single:
+        run_degrees<1>(run, operands, weights, mu, gated, [](double a, double) { return a; });
+        break;
+      case Kernel::AndMinimum:
+        arity_degrees(run, operands, weights, mu, gated, [](double a, double b) { return ops::min(a, b); });
+        break;
+      case Kernel::AndProduct: arity_degrees(run, operands, weights, mu, gated, [](double a, double b) { return a * b; }); break;
+      case Kernel::AndOther:
+        arity_degrees(run, operands, weights, mu, gated, [t](double a, double b) { return t_norm(t, a, b); });
+        break;
+      case Kernel::OrMaximum:
+        arity_degrees(run, operands, weights, mu, gated, [](double a, double b) { return ops::max(a, b); });
+        break;
+      case Kernel::OrAlgebraicSum:
+        arity_degrees(run, operands, weights, mu, gated, [](double a, double b) { return a + b - a * b; });
+        break;
+      case Kernel::OrOther:
+        arity_degrees(run, operands, weights, mu, gated, [s](double a, double b) { return s_norm(s, a, b); });
+        break;
+    }
+  }
+}
+
+struct Sums {
+  double weighted = 0.0, weights = 0.0;
+  std::uint32_t fired = 0;  // mixed_sums only: conclusions of fired rules
+};
+
+// Finite constants only: sum gate * z and gate over the conclusions, no branch. Four interleaved
+// partial sums, so that the additions do not wait on one another (a sequential sum is one long chain of
+// dependent additions); the result is the sequential sum's within a few ulps of the sum of magnitudes.
+Sums constant_sums(const SugenoPlan& plan, const SugenoPlan::Output& output, const double* gated) {
+  const std::uint32_t* rule = plan.conclusion_rules.data() + output.first_conclusion;
+  const double* z = plan.conclusion_values.data() + output.first_conclusion;
+  const std::uint32_t n = output.conclusion_count;
+  double weighted[4] = {0.0, 0.0, 0.0, 0.0}, weights[4] = {0.0, 0.0, 0.0, 0.0};
+  std::uint32_t c = 0;
+  for (; c + 4 <= n; c += 4) {
+    for (std::uint32_t k = 0; k < 4; ++k) {
+      const double gate = gated[rule[c + k]];
+      weighted[k] += gate * z[c + k];
+      weights[k] += gate;
+    }
+  }
+  for (std::uint32_t k = 0; c < n; ++c, ++k) {
+    const double gate = gated[rule[c]];
+    weighted[k] += gate * z[c];
+    weights[k] += gate;
+  }
+  // Each fired conclusion adds its degree (>= kEpsilon): some fired exactly when the weights are positive.
+  const double total = (weights[0] + weights[1]) + (weights[2] + weights[3]);
+  return {(weighted[0] + weighted[1]) + (weighted[2] + weighted[3]), total, total > 0.0 ? 1u : 0u};
+}
+
+// Linear and Function consequents, hedged conclusions, non-finite constants: only the conclusions of
+// fired rules add, with their (possibly hedged) degree w; a Function term is evaluated at x = w, reading
+// the inputs and the outputs known so far from the slots.
+Sums mixed_sums(const SugenoPlan& plan, const SugenoPlan::Output& output, const double* degree, const double* linear,
+                std::span<const expression::Program> programs, double* slots) {
+  Sums sums;
+  for (std::uint32_t c = output.first_conclusion; c < output.first_conclusion + output.conclusion_count; ++c) {
+    if (!(degree[plan.conclusion_rules[c]] > 0.0)) continue;  // the rule did not fire
+    const double w = degree[plan.conclusion_degrees[c]];
+    double z = plan.conclusion_values[c];
+    if (plan.conclusion_kinds[c] == Consequent::Linear) {
+      z = linear[plan.conclusion_index[c]];
+    } else if (plan.conclusion_kinds[c] == Consequent::Function) {
+      slots[0] = w;
+      z = expression::evaluate(programs[plan.conclusion_index[c]].code, std::span<const double>(slots, plan.slot_count));
+    }
+    sums.weighted += w * z;
+    sums.weights += w;
+    ++sums.fired;
+  }
+  return sums;
+}
+
+// The degrees of hedged conclusions: the rule's degree modified in place, conclusion after conclusion.
+void hedged_degrees(const SugenoPlan& plan, double* degree) {
+  for (const SugenoPlan::HedgedRule& rule : plan.hedged_rules) {
+    double w = degree[rule.rule];
+    for (std::uint32_t k = rule.first; k < rule.first + rule.count; ++k) {
+      const SugenoPlan::HedgedConclusion& conclusion = plan.hedged_conclusions[k];
+      for (std::uint32_t h = conclusion.first_hedge; h < conclusion.first_hedge + conclusion.hedge_count; ++h)
+        w = hedge(plan.hedges[h], w);
+      degree[conclusion.slot] = w;
+    }
+  }
+}
+
+// Each Linear consequent once: its coefficients over the inputs (after lock-range), then its constant,
+// summed as the general path sums them.
+void linear_values(const SugenoPlan& plan, const double* values, double* linear) {
+  for (std::size_t l = 0; l < plan.linears.size(); ++l) {
+    const double* p = plan.coefficients.data() + plan.linears[l].first_coefficient;
+    const std::uint32_t n = plan.linears[l].coefficient_count;
+    double result = 0.0;
+    for (std::uint32_t i = 0; i + 1 < n; ++i) result += p[i] * values[i];
+    linear[l] = result + p[n - 1];
+  }
+}
+
+}  // namespace
+
+bool make_sugeno_plan(const ControllerData& d, SugenoPlan& plan) {
+  plan = SugenoPlan{};
+  const bool fits = d.rules.size() <= SugenoPlan::kMaxDegrees && d.slot_count <= SugenoPlan::kMaxSlots;
+  if (!fits || d.outputs.empty() || !make_antecedent_plan(d, plan.antecedents) || !add_outputs(d, plan)) {
+    plan = SugenoPlan{};
+    return false;
+  }
+  add_runs(plan);
+  plan.slot_count = d.slot_count;
+  return true;
+}
+
+void evaluate_sugeno(const SugenoPlan& plan, std::span<const expression::Program> programs,
+                     std::span<const double> inputs, std::span<double> outputs) noexcept {
+  double mu[FastPlan::kMaxTerms];
+  double slots[SugenoPlan::kMaxSlots];  // x, inputs, outputs: what Linear and Function terms read
+  const std::size_t input_count = plan.antecedents.inputs.size();
+  fast::memberships(plan.antecedents, inputs, mu, slots + 1);
+  double gated[SugenoPlan::kMaxDegrees];
+  degrees(plan, mu, gated);
+  if (!plan.hedged_rules.empty()) hedged_degrees(plan, gated);
+  double linear[SugenoPlan::kMaxLinear];
+  if (!plan.linears.empty()) linear_values(plan, slots + 1, linear);
+  double* output_slots = slots + 1 + input_count;
+  if (plan.has_functions)  // outputs not yet computed read their previous values, as in the general path
+    for (std::size_t o = 0; o < plan.outputs.size(); ++o) output_slots[o] = outputs[o];
+  for (std::size_t o = 0; o < plan.outputs.size(); ++o) {
+    const SugenoPlan::Output& output = plan.outputs[o];
+    if (!output.enabled) continue;
+    const Sums sums = output.constants_only ? constant_sums(plan, output, gated)
+                                            : mixed_sums(plan, output, gated, linear, programs, slots);
+    double result;
+    if (sums.fired > 0) {
+      result = output.weighted_sum ? sums.weighted : sums.weighted / sums.weights;
+    } else {
+      result = output.lock_previous && std::isfinite(outputs[o]) ? outputs[o] : output.default_value;
+    }
+    if (output.lock_range) result = fast::bound(result, output.minimum, output.maximum);
+    outputs[o] = result;
+    if (plan.has_functions) output_slots[o] = result;
+  }
+}
+
+}  // namespace fuzzygait::fuzzy::detail
