@@ -5,7 +5,11 @@
 
 #include <algorithm>
 
+#include "bell_rows.hpp"
 #include "gram.hpp"
+
+// The loops over the samples: compiled for AVX-512, AVX2 and plain x86-64, chosen at load time.
+#define FUZZYGAIT_SAMPLE_LOOPS [[gnu::target_clones("avx512f", "avx2", "default")]]
 
 namespace fuzzygait::learn {
 
@@ -55,19 +59,21 @@ void BatchEvaluation::fuzzify_term(const Network& net, std::size_t t) noexcept {
     return;
   }
   double* g = with_gradient_ ? &membership_gradient_[net.term_offset_[t] * stride_] : nullptr;
+  if (shape == TermType::Bell) {
+    bell_rows({p, height, lock, low, high}, x, rows_, stride_, mu, g);
+    return;
+  }
   double local[4];
   for (std::size_t r = 0; r < rows_; ++r) {
     const double value = lock ? std::clamp(x[r], low, high) : x[r];
-    // Bell terms always take the exp-log form (cheaper than std::pow, and it yields the gradient too).
-    const bool gradient = g || shape == TermType::Bell;
-    mu[r] = membership(shape, p, count, height, value, gradient ? local : nullptr);
+    mu[r] = membership(shape, p, count, height, value, g ? local : nullptr);
     if (g)
       for (std::size_t i = 0; i < count; ++i) g[i * stride_ + r] = local[i];
   }
 }
 
 // Layers 2 and 3: W_i A_k, their sum, the normalized shares and their sums per consequent.
-void BatchEvaluation::strengths(const Network& net) noexcept {
+FUZZYGAIT_SAMPLE_LOOPS void BatchEvaluation::strengths(const Network& net) noexcept {
   const std::size_t n = input_count_;
   std::fill(total_.begin(), total_.end(), 0.0);
   for (std::size_t i = 0; i < net.rule_count(); ++i) {
@@ -104,7 +110,7 @@ void BatchEvaluation::fuzzify(const Network& network) noexcept {
   strengths(network);
 }
 
-void BatchEvaluation::evaluate(const Network& net, std::span<double> outputs) noexcept {
+FUZZYGAIT_SAMPLE_LOOPS void BatchEvaluation::evaluate(const Network& net, std::span<double> outputs) noexcept {
   for (std::size_t k = 0; k < consequent_count_; ++k) {
     const double* c = &net.parameters_[net.premise_count_ + net.consequent_offset_[k]];
     double* f = &consequent_value_[k * stride_];
@@ -129,7 +135,7 @@ void BatchEvaluation::evaluate(const Network& net, std::span<double> outputs) no
   for (std::size_t r = 0; r < rows_; ++r) outputs[r] = fired_[r] ? y[r] : net.default_output_;
 }
 
-void BatchEvaluation::add_premise_gradient(const Network& net, std::span<const double> targets,
+FUZZYGAIT_SAMPLE_LOOPS void BatchEvaluation::add_premise_gradient(const Network& net, std::span<const double> targets,
                                            std::span<const double> outputs, std::span<double> gradient) noexcept {
   const std::size_t n = input_count_;
   // The rows where no rule fires add nothing: their output counts as 0 here (it may be NaN) and every

@@ -7,38 +7,30 @@
 namespace fuzzygait::learn {
 namespace {
 
-// kLanes doubles; GCC lowers the operations to one AVX-512, two AVX2 or four SSE2 instructions, each lane
-// computing the same thing.
-typedef double Lanes __attribute__((vector_size(kLanes * sizeof(double))));
-
-#define FUZZYGAIT_LOAD(v, p) __builtin_memcpy(&(v), (p), sizeof(Lanes))
-
-[[gnu::always_inline]] inline double lane_total(const Lanes& s) noexcept {
-  return ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7]));
-}
+using lanes::Doubles;
 
 // P pairs against W weight columns.
 template <std::size_t P, std::size_t W>
 [[gnu::always_inline]] inline void pair_block(const double* const* first, const double* const* second,
                                               const double* const* weight, std::size_t stride, double* out,
                                               std::size_t out_stride) noexcept {
-  Lanes sum[P][W] = {};
+  Doubles sum[P][W] = {};
   for (std::size_t r = 0; r < stride; r += kLanes) {
-    Lanes product[P];
+    Doubles product[P];
     for (std::size_t p = 0; p < P; ++p) {
-      Lanes a, b;
-      FUZZYGAIT_LOAD(a, first[p] + r);
-      FUZZYGAIT_LOAD(b, second[p] + r);
+      Doubles a, b;
+      lanes::load(a, first[p] + r);
+      lanes::load(b, second[p] + r);
       product[p] = a * b;
     }
     for (std::size_t s = 0; s < W; ++s) {
-      Lanes w;
-      FUZZYGAIT_LOAD(w, weight[s] + r);
+      Doubles w;
+      lanes::load(w, weight[s] + r);
       for (std::size_t p = 0; p < P; ++p) sum[p][s] += product[p] * w;
     }
   }
   for (std::size_t p = 0; p < P; ++p)
-    for (std::size_t s = 0; s < W; ++s) out[p * out_stride + s] = lane_total(sum[p][s]);
+    for (std::size_t s = 0; s < W; ++s) out[p * out_stride + s] = lanes::total(sum[p][s]);
 }
 
 template <std::size_t P>
@@ -68,14 +60,14 @@ template <std::size_t P>
 }
 
 [[gnu::always_inline]] inline double lane_dot_all(const double* a, const double* b, std::size_t stride) noexcept {
-  Lanes sum = {};
+  Doubles sum = {};
   for (std::size_t r = 0; r < stride; r += kLanes) {
-    Lanes x, y;
-    FUZZYGAIT_LOAD(x, a + r);
-    FUZZYGAIT_LOAD(y, b + r);
+    Doubles x, y;
+    lanes::load(x, a + r);
+    lanes::load(y, b + r);
     sum += x * y;
   }
-  return lane_total(sum);
+  return lanes::total(sum);
 }
 
 [[gnu::target("avx512f")]] void pair_sums_avx512(const double* const* first, const double* const* second,

@@ -5,12 +5,11 @@
 // 136 x 15 sums for Mackey-Glass instead of the 80 x 81 / 2 entries of the full Gram matrix.
 #include <cstddef>
 
+#include "lanes.hpp"
+
 namespace fuzzygait::learn {
 
 // Columns are stored sample-contiguous with a stride that is a multiple of kLanes, zero past the last row.
-constexpr std::size_t kLanes = 8;
-
-constexpr std::size_t padded_rows(std::size_t rows) { return (rows + kLanes - 1) / kLanes * kLanes; }
 
 // out[p * weight_count + s] = sum_r first[p][r] * second[p][r] * weight[s][r] for every pair p (first and
 // second: arrays of pair_count column pointers) and every weight column s (weight: weight_count columns of

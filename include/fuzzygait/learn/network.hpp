@@ -104,9 +104,10 @@ class Network {
   double add_gradient(std::span<const double> x, double scale, std::span<double> gradient,
                       Workspace& ws) const noexcept;
 
-  // The same in stages, for batch training that computes layer 1 once per sample and epoch:
-  // fuzzify() writes the memberships (term_count()) and, unless membership_gradient is empty, their
-  // gradients (premise_parameter_count()); the *_from() calls take them instead of computing them.
+  // The same in stages: fuzzify() writes the memberships (term_count()) and, unless membership_gradient is
+  // empty, their gradients (premise_parameter_count()); the *_from() calls take them instead of computing
+  // them. This per-sample form is the reference that training's all-rows form (src/learn/batch.hpp) is
+  // tested against.
   void fuzzify(std::span<const double> x, std::span<double> membership,
                std::span<double> membership_gradient) const noexcept;
   bool regressors_from(std::span<const double> x, std::span<const double> membership, std::span<double> row,
