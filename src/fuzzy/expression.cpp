@@ -312,26 +312,40 @@ std::optional<Program> compile(std::string_view formula, const Resolver& resolve
   return Parser(formula, resolve, errors).run();
 }
 
+// One dispatch per instruction: the operators written out in the one switch (the compiler turns it into a
+// jump table), the stack a fixed array, the operands read through raw pointers.
 double evaluate(std::span<const Instruction> code, std::span<const double> values) noexcept {
-  std::array<double, kMaxStackDepth> stack;
-  std::size_t top = 0;  // the compiler proved the depth fits and every operator has its operands
+  double stack[kMaxStackDepth];
+  double* top = stack;  // one past the top; the compiler proved the depth fits and every operator has its operands
+  const double* slot = values.data();
   for (const Instruction& instruction : code) {
+    double& a = top[-1];
     switch (instruction.op) {
-      case Op::Constant: stack[top++] = instruction.value; break;
-      case Op::Variable: stack[top++] = values[instruction.slot]; break;
-      case Op::Negate: case Op::Not: case Op::Acos: case Op::Acosh: case Op::Asin: case Op::Asinh:
-      case Op::Atan: case Op::Atanh: case Op::Ceil: case Op::Cos: case Op::Cosh: case Op::Exp: case Op::Abs:
-      case Op::Floor: case Op::Log: case Op::Log10: case Op::Log1p: case Op::Round: case Op::Sin:
-      case Op::Sinh: case Op::Sqrt: case Op::Tan: case Op::Tanh:
-        stack[top - 1] = unary(instruction.op, stack[top - 1]);
+      case Op::Constant: *top++ = instruction.value; break;
+      case Op::Variable: *top++ = slot[instruction.slot]; break;
+      case Op::Negate: a = -a; break;
+      case Op::Not: a = ops::is_eq(a, 0.0) ? 1.0 : 0.0; break;
+      case Op::Abs: a = std::fabs(a); break;
+      case Op::Sin: a = std::sin(a); break;
+      case Op::Cos: a = std::cos(a); break;
+      case Op::Exp: a = std::exp(a); break;
+      case Op::Sqrt: a = std::sqrt(a); break;
+      case Op::Acos: case Op::Acosh: case Op::Asin: case Op::Asinh: case Op::Atan: case Op::Atanh: case Op::Ceil:
+      case Op::Cosh: case Op::Floor: case Op::Log: case Op::Log10: case Op::Log1p: case Op::Round: case Op::Sinh:
+      case Op::Tan: case Op::Tanh:
+        a = unary(instruction.op, a);
         break;
+      case Op::Add: top[-2] += a, --top; break;
+      case Op::Subtract: top[-2] -= a, --top; break;
+      case Op::Multiply: top[-2] *= a, --top; break;
+      case Op::Divide: top[-2] /= a, --top; break;
       default:
-        stack[top - 2] = binary(instruction.op, stack[top - 2], stack[top - 1]);
+        top[-2] = binary(instruction.op, top[-2], a);
         --top;
         break;
     }
   }
-  return top == 1 ? stack[0] : kNaN;
+  return top == stack + 1 ? stack[0] : kNaN;
 }
 
 }  // namespace fuzzygait::fuzzy::expression

@@ -17,8 +17,8 @@ bool is_shape(TermType type) {
 void add_reciprocals(FastPlan::Term& term) {
   const double* p = term.p;
   switch (term.type) {
-    case TermType::Triangle:
-      term.shape = FastPlan::Shape::Triangle;
+    case TermType::Triangle:  // infinite outer vertices (shoulders) through shape_membership
+      if (std::isfinite(p[0]) && std::isfinite(p[2])) term.shape = FastPlan::Shape::Triangle;
       term.rise = 1.0 / (p[1] - p[0]), term.fall = 1.0 / (p[2] - p[1]);
       break;
     case TermType::Ramp:
@@ -27,7 +27,7 @@ void add_reciprocals(FastPlan::Term& term) {
       term.rise = 1.0 / (p[1] - p[0]), term.fall = 1.0 / (p[0] - p[1]);
       break;
     case TermType::Trapezoid:
-      term.shape = FastPlan::Shape::Trapezoid;
+      if (std::isfinite(p[0]) && std::isfinite(p[3])) term.shape = FastPlan::Shape::Trapezoid;
       term.rise = 1.0 / (p[1] - p[0]), term.fall = 1.0 / (p[3] - p[2]);
       break;
     default: break;
@@ -52,7 +52,9 @@ bool add_terms(const ControllerData& d, FastPlan& plan) {
                          static_cast<std::uint32_t>(plan.groups.size()), 0};
     for (std::uint32_t t = input.first_term; t < input.first_term + input.term_count; ++t) {
       const FastPlan::Shape shape = plan.terms[t].shape;
-      if (t == input.first_term || plan.groups.back().shape != shape) plan.groups.push_back({shape, t, 0});
+      const bool unit = plan.terms[t].height == 1.0;
+      if (t == input.first_term || plan.groups.back().shape != shape || plan.groups.back().unit_height != unit)
+        plan.groups.push_back({shape, unit, t, 0});
       ++plan.groups.back().term_count;
     }
     fast.group_count = static_cast<std::uint32_t>(plan.groups.size()) - fast.first_group;

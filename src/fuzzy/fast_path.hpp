@@ -19,7 +19,8 @@ struct FastPlan {
   static constexpr std::uint32_t kMaxTerms = 64;    // input terms: memberships live on the stack
   static constexpr std::uint32_t kMaxOutputs = 4;  // outputs: sums and counts live on the stack
 
-  // The shapes written out in evaluate_fast; Other goes through shape_membership.
+  // The shapes written out in fast_shapes.hpp (Triangle and Trapezoid with finite outer vertices, Ramp
+  // with its direction known); Other goes through shape_membership.
   enum class Shape : std::uint8_t { Triangle, RampUp, RampDown, Trapezoid, Other };
   struct Term {
     TermType type = TermType::Triangle;
@@ -41,6 +42,7 @@ struct FastPlan {
   // which the compiler vectorizes (the shapes are selects, not branches).
   struct Group {
     Shape shape = Shape::Other;
+    bool unit_height = true;  // every height 1: no multiplication (which would change nothing)
     std::uint32_t first_term = 0, term_count = 0;
   };
   // The terms' parameters by column (structure of arrays), indexed by input term.

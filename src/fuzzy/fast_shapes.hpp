@@ -18,13 +18,15 @@ inline double bound(double x, double minimum, double maximum) {
 }
 
 using shapes::select;
-// One term's shape from its columns (rise, fall: reciprocals of the edge widths).
+// One term's shape from its columns: the same selects and tolerant edges as shapes::triangle, ramp and
+// trapezoid, for finite outer vertices (Shape::Other otherwise) and with edge widths as reciprocals.
+// Fewer operations for the same result: a - x is exactly -(x - a), so `a - x >= eps` is `x - a <= -eps`,
+// and the two outside tests are one on the smaller difference (GCC would make their `|` two jumps).
 FUZZYGAIT_HOT_INLINE double triangle(double x, double a, double b, double c, double rise_k, double fall_k) {
-  const double rise = select(a == -kInf, 1.0, (x - a) * rise_k);
-  const double fall = select(c == kInf, 1.0, (c - x) * fall_k);
-  double v = select(shapes::lt(x, b), rise, fall);
+  const double xa = x - a, cx = c - x;
+  double v = select(shapes::lt(x, b), xa * rise_k, cx * fall_k);
   v = select(shapes::eq(x, b), 1.0, v);
-  return select(shapes::lt(x, a) | shapes::gt(x, c), 0.0, v);
+  return select(std::min(xa, cx) <= -ops::kEpsilon, 0.0, v);
 }
 FUZZYGAIT_HOT_INLINE double ramp_up(double x, double start, double end, double rise) {
   return select(shapes::le(x, start), 0.0, select(shapes::ge(x, end), 1.0, (x - start) * rise));
@@ -33,19 +35,18 @@ FUZZYGAIT_HOT_INLINE double ramp_down(double x, double start, double end, double
   return select(shapes::ge(x, start), 0.0, select(shapes::le(x, end), 1.0, (start - x) * fall));
 }
 FUZZYGAIT_HOT_INLINE double trapezoid(double x, double a, double b, double c, double d, double rise_k, double fall_k) {
-  const double rise = select(a == -kInf, 1.0, std::min(1.0, (x - a) * rise_k));
-  const double fall = select(d == kInf, 1.0, (d - x) * fall_k);
-  double v = select(d == kInf, 1.0, 0.0);
-  v = select(shapes::lt(x, d), fall, v);
+  const double xa = x - a, dx = d - x;
+  const double rise = std::min(1.0, xa * rise_k);
+  double v = select(dx >= ops::kEpsilon, dx * fall_k, 0.0);  // shapes::lt(x, d)
   v = select(shapes::le(x, c), 1.0, v);
   v = select(shapes::lt(x, b), rise, v);
-  return select(shapes::lt(x, a) | shapes::gt(x, d), 0.0, v);
+  return select(std::min(xa, dx) <= -ops::kEpsilon, 0.0, v);
 }
 
 // One group's memberships: a loop over columns, without a switch per term, that the compiler vectorizes.
 // x is a number (memberships() handles NaN per input).
-FUZZYGAIT_HOT_INLINE void group_memberships(const FastPlan& plan, const FastPlan::Group& group, double x,
-                                            double* __restrict mu) {
+template <bool UnitHeight>
+FUZZYGAIT_HOT_INLINE void shape_loop(const FastPlan& plan, const FastPlan::Group& group, double x, double* __restrict mu) {
   const FastPlan::Columns& k = plan.columns;
   const std::uint32_t first = group.first_term, n = group.term_count;
   const double* __restrict a = k.a.data() + first;
@@ -56,18 +57,19 @@ FUZZYGAIT_HOT_INLINE void group_memberships(const FastPlan& plan, const FastPlan
   const double* __restrict fall = k.fall.data() + first;
   const double* __restrict height = k.height.data() + first;
   double* __restrict out = mu + first;
+  const auto scaled = [&](std::uint32_t i, double v) { return UnitHeight ? v : height[i] * v; };
   switch (group.shape) {
     case FastPlan::Shape::Triangle:
-      for (std::uint32_t i = 0; i < n; ++i) out[i] = height[i] * triangle(x, a[i], b[i], c[i], rise[i], fall[i]);
+      for (std::uint32_t i = 0; i < n; ++i) out[i] = scaled(i, triangle(x, a[i], b[i], c[i], rise[i], fall[i]));
       return;
     case FastPlan::Shape::RampUp:
-      for (std::uint32_t i = 0; i < n; ++i) out[i] = height[i] * ramp_up(x, a[i], b[i], rise[i]);
+      for (std::uint32_t i = 0; i < n; ++i) out[i] = scaled(i, ramp_up(x, a[i], b[i], rise[i]));
       return;
     case FastPlan::Shape::RampDown:
-      for (std::uint32_t i = 0; i < n; ++i) out[i] = height[i] * ramp_down(x, a[i], b[i], fall[i]);
+      for (std::uint32_t i = 0; i < n; ++i) out[i] = scaled(i, ramp_down(x, a[i], b[i], fall[i]));
       return;
     case FastPlan::Shape::Trapezoid:
-      for (std::uint32_t i = 0; i < n; ++i) out[i] = height[i] * trapezoid(x, a[i], b[i], c[i], d[i], rise[i], fall[i]);
+      for (std::uint32_t i = 0; i < n; ++i) out[i] = scaled(i, trapezoid(x, a[i], b[i], c[i], d[i], rise[i], fall[i]));
       return;
     case FastPlan::Shape::Other:
       for (std::uint32_t i = 0; i < n; ++i) {
@@ -75,6 +77,14 @@ FUZZYGAIT_HOT_INLINE void group_memberships(const FastPlan& plan, const FastPlan
         out[i] = shape_membership(term.type, std::span<const double>(term.p, term.parameter_count), term.height, x);
       }
       return;
+  }
+}
+
+FUZZYGAIT_HOT_INLINE void group_memberships(const FastPlan& plan, const FastPlan::Group& group, double x, double* mu) {
+  if (group.unit_height) {
+    shape_loop<true>(plan, group, x, mu);
+  } else {
+    shape_loop<false>(plan, group, x, mu);
   }
 }
 

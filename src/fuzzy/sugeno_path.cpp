@@ -172,7 +172,9 @@ FUZZYGAIT_HOT_INLINE void arity_degrees(const SugenoPlan::Run& run, const std::u
   }
 }
 
-void degrees(const SugenoPlan& plan, const double* mu, double* gated) {
+// `numbers`: no membership is NaN (every input a number, as usual), so that Minimum and Maximum need not
+// ignore NaN operands as ops::min and ops::max do: one instruction each instead of a chain of tests.
+void degrees(const SugenoPlan& plan, const double* mu, bool numbers, double* gated) {
   const std::uint32_t* operands = plan.antecedents.operands.data();
   const double* weights = plan.weights.data();
   for (const SugenoPlan::Run& run : plan.runs) {
@@ -183,14 +185,22 @@ void degrees(const SugenoPlan& plan, const double* mu, double* gated) {
         run_degrees<1>(run, operands, weights, mu, gated, [](double a, double) { return a; });
         break;
       case Kernel::AndMinimum:
-        arity_degrees(run, operands, weights, mu, gated, [](double a, double b) { return ops::min(a, b); });
+        if (numbers) {
+          arity_degrees(run, operands, weights, mu, gated, [](double a, double b) { return a < b ? a : b; });
+        } else {
+          arity_degrees(run, operands, weights, mu, gated, [](double a, double b) { return ops::min(a, b); });
+        }
         break;
       case Kernel::AndProduct: arity_degrees(run, operands, weights, mu, gated, [](double a, double b) { return a * b; }); break;
       case Kernel::AndOther:
         arity_degrees(run, operands, weights, mu, gated, [t](double a, double b) { return t_norm(t, a, b); });
         break;
       case Kernel::OrMaximum:
-        arity_degrees(run, operands, weights, mu, gated, [](double a, double b) { return ops::max(a, b); });
+        if (numbers) {
+          arity_degrees(run, operands, weights, mu, gated, [](double a, double b) { return a > b ? a : b; });
+        } else {
+          arity_degrees(run, operands, weights, mu, gated, [](double a, double b) { return ops::max(a, b); });
+        }
         break;
       case Kernel::OrAlgebraicSum:
         arity_degrees(run, operands, weights, mu, gated, [](double a, double b) { return a + b - a * b; });
@@ -214,23 +224,21 @@ Sums constant_sums(const SugenoPlan& plan, const SugenoPlan::Output& output, con
   const std::uint32_t* rule = plan.conclusion_rules.data() + output.first_conclusion;
   const double* z = plan.conclusion_values.data() + output.first_conclusion;
   const std::uint32_t n = output.conclusion_count;
-  double weighted[4] = {0.0, 0.0, 0.0, 0.0}, weights[4] = {0.0, 0.0, 0.0, 0.0};
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0, w0 = 0.0, w1 = 0.0, w2 = 0.0, w3 = 0.0;
   std::uint32_t c = 0;
   for (; c + 4 <= n; c += 4) {
-    for (std::uint32_t k = 0; k < 4; ++k) {
-      const double gate = gated[rule[c + k]];
-      weighted[k] += gate * z[c + k];
-      weights[k] += gate;
-    }
+    const double g0 = gated[rule[c]], g1 = gated[rule[c + 1]], g2 = gated[rule[c + 2]], g3 = gated[rule[c + 3]];
+    s0 += g0 * z[c], s1 += g1 * z[c + 1], s2 += g2 * z[c + 2], s3 += g3 * z[c + 3];
+    w0 += g0, w1 += g1, w2 += g2, w3 += g3;
   }
-  for (std::uint32_t k = 0; c < n; ++c, ++k) {
-    const double gate = gated[rule[c]];
-    weighted[k] += gate * z[c];
-    weights[k] += gate;
+  for (; c < n; ++c) {
+    const double g = gated[rule[c]];
+    s0 += g * z[c];
+    w0 += g;
   }
   // Each fired conclusion adds its degree (>= kEpsilon): some fired exactly when the weights are positive.
-  const double total = (weights[0] + weights[1]) + (weights[2] + weights[3]);
-  return {(weighted[0] + weighted[1]) + (weighted[2] + weighted[3]), total, total > 0.0 ? 1u : 0u};
+  const double weights = (w0 + w1) + (w2 + w3);
+  return {(s0 + s1) + (s2 + s3), weights, weights > 0.0 ? 1u : 0u};
 }
 
 // Linear and Function consequents, hedged conclusions, non-finite constants: only the conclusions of
@@ -302,7 +310,10 @@ void evaluate_sugeno(const SugenoPlan& plan, std::span<const expression::Program
   const std::size_t input_count = plan.antecedents.inputs.size();
   fast::memberships(plan.antecedents, inputs, mu, slots + 1);
   double gated[SugenoPlan::kMaxDegrees];
-  degrees(plan, mu, gated);
+  const std::size_t memberships = plan.antecedents.terms.size() + plan.antecedents.derived.size();
+  bool numbers = true;
+  for (std::size_t t = 0; t < memberships; ++t) numbers &= mu[t] == mu[t];
+  degrees(plan, mu, numbers, gated);
   if (!plan.hedged_rules.empty()) hedged_degrees(plan, gated);
   double linear[SugenoPlan::kMaxLinear];
   if (!plan.linears.empty()) linear_values(plan, slots + 1, linear);
