@@ -2,15 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace fuzzygait::body {
 namespace {
 
-Vec2 sole_forward(double phi) {
-  return {std::cos(phi), std::sin(phi)};
-}
-Vec2 sole_normal(double phi) {
-  return {-std::sin(phi), std::cos(phi)};
+// The sole's forward direction and its upward normal at pitch phi, from one sine and cosine.
+struct SoleFrame {
+  Vec2 forward, normal;
+};
+SoleFrame sole_frame(double phi) {
+  const SinCos v = sincos(phi);
+  return {{v.cos, v.sin}, {-v.sin, v.cos}};
 }
 
 // The angle opposite side c in a triangle with sides a, b, c; the cosine is clamped so that rounding at
@@ -30,20 +33,42 @@ LegPoints leg_points(const SegmentLengths& s, Vec2 hip, double trunk_pitch_rad, 
   p.hip = hip;
   p.knee = hip + direction_at(t_thigh) * s.thigh_m;
   p.ankle = p.knee + direction_at(t_shank) * s.shank_m;
-  const Vec2 d = sole_forward(phi);
-  const Vec2 sole_origin = p.ankle - sole_normal(phi) * s.ankle_height_m;
-  p.heel = sole_origin - d * s.heel_back_m;
-  p.ball = sole_origin + d * s.ball_forward_m;
-  p.toe = p.ball + sole_forward(phi + a.ball) * s.toe_m;
+  const SoleFrame sole = sole_frame(phi);
+  const Vec2 sole_origin = p.ankle - sole.normal * s.ankle_height_m;
+  p.heel = sole_origin - sole.forward * s.heel_back_m;
+  p.ball = sole_origin + sole.forward * s.ball_forward_m;
+  p.toe = p.ball + sole_frame(phi + a.ball).forward * s.toe_m;
   return p;
 }
 
 Vec2 ankle_from_heel(const SegmentLengths& s, Vec2 heel, double phi) {
-  return heel + sole_forward(phi) * s.heel_back_m + sole_normal(phi) * s.ankle_height_m;
+  const SoleFrame sole = sole_frame(phi);
+  return heel + sole.forward * s.heel_back_m + sole.normal * s.ankle_height_m;
 }
 
 Vec2 ankle_from_ball(const SegmentLengths& s, Vec2 ball, double phi) {
-  return ball - sole_forward(phi) * s.ball_forward_m + sole_normal(phi) * s.ankle_height_m;
+  const SoleFrame sole = sole_frame(phi);
+  return ball - sole.forward * s.ball_forward_m + sole.normal * s.ankle_height_m;
+}
+
+double ball_pitch_for_reach(const SegmentLengths& s, Vec2 ball, Vec2 hip, double reach_sq, double lowest,
+                            double highest) {
+  // ankle(phi) = ball + R(phi) v with v = (-ball_forward, ankle_height): |w + R(phi) v|^2 with w = ball - hip
+  // is |w|^2 + |v|^2 + 2 |w| |v| cos(psi), psi the angle from w to R(phi) v, which grows with phi.
+  const Vec2 w = ball - hip;
+  const Vec2 turned = ankle_from_ball(s, ball, highest) - ball;  // R(highest) v
+  const Vec2 at_highest = w + turned;
+  if (dot(at_highest, at_highest) <= reach_sq) return highest;
+  const double w_len = w.length(), v_len = turned.length();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (!(w_len > 0.0 && v_len > 0.0)) return nan;
+  const double c = (reach_sq - dot(w, w) - dot(turned, turned)) / (2.0 * w_len * v_len);
+  if (!(c >= -1.0)) return nan;  // out of reach at every pitch (or a non-finite input)
+  // Out of reach at highest, so cos(psi) > c there, psi in (-a, a) with a = acos(c); lowering the pitch,
+  // the ankle comes within reach at psi = -a.
+  const double psi = std::atan2(cross(w, turned), dot(w, turned));
+  const double pitch = highest - (psi + std::acos(std::min(c, 1.0)));
+  return pitch >= lowest ? pitch : nan;
 }
 
 LegIkSolution solve_leg_ik(const SegmentLengths& s, Vec2 hip, double trunk_pitch_rad, Vec2 ankle_target,

@@ -13,6 +13,7 @@
 #include <cmath>
 
 #include "fuzzygait/body/segments.hpp"
+#include "fuzzygait/math/sincos.hpp"
 #include "fuzzygait/math/vec2.hpp"
 
 namespace fuzzygait::body {
@@ -33,7 +34,8 @@ struct LegPoints {
 
 // The unit direction at angle t from the downward vertical, forward positive.
 inline Vec2 direction_at(double t_rad) {
-  return {std::sin(t_rad), -std::cos(t_rad)};
+  const SinCos v = sincos(t_rad);
+  return {v.sin, -v.cos};
 }
 // Inverse of direction_at for any non-zero vector: the angle in (-pi, pi].
 inline double angle_of_direction(Vec2 v) {
@@ -57,6 +59,13 @@ LegPoints leg_points(const SegmentLengths& segments, Vec2 hip, double trunk_pitc
 // gait layer keep a bearing pivot fixed while the foot rolls.
 Vec2 ankle_from_heel(const SegmentLengths& segments, Vec2 heel, double sole_pitch_rad);
 Vec2 ankle_from_ball(const SegmentLengths& segments, Vec2 ball, double sole_pitch_rad);
+
+// The largest sole pitch in [lowest, highest] at which the ankle of a foot standing on its ball at `ball`
+// is at most sqrt(reach_sq) from `hip` (|ankle_from_ball(ball, pitch) - hip|^2 <= reach_sq): how far a
+// trailing heel must rise for the leg to reach. `highest` itself when it reaches; NaN when no pitch in the
+// range does. Closed form (the ankle turns on a circle about the ball): one sincos, atan2 and acos.
+double ball_pitch_for_reach(const SegmentLengths& segments, Vec2 ball, Vec2 hip, double reach_sq, double lowest,
+                            double highest);
 
 struct LegIkSolution {
   LegAngles angles;       // hip, knee, ankle solved; ball copied from the request

@@ -12,7 +12,8 @@ struct Vec2 {
   constexpr Vec2 operator-(Vec2 o) const { return {x - o.x, y - o.y}; }
   constexpr Vec2 operator*(double s) const { return {x * s, y * s}; }
   constexpr bool operator==(const Vec2&) const = default;
-  double length() const { return std::hypot(x, y); }
+  // No std::hypot: several times slower, and a body's lengths cannot overflow the squares.
+  double length() const { return std::sqrt(x * x + y * y); }
 };
 
 constexpr double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }

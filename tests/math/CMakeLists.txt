@@ -1,0 +1,1 @@
+fuzzygait_add_test(test_math SOURCES sincos_test.cpp LIBS fuzzygait_body)
