@@ -43,9 +43,11 @@ void add_runs(SugenoPlan& plan) {
       if (last.kernel == run.kernel && last.conjunction == run.conjunction && last.disjunction == run.disjunction &&
           last.arity == run.arity) {
         ++last.rule_count;
+        last.unit_weights = last.unit_weights && rule.weight == 1.0;
         continue;
       }
-    }
+      }
+    run.unit_weights = rule.weight == 1.0;
     plan.runs.push_back(run);
   }
 }
@@ -123,6 +125,10 @@ bool add_conclusions(const ControllerData& d, std::uint32_t o, const std::vector
     }
   }
   output.conclusion_count = static_cast<std::uint32_t>(plan.conclusion_rules.size()) - output.first_conclusion;
+  output.consecutive = output.conclusion_count > 0;
+  output.first_rule = output.consecutive ? plan.conclusion_rules[output.first_conclusion] : 0;
+  for (std::uint32_t c = 0; c < output.conclusion_count; ++c)
+    output.consecutive = output.consecutive && plan.conclusion_rules[output.first_conclusion + c] == output.first_rule + c;
   return true;
 }
 
@@ -147,8 +153,7 @@ bool add_outputs(const ControllerData& d, SugenoPlan& plan) {
 
 // ---- evaluation ----
 
-// The gated degrees of one run's rules: w * (mu op mu op ...), or 0 when below fuzzylite's activation
-// threshold (ops::is_gt(degree, 0.0), which for a number or NaN is exactly degree >= kEpsilon).
+// The degrees of one run's rules: w * (mu op mu op ...).
 template <std::uint32_t Arity, class Norm>
 FUZZYGAIT_HOT_INLINE void run_degrees(const SugenoPlan::Run& run, const std::uint32_t* operands, const double* weights,
                                       const double* mu, double* gated, Norm norm) {
@@ -157,8 +162,8 @@ FUZZYGAIT_HOT_INLINE void run_degrees(const SugenoPlan::Run& run, const std::uin
   for (std::uint32_t r = run.first_rule; r < run.first_rule + run.rule_count; ++r, operand += arity) {
     double degree = mu[operand[0]];
     for (std::uint32_t k = 1; k < arity; ++k) degree = norm(degree, mu[operand[k]]);
-    degree = weights[r] * degree;
-    gated[r] = degree >= ops::kEpsilon ? degree : 0.0;
+    if (!run.unit_weights) degree = weights[r] * degree;
+    gated[r] = degree;
   }
 }
 
@@ -212,6 +217,13 @@ void degrees(const SugenoPlan& plan, const double* mu, bool numbers, double* gat
   }
 }
 
+// Degrees below fuzzylite's activation threshold become 0 (ops::is_gt(degree, 0.0), which for a number
+// or NaN is exactly degree >= kEpsilon). A loop of its own: it vectorizes to compares and masks, where the
+// same select inside the rule loops compiles to a jump that random inputs make unpredictable.
+void gate(double* degree, std::size_t n) {
+  for (std::size_t r = 0; r < n; ++r) degree[r] = degree[r] >= ops::kEpsilon ? degree[r] : 0.0;
+}
+
 struct Sums {
   double weighted = 0.0, weights = 0.0;
   std::uint32_t fired = 0;  // mixed_sums only: conclusions of fired rules
@@ -220,19 +232,22 @@ struct Sums {
 // Finite constants only: sum gate * z and gate over the conclusions, no branch. Four interleaved
 // partial sums, so that the additions do not wait on one another (a sequential sum is one long chain of
 // dependent additions); the result is the sequential sum's within a few ulps of the sum of magnitudes.
-Sums constant_sums(const SugenoPlan& plan, const SugenoPlan::Output& output, const double* gated) {
+template <bool Consecutive>
+FUZZYGAIT_HOT_INLINE Sums constant_sums(const SugenoPlan& plan, const SugenoPlan::Output& output, const double* gated) {
   const std::uint32_t* rule = plan.conclusion_rules.data() + output.first_conclusion;
   const double* z = plan.conclusion_values.data() + output.first_conclusion;
+  const double* degree = gated + output.first_rule;
+  const auto gate = [&](std::uint32_t c) { return Consecutive ? degree[c] : gated[rule[c]]; };
   const std::uint32_t n = output.conclusion_count;
   double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0, w0 = 0.0, w1 = 0.0, w2 = 0.0, w3 = 0.0;
   std::uint32_t c = 0;
   for (; c + 4 <= n; c += 4) {
-    const double g0 = gated[rule[c]], g1 = gated[rule[c + 1]], g2 = gated[rule[c + 2]], g3 = gated[rule[c + 3]];
+    const double g0 = gate(c), g1 = gate(c + 1), g2 = gate(c + 2), g3 = gate(c + 3);
     s0 += g0 * z[c], s1 += g1 * z[c + 1], s2 += g2 * z[c + 2], s3 += g3 * z[c + 3];
     w0 += g0, w1 += g1, w2 += g2, w3 += g3;
   }
   for (; c < n; ++c) {
-    const double g = gated[rule[c]];
+    const double g = gate(c);
     s0 += g * z[c];
     w0 += g;
   }
@@ -314,6 +329,7 @@ void evaluate_sugeno(const SugenoPlan& plan, std::span<const expression::Program
   bool numbers = true;
   for (std::size_t t = 0; t < memberships; ++t) numbers &= mu[t] == mu[t];
   degrees(plan, mu, numbers, gated);
+  gate(gated, plan.weights.size());
   if (!plan.hedged_rules.empty()) hedged_degrees(plan, gated);
   double linear[SugenoPlan::kMaxLinear];
   if (!plan.linears.empty()) linear_values(plan, slots + 1, linear);
@@ -323,8 +339,9 @@ void evaluate_sugeno(const SugenoPlan& plan, std::span<const expression::Program
   for (std::size_t o = 0; o < plan.outputs.size(); ++o) {
     const SugenoPlan::Output& output = plan.outputs[o];
     if (!output.enabled) continue;
-    const Sums sums = output.constants_only ? constant_sums(plan, output, gated)
-                                            : mixed_sums(plan, output, gated, linear, programs, slots);
+    const Sums sums = !output.constants_only ? mixed_sums(plan, output, gated, linear, programs, slots)
+                      : output.consecutive   ? constant_sums<true>(plan, output, gated)
+                                             : constant_sums<false>(plan, output, gated);
     double result;
     if (sums.fired > 0) {
       result = output.weighted_sum ? sums.weighted : sums.weighted / sums.weights;

@@ -31,6 +31,7 @@ struct SugenoPlan {
     std::uint32_t arity = 1;
     std::uint32_t first_rule = 0, rule_count = 0;
     std::uint32_t first_operand = 0;  // into antecedents.operands: `arity` per rule, rule after rule
+    bool unit_weights = true;         // every weight 1: no product (which would change nothing)
   };
   enum class Consequent : std::uint8_t { Constant, Linear, Function };
   struct Output {
@@ -40,6 +41,10 @@ struct SugenoPlan {
     // (an unfired rule's gate is 0 and adds exactly 0). Otherwise a fired test per conclusion.
     bool constants_only = true;
     std::uint32_t first_conclusion = 0, conclusion_count = 0;
+    // The conclusions are those of rules first_rule, first_rule + 1, ... in turn (most engines): their
+    // degrees are read in a row, without the rule indices.
+    bool consecutive = false;
+    std::uint32_t first_rule = 0;
   };
   struct Linear {
     std::uint32_t first_coefficient = 0, coefficient_count = 0;  // per input, then the constant
