@@ -86,7 +86,15 @@ Footstep plan_footstep(const world::Terrain& terrain, const body::SegmentLengths
   double best_distance = std::numeric_limits<double>::infinity();
   bool onto_tread = false;
   for (std::size_t i = stance_feature; i <= last && i < features.size(); ++i) {
-    const auto range = allowed_heel_range(terrain, i, body, rules);
+    auto range = allowed_heel_range(terrain, i, body, rules);
+    if (range.empty() && features[i].type == world::FeatureType::kTread) {
+      // A tread hardly longer than the foot (a tall walker, a short run): the foot goes on it with less
+      // margin rather than striding over it.
+      FootstepRules tight = rules;
+      tight.edge_margin_m *= 0.25;
+      tight.ball_margin_m *= 0.25;
+      range = allowed_heel_range(terrain, i, body, tight);
+    }
     if (range.empty()) continue;
     if (features[i].type == world::FeatureType::kTread && i != stance_feature) {
       // One step per tread: the first tread ahead, the foot in the middle of its usable part. On the

@@ -146,10 +146,32 @@ void Gait::solve_trail(CharacterState& s) const noexcept {
       pitch = lo;
     }
   }
+  auto solve = [&](double p) {
+    return body::solve_leg_ik(body_, s.hip, s.trunk_pitch, ankle_at(p), p, std::max(0.0, surface - p)).angles;
+  };
+  auto angles = solve(pitch);
+  if (angles.ankle > limits_.max.ankle) {
+    // Cramped (the hip low over a foot on the tread above, going down stairs): the heel rises until the
+    // ankle is back within its dorsiflexion limit, or the foot must leave the ground.
+    const double lowest = surface - degrees_to_radians(style_.max_heel_rise_deg);
+    if (solve(lowest).ankle > limits_.max.ankle) {
+      s.toe_off_time_s = std::min(s.toe_off_time_s, s.step_time_s);
+    } else {
+      double hi = pitch, lo = lowest;  // within the limit at lo, not at hi
+      for (int i = 0; i < 30; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        if (solve(mid).ankle > limits_.max.ankle) {
+          hi = mid;
+        } else {
+          lo = mid;
+        }
+      }
+      pitch = lo;
+      angles = solve(pitch);
+    }
+  }
   leg.sole_pitch = pitch;
-  const double ball = std::max(0.0, surface - pitch);
-  const auto ik = body::solve_leg_ik(body_, s.hip, s.trunk_pitch, ankle_at(pitch), pitch, ball);
-  leg.angles = ik.angles;
+  leg.angles = angles;
 }
 
 }  // namespace fuzzygait::gait

@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <iterator>
 #include <string>
 #include <vector>
 
@@ -57,33 +56,6 @@ struct MatrixCase {
   double step;
 };
 
-// Cases the walk does not yet meet, kept out of the passing matrix and run as a disabled suite below so
-// that they are reported as disabled, never as passed. Each is a named shortcoming, not a tolerance:
-// - child stairs down 18 cm at 0.5 L: at toe off the trailing leg is too bent (knee ~130 deg) for the hip
-//   to reach the swing path; the hip, clamped at its limit, puts the toe ~30 cm into the tread behind;
-// - child stairs down 18 cm at 1.05 L: mid-swing toe clearance about 2 mm (5 mm required).
-struct KnownShort {
-  const char* body;
-  const char* terrain;
-  int step_percent;
-};
-constexpr KnownShort kKnownShort[] = {
-    {"child_1_20", "stairs_down_18", 50},
-    {"child_1_20", "stairs_down_18", 105},
-};
-
-bool known_short(const MatrixCase& c) {
-  const auto b = bodies();
-  const auto t = terrains();
-  for (const auto& k : kKnownShort) {
-    if (std::string(b[c.body].name) == k.body && std::string(t[c.terrain].name) == k.terrain &&
-        std::lround(c.step * 100) == k.step_percent) {
-      return true;
-    }
-  }
-  return false;
-}
-
 std::vector<MatrixCase> all_cases() {
   std::vector<MatrixCase> all;
   const auto b = bodies();
@@ -94,14 +66,6 @@ std::vector<MatrixCase> all_cases() {
     }
   }
   return all;
-}
-
-std::vector<MatrixCase> cases(bool want_known_short) {
-  std::vector<MatrixCase> picked;
-  for (const auto& c : all_cases()) {
-    if (known_short(c) == want_known_short) picked.push_back(c);
-  }
-  return picked;
 }
 
 void judge_case(const MatrixCase& param) {
@@ -139,14 +103,58 @@ std::string case_name(const ::testing::TestParamInfo<MatrixCase>& info) {
 class WalkMatrix : public ::testing::TestWithParam<MatrixCase> {};
 TEST_P(WalkMatrix, PhysicsHolds) { judge_case(GetParam()); }
 
-INSTANTIATE_TEST_SUITE_P(BodiesStepsTerrains, WalkMatrix, ::testing::ValuesIn(cases(false)), case_name);
+INSTANTIATE_TEST_SUITE_P(BodiesStepsTerrains, WalkMatrix, ::testing::ValuesIn(all_cases()), case_name);
 
-// The known shortcomings above: run with --gtest_also_run_disabled_tests to see their figures.
-class KnownShortWalks : public ::testing::TestWithParam<MatrixCase> {};
-TEST_P(KnownShortWalks, DISABLED_PhysicsHolds) { judge_case(GetParam()); }
-INSTANTIATE_TEST_SUITE_P(BodiesStepsTerrains, KnownShortWalks, ::testing::ValuesIn(cases(true)), case_name);
+// Points between and around the matrix above (other heights, risers, runs, grades and steps), so that the
+// walk is not tuned to the grid: each case is judged the same way.
+struct BetweenCase {
+  double height_m;
+  const char* terrain;
+  double step;
+};
 
-TEST(KnownShortList, EveryEntryNamesAMatrixCase) { EXPECT_EQ(cases(true).size(), std::size(kKnownShort)); }
+std::vector<BetweenCase> between_cases() {
+  std::vector<BetweenCase> all;
+  for (double height : {1.3, 1.6, 1.85}) {
+    for (const char* terrain : {"slope:12", "slope:-12", "stairs:0.16:0.25:5", "stairs:-0.16:0.25:5",
+                                "stairs:0.17:0.32:5", "stairs:-0.17:0.32:5", "stairs:-0.18:0.30:6"}) {
+      for (double step : {0.6, 0.9}) all.push_back({height, terrain, step});
+    }
+  }
+  return all;
+}
+
+class WalkBetween : public ::testing::TestWithParam<BetweenCase> {};
+TEST_P(WalkBetween, PhysicsHolds) {
+  const auto& p = GetParam();
+  WalkCase c{p.terrain, body::from_height(p.height_m), spec(p.terrain), p.step};
+  c.steps = 14;
+  const auto judged = run_and_judge(c);
+  const auto& k = judged.checks;
+  std::printf("between %.2f m %s step %.2f: penetration %.2f mm, float %.2f mm, slide %.2f mm, clearance %.1f mm\n",
+              p.height_m, p.terrain, p.step, k.max_penetration_m * 1e3, k.max_support_float_m * 1e3,
+              k.max_contact_slide_m * 1e3, k.min_swing_toe_clearance_m * 1e3);
+  EXPECT_FALSE(judged.walk.stalled);
+  EXPECT_EQ(judged.walk.steps_taken, c.steps);
+  EXPECT_LT(k.max_segment_deviation_m, 0.001);
+  EXPECT_LE(k.max_penetration_m, 0.005);
+  EXPECT_LE(k.max_support_float_m, 0.010);
+  EXPECT_LE(k.max_contact_slide_m, 0.005);
+  EXPECT_GE(k.min_swing_toe_clearance_m, 0.005);
+  EXPECT_GT(judged.gait.progress_m, 0.5 * c.steps * judged.requested_step_m * 0.5);
+}
+
+std::string between_name(const ::testing::TestParamInfo<BetweenCase>& info) {
+  std::string name = std::to_string(static_cast<int>(std::lround(info.param.height_m * 100))) + "cm_" +
+                     info.param.terrain + "_step" + std::to_string(static_cast<int>(std::lround(info.param.step * 100)));
+  for (char& ch : name) {
+    if (ch == ':' || ch == '.') ch = '_';
+    if (ch == '-') ch = 'm';
+  }
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(HeightsRisersRuns, WalkBetween, ::testing::ValuesIn(between_cases()), between_name);
 
 }  // namespace
 }  // namespace fuzzygait::gait::testing
