@@ -167,6 +167,10 @@ Result<ControllerSet> ControllerSet::build(const std::array<fuzzy::Engine, kCont
     }
   }
   if (!problems.empty()) return problems;
+  // After the calibration, which checks the controllers themselves.
+  for (std::size_t k = 0; k < kControllerCount; ++k) {
+    set.curves_[k] = SpeedCurve::fit(engines[k], set.controllers_[k], kControllers[k].metric_min, kControllers[k].metric_max);
+  }
   return set;
 }
 
@@ -182,6 +186,7 @@ double ControllerSet::speed(ControllerId id, double metric, Workspace& workspace
   const auto& cal = calibration_[k];
   const double m = metric < cal.metric_min ? cal.metric_min : (metric > cal.metric_max ? cal.metric_max : metric);
   if (workspace.source_) return workspace.source_(workspace.source_context_, id, m);
+  if (const auto& curve = curves_[k]) return (*curve)(m);
   std::array<double, 1> in{m};
   std::array<double, 1> out{0.0};
   // The sets are checked to have one input and one output, so both indices are 0.

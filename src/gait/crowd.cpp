@@ -66,6 +66,8 @@ void Crowd::ensure_scratch(unsigned parts) {
 
 // The same loop a single character's walk runs (walk.cpp): step until the character's own clock reaches the
 // frame's time. Each character's arithmetic depends on nothing but its state and its gait.
+// The pose is written right after the character's steps, while its state is still in the cache: a second
+// pass over every state (8 MB for 10,000) would read them all from memory again.
 void Crowd::step_range(std::size_t begin, std::size_t end, Scratch& scratch) noexcept {
   const double until = target_time_;
   for (std::size_t i = begin; i < end; ++i) {
@@ -74,31 +76,33 @@ void Crowd::step_range(std::size_t begin, std::size_t end, Scratch& scratch) noe
     auto& workspace = scratch.workspaces[workspace_of_gait_[g]];
     CharacterState& state = states_[i];
     while (state.time_s < until) gait.step(state, workspace);
+    if (poses_) write_pose(i);
   }
-  if (poses_) write_poses(begin, end);
 }
 
 void Crowd::write_poses(std::size_t begin, std::size_t end) noexcept {
-  for (std::size_t i = begin; i < end; ++i) {
-    const motion::Frame f = frame(i);
-    double* angles = &angles_[i * kCrowdAngles];
-    double* points = &positions_[i * kCrowdPoints * 2];
-    *angles++ = f.trunk_pitch_deg;
-    *points++ = f.root.x;
-    *points++ = f.root.y;
-    std::uint8_t contact = 0;
-    for (std::size_t side = 0; side < 2; ++side) {
-      const auto& leg = f.legs[side];
-      for (double a : {leg.hip_deg, leg.knee_deg, leg.ankle_deg, leg.ball_deg}) *angles++ = a;
-      for (Vec2 p : {leg.hip, leg.knee, leg.ankle, leg.heel, leg.ball, leg.toe}) {
-        *points++ = p.x;
-        *points++ = p.y;
-      }
-      if (leg.contact)
-        contact = static_cast<std::uint8_t>(contact | (side == 0 ? kLeftContact : kRightContact));
+  for (std::size_t i = begin; i < end; ++i) write_pose(i);
+}
+
+void Crowd::write_pose(std::size_t i) noexcept {
+  const motion::Frame f = frame(i);
+  double* angles = &angles_[i * kCrowdAngles];
+  double* points = &positions_[i * kCrowdPoints * 2];
+  *angles++ = f.trunk_pitch_deg;
+  *points++ = f.root.x;
+  *points++ = f.root.y;
+  std::uint8_t contact = 0;
+  for (std::size_t side = 0; side < 2; ++side) {
+    const auto& leg = f.legs[side];
+    for (double a : {leg.hip_deg, leg.knee_deg, leg.ankle_deg, leg.ball_deg}) *angles++ = a;
+    for (Vec2 p : {leg.hip, leg.knee, leg.ankle, leg.heel, leg.ball, leg.toe}) {
+      *points++ = p.x;
+      *points++ = p.y;
     }
-    contacts_[i] = contact;
+    if (leg.contact)
+      contact = static_cast<std::uint8_t>(contact | (side == 0 ? kLeftContact : kRightContact));
   }
+  contacts_[i] = contact;
 }
 
 void Crowd::step_frame() {

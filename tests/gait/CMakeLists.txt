@@ -3,3 +3,4 @@ fuzzygait_add_test(test_gait
           start_pose_test.cpp walk_cli_test.cpp ../support/allocation_counter.cpp
   LIBS fuzzygait_gait fuzzygait_motion)
 fuzzygait_add_test(test_gait_crowd SOURCES crowd_test.cpp crowd_speed_source_test.cpp ../support/allocation_counter.cpp LIBS fuzzygait_gait)
+fuzzygait_add_test(test_gait_speed SOURCES speed_curve_test.cpp LIBS fuzzygait_gait)

@@ -18,6 +18,7 @@
 #include "fuzzygait/diagnostics.hpp"
 #include "fuzzygait/fuzzy/controller.hpp"
 #include "fuzzygait/fuzzy/engine.hpp"
+#include "fuzzygait/gait/speed_curve.hpp"
 #include "fuzzygait/gait/style.hpp"
 
 namespace fuzzygait::gait {
@@ -78,7 +79,10 @@ class ControllerSet {
   Workspace make_workspace() const;
 
   // Normalized speed of controller `id` at `metric` (clamped into the metric's domain). No allocation.
+  // From the controller's SpeedCurve where it has one (its exact closed form, checked against it at load),
+  // else from the compiled controller.
   double speed(ControllerId id, double metric, Workspace& workspace) const noexcept;
+  bool has_speed_curve(ControllerId id) const { return curves_[index(id)].has_value(); }
   // Integral of 1 / speed over the metric from a to b (>= 0 for a <= b): the time a move over that part
   // of the metric takes at unit rate per unit metric.
   double travel_time(ControllerId id, double a, double b) const noexcept;
@@ -102,6 +106,7 @@ class ControllerSet {
   std::array<std::size_t, kControllerCount> input_index_{};
   std::array<std::size_t, kControllerCount> output_index_{};
   std::array<Calibration, kControllerCount> calibration_{};
+  std::array<std::optional<SpeedCurve>, kControllerCount> curves_{};
   Style style_;
 };
 
