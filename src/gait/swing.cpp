@@ -23,6 +23,17 @@ Vec2 lerp(Vec2 a, Vec2 b, double t) { return a + (b - a) * t; }
 
 }  // namespace
 
+// The swing ankle's way at progress p, before the lift: a straight line, except going down to ground
+// well below (stairs down), where the foot first travels forward at the height it left, until its heel
+// is past the last edge, and then goes down, as walkers do, instead of cutting the corner of the nosing
+// and needing a lift that folds the leg.
+Vec2 Gait::swing_path(const CharacterState& s, double p) const noexcept {
+  const Vec2 d = s.swing_to - s.swing_from;
+  if (s.swing_drop_at < 0.0) return s.swing_from + d * p;
+  const double t = p <= s.swing_drop_at ? 0.0 : (p - s.swing_drop_at) / (1.0 - s.swing_drop_at);
+  return {s.swing_from.x + d.x * p, s.swing_from.y + d.y * t * t};  // eased: no jolt at the edge
+}
+
 // The lift needed above the straight path so that heel, ball and toe stay toe_clearance over the ground,
 // for a foot pitched between its lift-off and landing pitch.
 double Gait::lift_for_clearance(const CharacterState& s) const noexcept {
@@ -34,7 +45,7 @@ double Gait::lift_for_clearance(const CharacterState& s) const noexcept {
       if (p > 0.97) break;
       // Where the foot will be, and how it will be pitched: the shank from the hip expected then, the
       // ankle on its way from toe off to neutral and on to contact.
-      Vec2 ankle = lerp(s.swing_from, s.swing_to, p);
+      Vec2 ankle = swing_path(s, p);
       ankle.y += lift * lift_share(p);
       const Vec2 hip = lerp(s.hip, s.plan.hip, p);
       const auto ik = body::solve_leg_ik(body_, hip, s.trunk_pitch, ankle, 0.0, 0.0);
@@ -45,7 +56,7 @@ double Gait::lift_for_clearance(const CharacterState& s) const noexcept {
       const Vec2 sole = n * (-body_.ankle_height_m);
       const std::array<Vec2, 3> points{sole - d * body_.heel_back_m, sole + d * body_.ball_forward_m,
                                        sole + d * (body_.ball_forward_m + body_.toe_m)};
-      const Vec2 base = lerp(s.swing_from, s.swing_to, p);
+      const Vec2 base = swing_path(s, p);
       double need = -1e9;
       for (const Vec2 q : points) {
         const double x = base.x + q.x;
@@ -102,6 +113,13 @@ void Gait::begin_swing(CharacterState& s) const noexcept {
                    ? body::ankle_from_heel(body_, {s.target.point.x, s.target.point.y - kLandingAimM}, s.plan.lead_sole_pitch)
                    : body::ankle_from_ball(body_, {s.target.point.x, s.target.point.y - kLandingAimM}, s.plan.lead_sole_pitch);
   s.swing_value = {0.0, 0.0, leg.angles.ankle};
+  s.swing_drop_at = -1.0;
+  const double run = s.swing_to.x - s.swing_from.x;
+  if (s.target.point.y < terrain_->height_at(p.ball.x) - kStepEdgeM && run > 0.0) {
+    const double edge_x = terrain_->features()[s.target.feature].x_begin;
+    constexpr double kPastEdgeM = 0.01;
+    s.swing_drop_at = std::clamp((edge_x + body_.heel_back_m + kPastEdgeM - s.swing_from.x) / run, 0.0, 0.8);
+  }
   const double style_lift = 0.03 * body_.leg_length_m() * knee_lift_;
   s.swing_lift_peak = std::max(style_lift, lift_for_clearance(s));
   for (int dof = 0; dof < 4; ++dof) begin_swing_stage(s, dof, 0);
@@ -110,7 +128,7 @@ void Gait::begin_swing(CharacterState& s) const noexcept {
 void Gait::place_swing_leg(CharacterState& s) const noexcept {
   auto& leg = s.legs[1 - s.lead];
   const double progress = s.swing_value[kSwingProgress];
-  Vec2 ankle = lerp(s.swing_from, s.swing_to, progress);
+  Vec2 ankle = swing_path(s, progress);
   ankle.y += s.swing_value[kSwingLift];
   auto angles = body::solve_leg_ik(body_, s.hip, s.trunk_pitch, ankle, 0.0, leg.angles.ball).angles;
   angles.ankle = s.swing_value[kSwingAnkle];
@@ -198,6 +216,13 @@ void Gait::reach_for_ground(CharacterState& s, double dt) const noexcept {
   constexpr double kReachSpeed = 0.3;  // m/s
   s.swing_value[kSwingLift] -= kReachSpeed * dt;
   s.swing_value[kSwingProgress] = 1.0;
+  if (s.step_time_s > step_period_ && s.legs[1 - s.lead].angles.knee < degrees_to_radians(1.0)) {
+    // The leg is straight and still short of the ground (a long step down off stairs): point the toes.
+    constexpr double kPointRate = 0.8;  // rad/s
+    auto& ankle = s.swing[kSwingAnkle];
+    ankle.to = std::max(std::min(ankle.to, s.swing_value[kSwingAnkle]) - kPointRate * dt, limits_.min.ankle);
+    s.swing_value[kSwingAnkle] = ankle.to;
+  }
 }
 
 // How deep the swing foot's lowest point (heel, ball or toe) is below the surface; `point` gets

@@ -90,6 +90,8 @@ struct CharacterState {
   std::array<double, 3> swing_value{};  // progress (0..1), lift (m), ankle (rad)
   Vec2 swing_from, swing_to;   // the swing ankle's path ends, world
   double swing_lift_peak = 0.0;  // m: the lift that keeps toe_clearance over the ground on the way
+  double swing_drop_at = -1.0;   // stepping down to ground well below: the progress where the foot starts
+                                 // down, past the last edge (negative: a straight path)
   Move trail_rise;             // pre-swing: the trailing heel rises toward toe off
 };
 static_assert(sizeof(CharacterState) < 1024, "a character's state stays a small plain struct");
@@ -143,6 +145,7 @@ class Gait {
   void place_swing_leg(CharacterState& s) const noexcept;
   double footstep_ground(const CharacterState& s, double x) const noexcept;
   double lift_for_clearance(const CharacterState& s) const noexcept;
+  Vec2 swing_path(const CharacterState& s, double progress) const noexcept;
   double swing_clearance(const body::LegPoints& swing_points, double lookahead) const noexcept;
   double landing_depth(const CharacterState& s, int* point) const noexcept;
   // moves
