@@ -158,6 +158,11 @@ int main(int argc, char** argv) {
       {"AllTerms", "/mamdani/AllTerms.fll"},
       {"Laundry", "/mamdani/Laundry.fll"},
       {"tsukamoto", "/tsukamoto/tsukamoto.fll"},
+      // More Takagi-Sugeno engines: Linear consequents, consequent hedges, several outputs.
+      {"linear_tip_calculator", "/takagi-sugeno/octave/linear_tip_calculator.fll"},
+      {"sugeno_tip_calculator", "/takagi-sugeno/octave/sugeno_tip_calculator.fll"},
+      {"cubic_approximator", "/takagi-sugeno/octave/cubic_approximator.fll"},
+      {"ObstacleAvoidance", "/takagi-sugeno/ObstacleAvoidance.fll"},
   };
   for (const auto& [stem, path] : shipped) register_subject(make_subject(stem, read_file(examples + path), kResolution));
   register_subject(make_subject("SimpleDimmer", read_file(examples + "/mamdani/SimpleDimmer.fll"), 200), "@200");

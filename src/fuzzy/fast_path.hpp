@@ -37,6 +37,7 @@ struct FastPlan {
     bool lock_range = false;
     std::uint32_t first_term = 0, term_count = 0;
     std::uint32_t first_group = 0, group_count = 0;  // into groups
+    bool columnar = false;  // by groups (some has several terms), else term by term
   };
   // Consecutive terms of one input with the same shape: evaluated by one loop over the columns below,
   // which the compiler vectorizes (the shapes are selects, not branches).

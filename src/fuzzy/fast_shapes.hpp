@@ -80,6 +80,21 @@ FUZZYGAIT_HOT_INLINE void shape_loop(const FastPlan& plan, const FastPlan::Group
   }
 }
 
+// One term from its own record, the shape chosen per term: cheaper than a group's loop for inputs whose
+// shapes alternate (groups of one term).
+FUZZYGAIT_HOT_INLINE double membership(const FastPlan::Term& t, double x) {
+  const double* p = t.p;
+  switch (t.shape) {
+    case FastPlan::Shape::Triangle: return t.height * triangle(x, p[0], p[1], p[2], t.rise, t.fall);
+    case FastPlan::Shape::RampUp: return t.height * ramp_up(x, p[0], p[1], t.rise);
+    case FastPlan::Shape::RampDown: return t.height * ramp_down(x, p[0], p[1], t.fall);
+    case FastPlan::Shape::Trapezoid: return t.height * trapezoid(x, p[0], p[1], p[2], p[3], t.rise, t.fall);
+    case FastPlan::Shape::Other:
+      return shape_membership(t.type, std::span<const double>(p, t.parameter_count), t.height, x);
+  }
+  return kNaN;
+}
+
 FUZZYGAIT_HOT_INLINE void group_memberships(const FastPlan& plan, const FastPlan::Group& group, double x, double* mu) {
   if (group.unit_height) {
     shape_loop<true>(plan, group, x, mu);
@@ -100,8 +115,12 @@ FUZZYGAIT_HOT_INLINE void memberships(const FastPlan& plan, std::span<const doub
     if (std::isnan(x)) {  // every shape gives NaN for NaN: checked once per input, not once per term
       for (std::uint32_t t = input.first_term; t < end; ++t) mu[t] = kNaN;
     } else {
-      for (std::uint32_t g = input.first_group; g < input.first_group + input.group_count; ++g)
-        group_memberships(plan, plan.groups[g], x, mu);
+      if (input.columnar) {
+        for (std::uint32_t g = input.first_group; g < input.first_group + input.group_count; ++g)
+          group_memberships(plan, plan.groups[g], x, mu);
+      } else {
+        for (std::uint32_t t = input.first_term; t < end; ++t) mu[t] = membership(plan.terms[t], x);
+      }
     }
   }
   double* derived = mu + plan.terms.size();
