@@ -49,7 +49,7 @@ bool add_terms(const ControllerData& d, FastPlan& plan) {
   }
   for (const auto& input : d.inputs) {
     FastPlan::Input fast{input.minimum, input.maximum, input.lock_range, input.first_term, input.term_count,
-                         static_cast<std::uint32_t>(plan.groups.size()), 0, false};
+                         static_cast<std::uint32_t>(plan.groups.size()), 0, false, true};
     for (std::uint32_t t = input.first_term; t < input.first_term + input.term_count; ++t) {
       const FastPlan::Shape shape = plan.terms[t].shape;
       const bool unit = plan.terms[t].height == 1.0;
@@ -60,6 +60,13 @@ bool add_terms(const ControllerData& d, FastPlan& plan) {
     fast.group_count = static_cast<std::uint32_t>(plan.groups.size()) - fast.first_group;
     for (std::uint32_t g = fast.first_group; g < fast.first_group + fast.group_count; ++g)
       fast.columnar = fast.columnar || plan.groups[g].term_count > 1;
+    for (std::uint32_t t = input.first_term; t < input.first_term + input.term_count; ++t) {
+      const FastPlan::Term& term = plan.terms[t];
+      bool finite = term.shape != FastPlan::Shape::Other && std::isfinite(term.height) && std::isfinite(term.rise) &&
+                    std::isfinite(term.fall);
+      for (std::uint32_t k = 0; k < term.parameter_count; ++k) finite = finite && std::isfinite(term.p[k]);
+      fast.nan_free = fast.nan_free && finite;
+    }
     plan.inputs.push_back(fast);
   }
   auto& columns = plan.columns;

@@ -38,6 +38,9 @@ struct FastPlan {
     std::uint32_t first_term = 0, term_count = 0;
     std::uint32_t first_group = 0, group_count = 0;  // into groups
     bool columnar = false;  // by groups (some has several terms), else term by term
+    // Every term a written-out shape with finite parameters, height and edge reciprocals: then its
+    // membership of a number is a number (the selects only pick finite values).
+    bool nan_free = false;
   };
   // Consecutive terms of one input with the same shape: evaluated by one loop over the columns below,
   // which the compiler vectorizes (the shapes are selects, not branches).

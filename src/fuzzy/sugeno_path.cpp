@@ -1,6 +1,7 @@
 // The flat Takagi-Sugeno path (sugeno_path.hpp): selection at build time and the evaluation loops.
 #include "sugeno_path.hpp"
 
+#include <bit>
 #include <cmath>
 
 #include "compiled.hpp"
@@ -153,7 +154,16 @@ bool add_outputs(const ControllerData& d, SugenoPlan& plan) {
 
 // ---- evaluation ----
 
-// The degrees of one run's rules: w * (mu op mu op ...).
+// Below fuzzylite's activation threshold a degree becomes 0 (ops::is_gt(degree, 0.0), which for a number or
+// NaN is exactly degree >= kEpsilon). As a mask, not a select: GCC compiles the select to a jump that random
+// inputs make unpredictable, and a separate vectorized pass would read the degrees with loads wider than
+// the stores that wrote them (which the processor cannot forward: a stall).
+FUZZYGAIT_HOT_INLINE double gate(double degree) {
+  const std::uint64_t mask = std::uint64_t{0} - static_cast<std::uint64_t>(degree >= ops::kEpsilon);
+  return std::bit_cast<double>(std::bit_cast<std::uint64_t>(degree) & mask);
+}
+
+// The gated degrees of one run's rules: w * (mu op mu op ...).
 template <std::uint32_t Arity, class Norm>
 FUZZYGAIT_HOT_INLINE void run_degrees(const SugenoPlan::Run& run, const std::uint32_t* operands, const double* weights,
                                       const double* mu, double* gated, Norm norm) {
@@ -163,7 +173,7 @@ FUZZYGAIT_HOT_INLINE void run_degrees(const SugenoPlan::Run& run, const std::uin
     double degree = mu[operand[0]];
     for (std::uint32_t k = 1; k < arity; ++k) degree = norm(degree, mu[operand[k]]);
     if (!run.unit_weights) degree = weights[r] * degree;
-    gated[r] = degree;
+    gated[r] = gate(degree);
   }
 }
 
@@ -215,13 +225,6 @@ void degrees(const SugenoPlan& plan, const double* mu, bool numbers, double* gat
         break;
     }
   }
-}
-
-// Degrees below fuzzylite's activation threshold become 0 (ops::is_gt(degree, 0.0), which for a number
-// or NaN is exactly degree >= kEpsilon). A loop of its own: it vectorizes to compares and masks, where the
-// same select inside the rule loops compiles to a jump that random inputs make unpredictable.
-void gate(double* degree, std::size_t n) {
-  for (std::size_t r = 0; r < n; ++r) degree[r] = degree[r] >= ops::kEpsilon ? degree[r] : 0.0;
 }
 
 struct Sums {
@@ -323,13 +326,9 @@ void evaluate_sugeno(const SugenoPlan& plan, std::span<const expression::Program
   double mu[FastPlan::kMaxTerms];
   double slots[SugenoPlan::kMaxSlots];  // x, inputs, outputs: what Linear and Function terms read
   const std::size_t input_count = plan.antecedents.inputs.size();
-  fast::memberships(plan.antecedents, inputs, mu, slots + 1);
+  const bool numbers = fast::memberships(plan.antecedents, inputs, mu, slots + 1);
   double gated[SugenoPlan::kMaxDegrees];
-  const std::size_t memberships = plan.antecedents.terms.size() + plan.antecedents.derived.size();
-  bool numbers = true;
-  for (std::size_t t = 0; t < memberships; ++t) numbers &= mu[t] == mu[t];
   degrees(plan, mu, numbers, gated);
-  gate(gated, plan.weights.size());
   if (!plan.hedged_rules.empty()) hedged_degrees(plan, gated);
   double linear[SugenoPlan::kMaxLinear];
   if (!plan.linears.empty()) linear_values(plan, slots + 1, linear);
