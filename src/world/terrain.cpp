@@ -89,8 +89,18 @@ Result<Terrain> Terrain::build(const SceneDescription& scene) {
 }
 
 std::size_t Terrain::feature_index_at(double x) const {
-  const auto after = std::upper_bound(starts_.begin(), starts_.end(), x);
-  std::size_t i = after == starts_.begin() ? 0 : static_cast<std::size_t>(after - starts_.begin()) - 1;
+  // The number of starts not above x (as std::upper_bound counts them, NaN included): for the few
+  // features of most scenes a branch-free count, which the walk's many queries per step favour over a
+  // search with unpredictable jumps.
+  constexpr std::size_t kCountUpTo = 16;
+  std::size_t not_above;
+  if (starts_.size() <= kCountUpTo) {
+    not_above = 0;
+    for (const double start : starts_) not_above += static_cast<std::size_t>(!(x < start));
+  } else {
+    not_above = static_cast<std::size_t>(std::upper_bound(starts_.begin(), starts_.end(), x) - starts_.begin());
+  }
+  std::size_t i = not_above == 0 ? 0 : not_above - 1;
   // On a riser the higher tread counts: the step's edge supports a foot, the air beside it does not.
   if (i > 0 && x == starts_[i] && features_[i - 1].y_end > features_[i].y_begin) --i;
   return i;
