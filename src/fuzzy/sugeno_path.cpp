@@ -249,10 +249,13 @@ FUZZYGAIT_HOT_INLINE Sums constant_sums(const SugenoPlan& plan, const SugenoPlan
     s0 += g0 * z[c], s1 += g1 * z[c + 1], s2 += g2 * z[c + 2], s3 += g3 * z[c + 3];
     w0 += g0, w1 += g1, w2 += g2, w3 += g3;
   }
-  for (; c < n; ++c) {
-    const double g = gate(c);
-    s0 += g * z[c];
-    w0 += g;
+  // The last one to three written out: a loop here would be vectorized into loads wider than the stores
+  // that wrote the degrees, which the processor cannot forward (a stall of its own).
+  switch (n - c) {
+    case 3: s2 += gate(c + 2) * z[c + 2], w2 += gate(c + 2); [[fallthrough]];
+    case 2: s1 += gate(c + 1) * z[c + 1], w1 += gate(c + 1); [[fallthrough]];
+    case 1: s0 += gate(c) * z[c], w0 += gate(c); break;
+    default: break;
   }
   // Each fired conclusion adds its degree (>= kEpsilon): some fired exactly when the weights are positive.
   const double weights = (w0 + w1) + (w2 + w3);
