@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -27,7 +28,11 @@
 #include "fuzzygait/motion/bvh_reader.hpp"
 #include "fuzzygait/motion/capture_extraction.hpp"
 #include "fuzzygait/motion/gait_events.hpp"
+#include "fuzzygait/gait/walk.hpp"
+#include "fuzzygait/motion/curves_csv.hpp"
 #include "fuzzygait/motion/text_file.hpp"
+#include "fuzzygait/world/terrain.hpp"
+#include "fuzzygait/world/terrain_spec.hpp"
 
 namespace fuzzygait::cli {
 namespace {
@@ -107,7 +112,8 @@ CaptureFacts measure(const motion::Clip& clip, gait::Style style) {
   facts.knee_lift.input_count = facts.knee_reach.input_count = 1;
   facts.knee_lift.names = facts.knee_reach.names = {"alpha", "velocity"};
   const auto events = motion::events_from_contacts(clip);
-  std::vector<double> durations, lengths, stance, peaks, peak_shares, loading, midstance, contact, trailing;
+  std::vector<double> durations, lengths, stance, peaks, peak_shares, loading, midstance, contact, trailing,
+      toe_off_knee;
   for (int side : {motion::kLeft, motion::kRight}) {
     std::vector<double> knee(clip.frames.size());
     for (std::size_t f = 0; f < knee.size(); ++f) knee[f] = clip.frames[f].legs[side].knee_deg;
@@ -131,6 +137,7 @@ CaptureFacts measure(const motion::Clip& clip, gait::Style style) {
       midstance.push_back(*std::min_element(knee.begin() + static_cast<std::ptrdiff_t>(at(0.2)),
                                             knee.begin() + static_cast<std::ptrdiff_t>(at(0.5))));
       trailing.push_back(knee[at(0.5)]);
+      toe_off_knee.push_back(knee[s.toe_off_frame]);
       const auto lift = swing_lift(clip, side, s);
       const auto top = static_cast<std::size_t>(
           std::max_element(lift.begin() + static_cast<std::ptrdiff_t>(s.toe_off_frame),
@@ -152,6 +159,7 @@ CaptureFacts measure(const motion::Clip& clip, gait::Style style) {
   style.knee_loading_deg = std::clamp(median(loading), 0.0, 45.0);
   style.knee_midstance_deg = std::clamp(median(midstance), 0.0, 30.0);
   style.trail_knee_contact_deg = std::clamp(median(trailing), 0.0, 40.0);
+  style.toe_off_knee_deg = std::clamp(median(toe_off_knee), 0.0, 70.0);
   facts.style = style;
   return facts;
 }
@@ -254,9 +262,67 @@ std::string style_json(const gait::Style& s) {
        << ",\n  \"knee_swing_peak_deg\": " << s.knee_swing_peak_deg << ",\n  \"knee_peak_share\": " << s.knee_peak_share
        << ",\n  \"lead_knee_contact_deg\": " << s.lead_knee_contact_deg << ",\n  \"knee_loading_deg\": "
        << s.knee_loading_deg << ",\n  \"knee_midstance_deg\": " << s.knee_midstance_deg
-       << ",\n  \"trail_knee_contact_deg\": " << s.trail_knee_contact_deg << ",\n  \"knee_lift\": " << s.knee_lift
+       << ",\n  \"trail_knee_contact_deg\": " << s.trail_knee_contact_deg << ",\n  \"toe_off_knee_deg\": "
+       << s.toe_off_knee_deg << ",\n  \"knee_lift\": " << s.knee_lift
        << ",\n  \"toe_clearance_m\": " << s.toe_clearance_m << "\n}\n";
   return json.str();
+}
+
+// The mean knee curve (both legs, cycle normalized) of a clip's steady strides.
+motion::CycleCurve knee_curve(const motion::Clip& clip) {
+  const auto legs = motion::leg_curves(clip, motion::events_from_contacts(clip));
+  motion::CycleCurve knee{};
+  for (std::size_t k = 0; k < knee.size(); ++k) knee[k] = 0.5 * (legs[0].knee[k] + legs[1].knee[k]);
+  return knee;
+}
+
+// How far the walk of the set in `out` with `style` is from the capture's knee curve (RMSE, degrees):
+// the capture's body on level ground. Infinity when the set does not load or the walk has no stride.
+double walk_knee_rmse(const fs::path& out, const gait::Style& style, const motion::Clip& capture,
+                      const motion::CycleCurve& target) {
+  write(out / "style.json", style_json(style));
+  auto set = gait::ControllerSet::load(out);
+  auto terrain = world::Terrain::build(world::parse_terrain_spec("flat").value());
+  if (!set || !terrain) return std::numeric_limits<double>::infinity();
+  gait::WalkSettings settings;
+  settings.body = capture.body;
+  auto gait = gait::Gait::build(settings, *terrain, *set);
+  if (!gait) return std::numeric_limits<double>::infinity();
+  const auto walk = gait::simulate_walk(*gait, {16, 60.0, {}});
+  const auto knee = knee_curve(walk.clip);
+  double sum = 0.0;
+  for (std::size_t k = 0; k < knee.size(); ++k) sum += (knee[k] - target[k]) * (knee[k] - target[k]);
+  const double rmse = std::sqrt(sum / static_cast<double>(knee.size()));
+  return std::isfinite(rmse) ? rmse : std::numeric_limits<double>::infinity();
+}
+
+// The walk's knee peaks later in the swing than its lift (the foot still passes under the hip), and how
+// much later depends on the body and the style: so the lift's peak share and the toe clearance are
+// chosen by walking the trained set and comparing its knee curve with the capture's. Kept within what
+// the physical checks allow (clearance >= 1 cm).
+gait::Style calibrate_swing(const fs::path& out, gait::Style style, const motion::Clip& capture,
+                            std::ostringstream& report) {
+  const auto target = knee_curve(capture);
+  const double measured_share = style.knee_peak_share;
+  gait::Style best = style;
+  double best_rmse = walk_knee_rmse(out, style, capture, target);
+  const double first_rmse = best_rmse;
+  for (double share_scale : {1.0, 0.75, 0.5, 0.35}) {
+    for (double clearance : {0.02, 0.015, 0.01}) {
+      gait::Style candidate = style;
+      candidate.knee_peak_share = std::max(0.1, share_scale * measured_share);
+      candidate.toe_clearance_m = clearance;
+      const double rmse = walk_knee_rmse(out, candidate, capture, target);
+      if (rmse < best_rmse) {
+        best_rmse = rmse;
+        best = candidate;
+      }
+    }
+  }
+  report << "swing calibration: lift peak at " << 100.0 * best.knee_peak_share << " % of the swing, toe clearance "
+         << best.toe_clearance_m << " m: walk knee curve RMSE " << first_rmse << " -> " << best_rmse
+         << " deg against the capture's\n";
+  return best;
 }
 
 void run_train(const TrainArguments& a) {
@@ -290,7 +356,8 @@ void run_train(const TrainArguments& a) {
          << facts.style.knee_swing_peak_deg << " deg at " << 100.0 * facts.style.knee_peak_share
          << " % of the swing; stance knee " << facts.style.lead_knee_contact_deg << " deg at contact, "
          << facts.style.knee_loading_deg << " loading, " << facts.style.knee_midstance_deg << " mid stance, "
-         << facts.style.trail_knee_contact_deg << " trailing\n";
+         << facts.style.trail_knee_contact_deg << " trailing, " << facts.style.toe_off_knee_deg
+         << " at toe off\n";
   const fs::path out(a.out);
   for (std::size_t k = 0; k < gait::kControllerCount; ++k) {
     const auto id = static_cast<gait::ControllerId>(k);
@@ -311,7 +378,8 @@ void run_train(const TrainArguments& a) {
       report << stem << ": " << fit.samples << " samples, normalized speed RMSE " << fit.before << " before, "
              << fit.after << " after\n";
   }
-  write(out / "style.json", style_json(facts.style));
+  const gait::Style style = a.bvh.empty() ? facts.style : calibrate_swing(out, facts.style, clip, report);
+  write(out / "style.json", style_json(style));
   write(out / "report.txt", report.str());
   // The set must load as the walk loads it (positive, finite speeds over every metric).
   if (auto trained = gait::ControllerSet::load(out); !trained) throw InputError(trained.errors());

@@ -116,6 +116,12 @@ void Gait::plan_step(CharacterState& s) const noexcept {
     const double trail_surface = terrain_->surface_angle_at(trail.pivot.x);
     s.trail_rise = make_move(ControllerId::kHeelRise, trail.sole_pitch,
                              trail_surface - degrees_to_radians(style_.toe_off_heel_rise_deg), now, s.toe_off_time_s, kNaN);
+    // Pre-swing knee flexion, when the style asks for it: from the knee at this contact to toe off.
+    const bool flexes = style_.toe_off_knee_deg > 0.0;
+    s.trail_knee_aim = flexes ? trail.angles.knee : 0.0;
+    s.trail_knee = make_move(ControllerId::kKneeStance, s.trail_knee_aim,
+                             flexes ? std::max(trail.angles.knee, degrees_to_radians(style_.toe_off_knee_deg)) : 0.0,
+                             now, s.toe_off_time_s, kNaN);
   }
 }
 
@@ -173,6 +179,7 @@ void Gait::integrate(CharacterState& s, ControllerSet::Workspace& ws, double dt)
   auto& trail = s.legs[1 - s.lead];
   if (trail.phase == LegPhase::kPreSwing) {
     trail.sole_pitch = advance_move(s.trail_rise, trail.sole_pitch, ws, dt);
+    s.trail_knee_aim = advance_move(s.trail_knee, s.trail_knee_aim, ws, dt);
     solve_trail(s);
     if (s.step_time_s >= s.toe_off_time_s) toe_off(s);
   } else {

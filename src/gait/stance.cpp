@@ -119,7 +119,12 @@ void Gait::place_pelvis(CharacterState& s) const noexcept {
 void Gait::solve_trail(CharacterState& s) const noexcept {
   auto& leg = s.legs[1 - s.lead];
   const double surface = surface_under(*terrain_, leg.pivot);
-  const double reach = body_.thigh_m + body_.shank_m;
+  // The leg reaches with the knee flexed as pre-swing wants it (straight when the style leaves it be).
+  const double straight = body_.thigh_m + body_.shank_m;
+  const double reach = s.trail_knee_aim > 0.0
+                           ? std::sqrt(body_.thigh_m * body_.thigh_m + body_.shank_m * body_.shank_m +
+                                       2.0 * body_.thigh_m * body_.shank_m * std::cos(s.trail_knee_aim))
+                           : straight;
   auto ankle_at = [&](double pitch) { return body::ankle_from_ball(body_, leg.pivot, pitch); };
   // Squared distances: no square root on the common path.
   const double reach_sq = reach * reach * 0.9998;
@@ -131,8 +136,11 @@ void Gait::solve_trail(CharacterState& s) const noexcept {
   if (out_of_reach(pitch)) {
     // Out of reach: the heel rises until the leg reaches, or the foot must leave the ground.
     const double lowest = surface - degrees_to_radians(style_.max_heel_rise_deg);
-    if (out_of_reach(lowest)) {
+    const Vec2 at_lowest = ankle_at(lowest) - s.hip;
+    if (dot(at_lowest, at_lowest) > straight * straight * 0.9998) {
       s.toe_off_time_s = std::min(s.toe_off_time_s, s.step_time_s);
+    } else if (out_of_reach(lowest)) {
+      pitch = lowest;  // the heel as high as it goes, the knee as flexed as the leg then allows
     } else {
       double hi = pitch, lo = lowest;  // reachable at lo, not at hi
       for (int i = 0; i < 30; ++i) {

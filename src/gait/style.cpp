@@ -36,6 +36,7 @@ constexpr std::array kStyleKeys{
     StyleKey{"trail_knee_contact_deg", &Style::trail_knee_contact_deg, 0.0, 40.0},
     StyleKey{"heel_strike_ankle_deg", &Style::heel_strike_ankle_deg, -20.0, 20.0},
     StyleKey{"toe_off_heel_rise_deg", &Style::toe_off_heel_rise_deg, 0.0, 60.0},
+    StyleKey{"toe_off_knee_deg", &Style::toe_off_knee_deg, 0.0, 70.0},
     StyleKey{"max_heel_rise_deg", &Style::max_heel_rise_deg, 10.0, 70.0},
     StyleKey{"hip_retraction_deg", &Style::hip_retraction_deg, 0.0, 15.0},
     StyleKey{"swing_sole_toes_up_deg", &Style::swing_sole_toes_up_deg, -10.0, 20.0},

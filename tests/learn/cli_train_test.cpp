@@ -62,6 +62,10 @@ TEST_F(TrainCommand, LearnsTheStyleAndTheSwingKneeFromACapture) {
   EXPECT_NEAR(json_number(style, "step_length_leg_lengths"), 0.69, 0.05);
   EXPECT_NEAR(0.5 * (1.0 + json_number(style, "double_support_share")), 0.595, 0.05);
   EXPECT_NEAR(json_number(style, "knee_swing_peak_deg"), 67.0, 8.0);
+  // Pre-swing: the knee at toe off (the capture: about 39 deg), and the swing calibrated by walking.
+  EXPECT_NEAR(json_number(style, "toe_off_knee_deg"), 39.0, 6.0);
+  EXPECT_GE(json_number(style, "toe_clearance_m"), 0.01);
+  EXPECT_NE(run.out.find("swing calibration: lift peak at "), std::string::npos) << run.out;
 
   // The same rules with moved terms.
   const std::string original = read_text(source_dir() / "data/controllers/default/knee_lift.fll");

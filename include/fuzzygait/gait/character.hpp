@@ -93,6 +93,8 @@ struct CharacterState {
   double swing_drop_at = -1.0;   // stepping down to ground well below: the progress where the foot starts
                                  // down, past the last edge (negative: a straight path)
   Move trail_rise;             // pre-swing: the trailing heel rises toward toe off
+  Move trail_knee;             // pre-swing: the trailing knee flexes toward toe off (style toe_off_knee)
+  double trail_knee_aim = 0.0; // its value now: the heel rises until the leg reaches with this knee
 };
 static_assert(sizeof(CharacterState) < 1024, "a character's state stays a small plain struct");
 
