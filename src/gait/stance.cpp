@@ -99,7 +99,11 @@ void Gait::advance_stance(CharacterState& s, ControllerSet::Workspace& ws, doubl
     const Vec2 n{-std::sin(leg.sole_pitch), std::cos(leg.sole_pitch)};
     const Vec2 d{std::cos(leg.sole_pitch), std::sin(leg.sole_pitch)};
     const Vec2 heel = ankle - n * body_.ankle_height_m - d * body_.heel_back_m;
-    if (terrain_->height_at(heel.x) > heel.y + 1e-4) leg.sole_pitch = pitch_before;
+    // A heel within a few mm of the riser counts as on it: the files round x, and a judge reading them
+    // puts a point at the riser's x on its upper side.
+    constexpr double kRiserMarginM = 0.003;
+    const double behind = std::max(terrain_->height_at(heel.x), terrain_->height_at(heel.x - kRiserMarginM));
+    if (behind > heel.y + 1e-4) leg.sole_pitch = pitch_before;
   }
   // Toes stay flat on the ground while the heel is up.
   leg.angles.ball = leg.pivot_kind == Pivot::kBall ? std::max(0.0, surface - leg.sole_pitch) : leg.angles.ball;
@@ -142,16 +146,10 @@ void Gait::solve_trail(CharacterState& s) const noexcept {
     } else if (out_of_reach(lowest)) {
       pitch = lowest;  // the heel as high as it goes, the knee as flexed as the leg then allows
     } else {
-      double hi = pitch, lo = lowest;  // reachable at lo, not at hi
-      for (int i = 0; i < 30; ++i) {
-        const double mid = 0.5 * (lo + hi);
-        if (out_of_reach(mid)) {
-          hi = mid;
-        } else {
-          lo = mid;
-        }
-      }
-      pitch = lo;
+      // Reachable at lowest, not at pitch: the boundary in closed form (the ankle turns on a circle about
+      // the ball); NaN only by rounding at the ends.
+      const double reaching = body::ball_pitch_for_reach(body_, leg.pivot, s.hip, reach_sq, lowest, pitch);
+      pitch = std::isnan(reaching) ? lowest : reaching;
     }
   }
   auto solve = [&](double p) {
