@@ -80,6 +80,26 @@ TEST(SpeedCurve, EveryShippedControllerHasOneThatAgreesWithIt) {
   }
 }
 
+TEST(SpeedCurve, ControllerSetsSpeakThroughTheirCurves) {
+  for (const char* name : {"default", "light", "heavy"}) {
+    auto set = ControllerSet::load_builtin(name);
+    ASSERT_TRUE(set.ok()) << name;
+    auto ws = set->make_workspace();
+    for (std::size_t k = 0; k < kControllerCount; ++k) {
+      const auto id = static_cast<ControllerId>(k);
+      EXPECT_TRUE(set->has_speed_curve(id)) << name << "/" << controller_info(id).file;
+      auto controller_ws = set->controller(id).make_workspace();
+      for (int i = 0; i <= 1000; ++i) {
+        const auto& info = controller_info(id);
+        const double m = info.metric_min + (info.metric_max - info.metric_min) * i / 1000.0;
+        std::array<double, 1> in{m}, out{0.0};
+        set->controller(id).evaluate(in, out, controller_ws);
+        ASSERT_NEAR(set->speed(id, m, ws), out[0], SpeedCurve::kTolerance * std::max(1.0, out[0])) << m;
+      }
+    }
+  }
+}
+
 const char* kAdditive = R"(Engine: e
 InputVariable: alpha
   enabled: true
