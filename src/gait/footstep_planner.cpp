@@ -102,7 +102,12 @@ Footstep plan_footstep(const world::Terrain& terrain, const body::SegmentLengths
       const double lo = std::max(range.lo, stance_heel_x + 0.1 * step_length_m);
       // The last tread runs on into level ground (no edge ahead): its middle is nowhere, so the foot
       // goes where the step asks, but clear of the riser behind.
-      const double mid = std::isfinite(range.hi) ? 0.5 * (lo + range.hi) : std::max(lo, nominal);
+      // At the foot of stairs the forefoot lands first, maybe a little short, and the heel then comes
+      // down behind the ball: there is room, so keep it well clear of the last riser.
+      constexpr double kFootOfStairsMarginM = 0.05;
+      const bool foot_of_stairs = !std::isfinite(range.hi) && features[i].y_begin < features[i - 1].y_end;
+      const double mid = std::isfinite(range.hi) ? 0.5 * (lo + range.hi)
+                                                 : std::max({lo, nominal, foot_of_stairs ? features[i].x_begin + kFootOfStairsMarginM : lo});
       // Onto stairs going down, stop at the edge first unless that step would be very short: the first
       // tread is then one short step down rather than a long stride into the drop.
       const bool down = features[i].y_begin < features[i - 1].y_end;

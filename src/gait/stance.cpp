@@ -99,11 +99,7 @@ void Gait::advance_stance(CharacterState& s, ControllerSet::Workspace& ws, doubl
     const Vec2 n{-std::sin(leg.sole_pitch), std::cos(leg.sole_pitch)};
     const Vec2 d{std::cos(leg.sole_pitch), std::sin(leg.sole_pitch)};
     const Vec2 heel = ankle - n * body_.ankle_height_m - d * body_.heel_back_m;
-    // A heel within a few mm of the riser counts as on it: the files round x, and a judge reading them
-    // puts a point at the riser's x on its upper side.
-    constexpr double kRiserMarginM = 0.003;
-    const double behind = std::max(terrain_->height_at(heel.x), terrain_->height_at(heel.x - kRiserMarginM));
-    if (behind > heel.y + 1e-4) leg.sole_pitch = pitch_before;
+    if (terrain_->height_at(heel.x) > heel.y + 1e-4) leg.sole_pitch = pitch_before;
   }
   // Toes stay flat on the ground while the heel is up.
   leg.angles.ball = leg.pivot_kind == Pivot::kBall ? std::max(0.0, surface - leg.sole_pitch) : leg.angles.ball;
