@@ -32,6 +32,7 @@ class BatchEvaluation {
   std::size_t stride() const { return stride_; }
   std::size_t consequent_count() const { return consequent_count_; }
   std::size_t component_count() const { return input_count_ + 1; }
+  // Consequent k's share of every row; the columns of all consequents follow each other.
   const double* consequent_share(std::size_t k) const { return &consequent_share_[k * stride_]; }
   // Component a of z = [x, 1] for every row (a = input_count() is the constant 1).
   const double* component(std::size_t a) const { return &component_[a * stride_]; }

@@ -9,14 +9,13 @@
 namespace fuzzygait::learn {
 namespace {
 
-using lanes::Doubles;
-
-template <bool kGradient>
+template <std::size_t kBytes, bool kGradient>
 [[gnu::always_inline]] inline void bell_all(const BellColumn& term, const double* x, std::size_t rows,
                                             std::size_t stride, double* mu, double* gradient) noexcept {
+  using Doubles = typename lanes::Native<kBytes>::Doubles;
   const double centre = term.parameters[0], width = term.parameters[1], slope = term.parameters[2];
   const double height = term.height;
-  for (std::size_t r = 0; r < stride; r += kLanes) {
+  for (std::size_t r = 0; r < stride; r += lanes::Native<kBytes>::kWidth) {
     Doubles value;
     lanes::load(value, x + r);
     if (term.lock_range) {
@@ -46,20 +45,21 @@ template <bool kGradient>
     for (std::size_t p = 0; p < 3; ++p) std::fill(gradient + p * stride + rows, gradient + (p + 1) * stride, 0.0);
 }
 
+template <std::size_t kBytes>
 [[gnu::always_inline]] inline void bell_any(const BellColumn& term, const double* x, std::size_t rows,
                                             std::size_t stride, double* mu, double* gradient) noexcept {
-  if (gradient) bell_all<true>(term, x, rows, stride, mu, gradient);
-  else bell_all<false>(term, x, rows, stride, mu, gradient);
+  if (gradient) bell_all<kBytes, true>(term, x, rows, stride, mu, gradient);
+  else bell_all<kBytes, false>(term, x, rows, stride, mu, gradient);
 }
 
 [[gnu::target("avx512f")]] void bell_avx512(const BellColumn& term, const double* x, std::size_t rows,
                                             std::size_t stride, double* mu, double* gradient) noexcept {
-  bell_any(term, x, rows, stride, mu, gradient);
+  bell_any<64>(term, x, rows, stride, mu, gradient);
 }
 
 [[gnu::target("avx2")]] void bell_avx2(const BellColumn& term, const double* x, std::size_t rows,
                                        std::size_t stride, double* mu, double* gradient) noexcept {
-  bell_any(term, x, rows, stride, mu, gradient);
+  bell_any<32>(term, x, rows, stride, mu, gradient);
 }
 
 }  // namespace
@@ -70,7 +70,7 @@ void bell_rows(const BellColumn& term, const double* x, std::size_t rows, std::s
   static const bool has_avx2 = __builtin_cpu_supports("avx2");
   if (has_avx512) bell_avx512(term, x, rows, stride, mu, gradient);
   else if (has_avx2) bell_avx2(term, x, rows, stride, mu, gradient);
-  else bell_any(term, x, rows, stride, mu, gradient);
+  else bell_any<16>(term, x, rows, stride, mu, gradient);
 }
 
 }  // namespace fuzzygait::learn

@@ -9,14 +9,13 @@
 
 namespace fuzzygait::learn {
 
-// Columns are stored sample-contiguous with a stride that is a multiple of kLanes, zero past the last row.
-
-// out[p * weight_count + s] = sum_r first[p][r] * second[p][r] * weight[s][r] for every pair p (first and
-// second: arrays of pair_count column pointers) and every weight column s (weight: weight_count columns of
-// `stride` values). Each sum is formed in kLanes partial sums in a fixed order, on AVX-512, AVX2 or plain
-// code alike, so the result is the same bits on every x86-64.
-void pair_sums(const double* const* first, const double* const* second, std::size_t pair_count,
-               const double* weight, std::size_t weight_count, std::size_t stride, double* out) noexcept;
+// Columns hold one value per sample, `stride` of them (a multiple of kLanes, zero past the last row).
+// For every pair k <= l of the `count` columns v (in the order (0,0), (0,1), ..., (0,count-1), (1,1), ...)
+// and every weight column s: out[pair * weight_count + s] = sum_r v_k[r] v_l[r] weight_s[r]. Each sum is
+// formed in kLanes partial sums in a fixed order, on AVX-512, AVX2 or SSE2 alike, so the result is the
+// same bits on every x86-64.
+void pair_sums(const double* v, std::size_t count, const double* weight, std::size_t weight_count,
+               std::size_t stride, double* out) noexcept;
 
 // sum_r a[r] * b[r] over `stride` values, in the same fixed order.
 double lane_dot(const double* a, const double* b, std::size_t stride) noexcept;

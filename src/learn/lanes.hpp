@@ -1,8 +1,7 @@
 #pragma once
-// kLanes doubles as one value: GCC lowers each operation to one AVX-512, two AVX2 or four SSE2
-// instructions, every lane computing the same thing, so a loop over the samples written with them gives
-// the same bits on every x86-64 (the sources that use them compile without FMA contraction). Only for
-// functions that are inlined into an ISA-specific caller (gram.cpp, bell_rows.cpp).
+// Loops over columns of samples in GCC's vector types, every lane computing the same thing, so that they
+// give the same bits on every x86-64 (the sources that use them compile without FMA contraction). Only
+// for functions that are inlined into an ISA-specific caller (gram.cpp, bell_rows.cpp).
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -16,24 +15,41 @@ constexpr std::size_t padded_rows(std::size_t rows) { return (rows + kLanes - 1)
 
 namespace lanes {
 
-typedef double Doubles __attribute__((vector_size(kLanes * sizeof(double))));
-typedef std::int64_t Integers __attribute__((vector_size(kLanes * sizeof(double))));
+// A native vector of doubles, kBytes wide: 64 for AVX-512, 32 for AVX2, 16 for SSE2. The kernels take
+// the width as a template parameter, so that each ISA works in its own registers (GCC spills vectors wider
+// than the ISA's), and keep kLanes partial sums whatever the width, so every width gives the same bits.
+template <std::size_t kBytes>
+struct Native {
+  typedef double Doubles __attribute__((vector_size(kBytes)));
+  typedef std::int64_t Integers __attribute__((vector_size(kBytes)));
+  static constexpr std::size_t kWidth = kBytes / sizeof(double);
+  static constexpr std::size_t kParts = kLanes / kWidth;  // native vectors per kLanes doubles
+};
 
-[[gnu::always_inline]] inline void load(Doubles& v, const double* p) noexcept { std::memcpy(&v, p, sizeof v); }
-[[gnu::always_inline]] inline void store(double* p, const Doubles& v) noexcept { std::memcpy(p, &v, sizeof v); }
+template <class V>
+[[gnu::always_inline]] inline void load(V& v, const double* p) noexcept {
+  std::memcpy(&v, p, sizeof v);
+}
+template <class V>
+[[gnu::always_inline]] inline void store(double* p, const V& v) noexcept {
+  std::memcpy(p, &v, sizeof v);
+}
 
 // Doubles near 1.5 2^52 hold a small integer n in their low bits: bits(kShift + n) = kShiftBits + n.
 constexpr double kShift = 0x1.8p52;
 constexpr std::int64_t kShiftBits = 0x4338000000000000;
 
-[[gnu::always_inline]] inline double total(const Doubles& s) noexcept {
+// The sum of kLanes partial sums in a fixed order.
+[[gnu::always_inline]] inline double total(const double* s) noexcept {
   return ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7]));
 }
 
-// exp(y) in every lane, within 2 ulp of std::exp for y in [-708, 709] (y is clamped to it: past it the
-// Bell terms are 1 or 0 to the last bit anyway). 2^n from the bits of y log2(e) + 1.5 2^52, then the
+// exp(y) in every lane, within 2 ulp of std::exp for y in [-708, 709] (y is clamped to it: past it a Bell
+// membership lies within 1e-300 of 1 or 0 anyway). 2^n from the bits of y log2(e) + 1.5 2^52, then the
 // Taylor series of exp(r) to r^13 on |r| <= ln(2) / 2.
+template <class Doubles>
 [[gnu::always_inline]] inline void exp(Doubles& out, const Doubles& argument) noexcept {
+  using Integers = decltype(argument < argument);
   Doubles y = argument;
   constexpr double kLog2e = 1.4426950408889634;
   constexpr double kLn2High = 6.93147180369123816490e-01;  // 32 significant bits: n * kLn2High is exact
@@ -60,7 +76,9 @@ constexpr std::int64_t kShiftBits = 0x4338000000000000;
 // log(a) in every lane for a > 0, within 2 ulp of std::log (a below the smallest normal double is
 // taken as it). a = m 2^e with m in [sqrt(1/2), sqrt(2)), log m = 2 atanh((m - 1) / (m + 1)) by its
 // series to f^23.
+template <class Doubles>
 [[gnu::always_inline]] inline void log(Doubles& out, const Doubles& argument) noexcept {
+  using Integers = decltype(argument < argument);
   Doubles a = argument;
   constexpr double kLn2High = 6.93147180369123816490e-01;
   constexpr double kLn2Low = 1.90821492927058770002e-10;

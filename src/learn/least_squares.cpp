@@ -19,8 +19,6 @@ LeastSquares::LeastSquares(const BatchEvaluation& batch, std::span<const double>
     : targets_(targets),
       component_slot_(batch.component_count(), 0),
       component_targets_(batch.component_count() * batch.stride(), 0.0),
-      pair_first_(pair_count(batch.consequent_count())),
-      pair_second_(pair_count(batch.consequent_count())),
       gram_(static_cast<Eigen::Index>(batch.column_count()), static_cast<Eigen::Index>(batch.column_count())),
       rhs_(gram_.cols()),
       solution_(gram_.cols()),
@@ -46,21 +44,17 @@ LeastSquares::LeastSquares(const BatchEvaluation& batch, std::span<const double>
   for (std::size_t a = 0; a < batch.component_count(); ++a)
     for (std::size_t r = 0; r < batch.rows(); ++r)
       component_targets_[a * stride + r] = batch.component(a)[r] * targets[r];
-  pair_sums_.assign(pair_first_.size() * pair_count(m), 0.0);
+  pair_sums_.assign(pair_count(batch.consequent_count()) * pair_count(m), 0.0);
 }
 
 // gram(c, d) = sum_r v_k v_l z_a z_b for the columns c = (k, a) and d = (l, b); rhs(c) = sum_r v_k z_a t.
 void LeastSquares::assemble(const BatchEvaluation& batch) {
   const std::size_t consequents = batch.consequent_count();
-  for (std::size_t k = 0; k < consequents; ++k)
-    for (std::size_t l = k; l < consequents; ++l) {
-      pair_first_[pair_index(k, l, consequents)] = batch.consequent_share(k);
-      pair_second_[pair_index(k, l, consequents)] = batch.consequent_share(l);
-    }
   const std::size_t m = components_.size();
   const std::size_t products = pair_count(m);
-  pair_sums(pair_first_.data(), pair_second_.data(), pair_first_.size(), component_products_.data(), products,
-            batch.stride(), pair_sums_.data());
+  // The consequents' share columns are contiguous (batch.hpp).
+  pair_sums(batch.consequent_share(0), consequents, component_products_.data(), products, batch.stride(),
+            pair_sums_.data());
   const auto columns = static_cast<std::size_t>(gram_.cols());
   for (std::size_t c = 0; c < columns; ++c) {
     const std::size_t k = batch.column_consequent(c);

@@ -34,8 +34,7 @@ class LeastSquares {
   std::vector<std::size_t> component_slot_;    // per component of z, its index in components_
   std::vector<double> component_products_;     // per pair a <= b of components_, z_a z_b (stride each)
   std::vector<double> component_targets_;      // per component of z, z_a t (stride each)
-  std::vector<const double*> pair_first_, pair_second_;  // per pair k <= l of consequents, v_k and v_l
-  std::vector<double> pair_sums_;              // pairs x component products
+  std::vector<double> pair_sums_;              // per pair k <= l of consequents, per component product
   Eigen::MatrixXd gram_;
   Eigen::VectorXd rhs_;
   Eigen::VectorXd solution_;

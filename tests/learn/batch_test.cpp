@@ -30,16 +30,17 @@ TEST(Lanes, ExpAndLogWithinTwoUlpOfTheStandardLibrary) {
   std::mt19937_64 random(7);
   std::uniform_real_distribution<double> argument(-700.0, 700.0), decade(-300.0, 300.0);
   long worst_exp = 0, worst_log = 0;
-  for (int i = 0; i < 20000; ++i) {
-    lanes::Doubles y, a, e, l;
-    for (std::size_t k = 0; k < kLanes; ++k) {
+  for (int i = 0; i < 80000; ++i) {
+    using Native = lanes::Native<16>;  // the width this file compiles for (SSE2)
+    Native::Doubles y, a, e, l;
+    for (std::size_t k = 0; k < Native::kWidth; ++k) {
       y[k] = argument(random);
       a[k] = std::pow(10.0, decade(random));
     }
     a[0] = 1.0 + 1e-9 * static_cast<double>(i % 100);  // near 1, where log is small
     lanes::exp(e, y);
     lanes::log(l, a);
-    for (std::size_t k = 0; k < kLanes; ++k) {
+    for (std::size_t k = 0; k < Native::kWidth; ++k) {
       worst_exp = std::max(worst_exp, ulps_apart(e[k], std::exp(y[k])));
       worst_log = std::max(worst_log, ulps_apart(l[k], std::log(a[k])));
     }
@@ -82,20 +83,16 @@ TEST(PairSums, EqualPlainLoops) {
     for (std::size_t k = 0; k < 5; ++k) v[k * stride + r] = value(random);
     for (std::size_t s = 0; s < 7; ++s) w[s * stride + r] = value(random);
   }
-  std::vector<const double*> first, second;
+  std::vector<double> out(15 * 7);
+  pair_sums(v.data(), 5, w.data(), 7, stride, out.data());
+  std::size_t pair = 0;
   for (std::size_t k = 0; k < 5; ++k)
-    for (std::size_t l = k; l < 5; ++l) {
-      first.push_back(&v[k * stride]);
-      second.push_back(&v[l * stride]);
-    }
-  std::vector<double> out(first.size() * 7);
-  pair_sums(first.data(), second.data(), first.size(), w.data(), 7, stride, out.data());
-  for (std::size_t p = 0; p < first.size(); ++p)
-    for (std::size_t s = 0; s < 7; ++s) {
-      double expected = 0.0;
-      for (std::size_t r = 0; r < rows; ++r) expected += first[p][r] * second[p][r] * w[s * stride + r];
-      EXPECT_NEAR(out[p * 7 + s], expected, 1e-13);
-    }
+    for (std::size_t l = k; l < 5; ++l, ++pair)
+      for (std::size_t s = 0; s < 7; ++s) {
+        double expected = 0.0;
+        for (std::size_t r = 0; r < rows; ++r) expected += v[k * stride + r] * v[l * stride + r] * w[s * stride + r];
+        EXPECT_NEAR(out[pair * 7 + s], expected, 1e-13);
+      }
   EXPECT_NEAR(lane_dot(&v[0], &w[0], stride), [&] {
     double sum = 0.0;
     for (std::size_t r = 0; r < rows; ++r) sum += v[r] * w[r];
