@@ -47,7 +47,7 @@ void add_runs(SugenoPlan& plan) {
         last.unit_weights = last.unit_weights && rule.weight == 1.0;
         continue;
       }
-      }
+    }
     run.unit_weights = rule.weight == 1.0;
     plan.runs.push_back(run);
   }
