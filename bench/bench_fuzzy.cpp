@@ -3,7 +3,8 @@
 //   fuzzylite/<stem>        fl::Engine::process on the file
 //   fuzzygait/<stem>        Controller::evaluate, same semantics (sampled where fuzzylite samples)
 //   fuzzygait_exact/<stem>  Controller built with exact = true, registered only where every output has
-//                           a closed form (Takagi-Sugeno, the additive Mamdani form)
+//                           a closed form (Takagi-Sugeno, the additive Mamdani form, the exact min/max
+//                           centroid over piecewise linear terms)
 #include <benchmark/benchmark.h>
 #include <fl/Headers.h>
 

@@ -85,6 +85,7 @@ std::string_view method_name(OutputMethod method) {
     case OutputMethod::Sampled: return "sampled";
     case OutputMethod::SampledAdditive: return "additive, sampled";
     case OutputMethod::ExactAdditive: return "additive (exact with --exact)";
+    case OutputMethod::ExactMinMax: return "exact min/max centroid (with --exact)";
   }
   return "?";
 }

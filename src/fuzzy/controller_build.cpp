@@ -7,6 +7,7 @@
 #include "fuzzygait/fuzzy/controller.hpp"
 #include "fuzzygait/fuzzy/fll.hpp"
 #include "fuzzygait/fuzzy/membership.hpp"
+#include "minmax_centroid.hpp"
 #include "term_integrals.hpp"
 
 namespace fuzzygait::fuzzy {
@@ -204,6 +205,9 @@ class Builder {
         add_rule(rule, max_depth);
         for (std::size_t c = data_->rules.back().first_conclusion; c < data_->conclusions.size(); ++c)
           if (block.implication != TNorm::AlgebraicProduct) non_product_outputs_.push_back(data_->conclusions[c].output);
+        for (std::size_t c = data_->rules.back().first_conclusion; c < data_->conclusions.size(); ++c)
+          if (block.implication != TNorm::AlgebraicProduct && block.implication != TNorm::Minimum)
+            non_minmax_outputs_.push_back(data_->conclusions[c].output);
       }
       compiled.rule_count = u32(data_->rules.size()) - compiled.first_rule;
       data_->max_block_rules = std::max(data_->max_block_rules, compiled.rule_count);
@@ -233,11 +237,22 @@ class Builder {
     if (additive) {
       output.method = options_.exact ? OutputMethod::ExactAdditive : OutputMethod::SampledAdditive;
       add_sums(output, source);
+    } else if (options_.exact && minmax_exact(o, output, source)) {
+      output.method = OutputMethod::ExactMinMax;
     } else {
       output.method = OutputMethod::Sampled;
       add_table(output, source);
       data_->max_resolution = std::max(data_->max_resolution, output.resolution);
     }
+  }
+
+  // Centroid of Minimum/AlgebraicProduct implication and Maximum aggregation over piecewise linear terms.
+  bool minmax_exact(std::size_t o, const detail::CompiledOutput& output, const OutputVariable& source) const {
+    if (source.defuzzifier.type != DefuzzifierType::Centroid || source.aggregation != SNorm::Maximum) return false;
+    if (output.activated_capacity > detail::kMaxMinMaxActivated) return false;
+    if (std::find(non_minmax_outputs_.begin(), non_minmax_outputs_.end(), u32(o)) != non_minmax_outputs_.end())
+      return false;
+    return std::all_of(source.terms.begin(), source.terms.end(), detail::is_piecewise_linear);
   }
 
   void decide_direct() {
@@ -314,6 +329,7 @@ class Builder {
   BuildOptions options_;
   std::shared_ptr<ControllerData> data_;
   std::vector<std::uint32_t> non_product_outputs_;
+  std::vector<std::uint32_t> non_minmax_outputs_;  // implied by a block whose implication is neither
 };
 
 }  // namespace
@@ -354,7 +370,7 @@ bool Controller::exact() const {
 }
 bool Controller::has_exact_form(std::size_t output) const {
   const auto method = data_->outputs[output].method;
-  return method == OutputMethod::Weighted || method == OutputMethod::ExactAdditive;
+  return method == OutputMethod::Weighted || method == OutputMethod::ExactAdditive || method == OutputMethod::ExactMinMax;
 }
 OutputMethod Controller::output_method(std::size_t output) const { return data_->outputs[output].method; }
 bool Controller::uses_fast_path() const { return data_->fast || data_->sugeno; }

@@ -7,6 +7,7 @@
 #include "compiled.hpp"
 #include "fuzzygait/fuzzy/controller.hpp"
 #include "fuzzygait/fuzzy/membership.hpp"
+#include "minmax_centroid.hpp"
 #include "sampled_defuzzify.hpp"
 
 namespace fuzzygait::fuzzy {
@@ -322,6 +323,17 @@ class Evaluation {
     return sampled::defuzzify(output.defuzzifier, aggregate, n, output.minimum, output.maximum);
   }
 
+  double minmax(const CompiledOutput& output, std::uint32_t o) const {
+    detail::ImpliedTerm implied[detail::kMaxMinMaxActivated];
+    std::uint32_t n = 0;
+    for (std::uint32_t k = output.first_activated; k < output.first_activated + counts_[o]; ++k) {
+      const CompiledTerm& term = d_.terms[output.first_term + activated_terms_[k]];
+      implied[n++] = {term.type, d_.parameters.data() + term.first_parameter, term.height, activated_degrees_[k],
+                      static_cast<TNorm>(activated_implications_[k])};
+    }
+    return detail::minmax_centroid(implied, n, output.minimum, output.maximum);
+  }
+
   void defuzzify(std::size_t index) {
     const CompiledOutput& output = d_.outputs[index];
     if (!output.enabled) return;
@@ -333,6 +345,7 @@ class Evaluation {
         case OutputMethod::Weighted: result = weighted(output, o); break;
         case OutputMethod::Sampled: result = sampled(output, o); break;
         case OutputMethod::SampledAdditive: case OutputMethod::ExactAdditive: result = additive(output, o); break;
+        case OutputMethod::ExactMinMax: result = minmax(output, o); break;
       }
     } else {
       result = output.lock_previous && std::isfinite(previous) ? previous : output.default_value;

@@ -51,7 +51,8 @@ TEST(Controller, NamesToIndicesAndCounts) {
   ASSERT_TRUE(exact.ok());
   EXPECT_EQ(exact->output_method(1), OutputMethod::ExactAdditive);
   EXPECT_TRUE(exact->has_exact_form(1));
-  EXPECT_FALSE(exact->exact()) << "the min/max output has no closed form";
+  EXPECT_EQ(exact->output_method(0), OutputMethod::ExactMinMax);  // piecewise linear terms: exact centroid
+  EXPECT_TRUE(exact->exact());
 }
 
 TEST(Controller, OutputsAreInOutForLockPrevious) {

@@ -22,7 +22,8 @@ struct ControllerData;
 struct BuildOptions {
   // Closed forms where they exist: the additive Mamdani centroid sum w_i A_i c_i / sum w_i A_i with the
   // exact area A_i and centroid c_i of each output term over the output range (instead of sampling at
-  // the defuzzifier's resolution). Takagi-Sugeno and Tsukamoto outputs are always exact. Outputs with
+  // the defuzzifier's resolution), and the exact centroid of min/max outputs with piecewise linear terms
+  // (OutputMethod::ExactMinMax). Takagi-Sugeno and Tsukamoto outputs are always exact. Outputs with
   // no closed form are sampled as fuzzylite does; has_exact_form() tells which.
   bool exact = false;
   // The flat fast path where the engine allows it (Controller::uses_fast_path): rules that chain one
@@ -39,6 +40,8 @@ enum class OutputMethod : std::uint8_t {
   Sampled,          // integral defuzzifier over the aggregated set sampled at the resolution (fuzzylite)
   SampledAdditive,  // product implication + unbounded sum + centroid, sampled sums precomputed per term
   ExactAdditive,    // the same, with exact areas and centroids
+  ExactMinMax,      // (exact) Centroid of Minimum/AlgebraicProduct implication + Maximum aggregation over
+                    // piecewise linear terms, integrated exactly over its pieces
 };
 
 class Controller {
