@@ -44,6 +44,21 @@ void add_breaks(const ImpliedTerm& t, double* breaks, std::uint32_t& n) {
   }
 }
 
+// Where an implied term can be positive; outside, its shape gives 0 (or, within fuzzylite's tolerance of an
+// edge, a sliver below 0), which the envelope's zero baseline already covers: such terms are skipped.
+bool may_be_positive(const ImpliedTerm& t, double p, double q) {
+  const std::uint32_t count = shape_parameters(t.type);
+  double lo = t.p[0], hi = t.p[0];
+  if (t.type == TermType::Ramp) {
+    if (ops::is_eq(t.p[0], t.p[1])) return false;
+    lo = shapes::lt(t.p[0], t.p[1]) ? t.p[0] : -kInf;
+    hi = shapes::lt(t.p[0], t.p[1]) ? kInf : t.p[0];
+  } else {
+    for (std::uint32_t k = 1; k < count; ++k) lo = std::min(lo, t.p[k]), hi = std::max(hi, t.p[k]);
+  }
+  return q > lo && p < hi;
+}
+
 struct Line {
   double value = 0.0, slope = 0.0;  // at the middle of the piece
 };
@@ -63,6 +78,7 @@ void integrate_piece(const ImpliedTerm* terms, std::uint32_t count, double p, do
   std::uint32_t n = 0;
   lines[n++] = {0.0, 0.0};
   for (std::uint32_t i = 0; i < count; ++i) {
+    if (!may_be_positive(terms[i], p, q)) continue;
     // Sampled inside the piece, not at its ends, where Rectangle and tolerant edges jump.
     const double a = implied(terms[i], m - h), b = implied(terms[i], m + h);
     lines[n++] = {0.5 * (a + b), (b - a) / (2.0 * h)};
