@@ -2,8 +2,8 @@
  *
  *   crowd_walk [characters] [frames] [threads]     (defaults: 100 characters, 120 frames at 60 Hz, 1 thread)
  *
- * The crowd mixes the three built-in controller sets, bodies from 1.2 m to 2.0 m, their own tempos, and two
- * terrains (flat ground, a flight of stairs up). Exit status 0 when every character took a step and moved on
+ * The crowd mixes the three built-in controller sets, bodies from 1.2 m to 2.0 m, their own tempos, their own
+ * start positions along the terrain (0 to 2.7 m), and two terrains (flat ground, a flight of stairs up). Exit status 0 when every character took a step and moved on
  * at least 0.2 m. */
 #include <stdio.h>
 #include <stdlib.h>
@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
     m.terrain = i % 4 == 3 ? stairs : flat;
     m.walk.body_height_m = 1.2 + 0.2 * (double)(i % 5);         /* 1.2 .. 2.0 m */
     m.walk.tempo_steps_per_min = 100.0 + 5.0 * (double)(i % 7); /* 100 .. 130 steps/min */
+    m.walk.start_x_m = 0.3 * (double)(i % 10);                  /* spread out: 0 .. 2.7 m along */
     members[i] = m;
   }
   fg_crowd_settings settings = fg_default_crowd_settings();

@@ -79,6 +79,9 @@ typedef struct fg_walk_settings {
   double time_step_s;              /* the fixed internal step (1/480 s; 1/10000 .. 1/30 s) */
   int random_start;                /* 0: standing on both feet; 1: random joint angles within the limits */
   uint64_t random_seed;
+  double start_x_m; /* where along the terrain the walk starts (0: at its start, x = 0): the feet stand just
+                     * behind it on the ground there, moved back off a riser, a stair's edge or a change of
+                     * slope; from 0 to the end of the terrain's last segment (10 km on level ground) */
 } fg_walk_settings;
 FG_API fg_walk_settings fg_default_walk_settings(void);
 

@@ -47,8 +47,10 @@ Result<gait::CrowdDescription> describe(fg_crowd& out, const fg_crowd_member* me
       continue;
     }
     auto walk = capi::walk_settings(m.walk);
-    if (!walk) {
-      add_problems(problems, walk.errors(), i);
+    Diagnostics wrong = walk ? Diagnostics{} : walk.errors();
+    capi::check_start(m.walk, *m.terrain->terrain, wrong);
+    if (!wrong.empty()) {
+      add_problems(problems, wrong, i);
       continue;
     }
     const auto key = key_of(m);

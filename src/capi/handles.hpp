@@ -48,6 +48,8 @@ void set_error_from_exception(fg_error* error);
 // WalkSettings from the C settings: body from height or from the three lengths, every problem reported.
 Result<gait::WalkSettings> walk_settings(const fg_walk_settings& settings);
 gait::StartPose start_pose(const fg_walk_settings& settings);
+// Adds "start_x_m: expected ..." when the start is not on the terrain.
+void check_start(const fg_walk_settings& settings, const world::Terrain& terrain, Diagnostics& problems);
 void fill_pose(const motion::Frame& frame, std::uint32_t heel_strikes, fg_pose& out);
 
 }  // namespace fuzzygait::capi

@@ -51,7 +51,12 @@ Result<gait::WalkSettings> walk_settings(const fg_walk_settings& in) {
 }
 
 gait::StartPose start_pose(const fg_walk_settings& settings) {
-  return {settings.random_start != 0, settings.random_seed};
+  return {settings.random_start != 0, settings.random_seed, settings.start_x_m};
+}
+
+void check_start(const fg_walk_settings& settings, const world::Terrain& terrain, Diagnostics& problems) {
+  const auto wrong = gait::check_start_x(settings.start_x_m, terrain);
+  if (!wrong.empty()) problems.push_back({"", 0, 0, "start_x_m: " + wrong.substr(wrong.find(':') + 2)});
 }
 
 void fill_pose(const motion::Frame& frame, std::uint32_t heel_strikes, fg_pose& out) {
@@ -98,8 +103,10 @@ fg_character* fg_character_create(const fg_controller_set* set, const fg_terrain
       return nullptr;
     }
     auto walk = capi::walk_settings(*settings);
-    if (!walk) {
-      capi::set_error(error, FG_INVALID_ARGUMENT, walk.errors());
+    Diagnostics problems = walk ? Diagnostics{} : walk.errors();
+    capi::check_start(*settings, *terrain->terrain, problems);
+    if (!problems.empty()) {
+      capi::set_error(error, FG_INVALID_ARGUMENT, problems);
       return nullptr;
     }
     auto gait = gait::Gait::build(*walk, *terrain->terrain, *set->set);

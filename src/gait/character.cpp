@@ -26,9 +26,40 @@ struct SplitMix {
   double between(double lo, double hi) { return lo + (hi - lo) * next_unit(); }
 };
 
-double lowest_y(const body::LegPoints& p) { return std::min({p.heel.y, p.ball.y, p.toe.y}); }
+// How far a foot hanging from a hip at (hip_x, 0) must rise so no point of it is below the ground: its
+// deepest point's depth. On the level lead-in: minus its lowest y, bit for bit.
+double foot_depth(const world::Terrain& terrain, double hip_x, const body::LegPoints& p) {
+  return std::max({terrain.height_at(hip_x + p.heel.x) - p.heel.y, terrain.height_at(hip_x + p.ball.x) - p.ball.y,
+                   terrain.height_at(hip_x + p.toe.x) - p.toe.y});
+}
+
+// The hip's x that stands both feet just behind x_m, on one piece of ground: front 2 cm short of x_m, or
+// 2 cm short of the end of the piece under the feet's back (a riser, a stair's edge, a change of slope).
+double standing_hip_x(const world::Terrain& terrain, double x_m, const std::array<body::LegPoints, 2>& p) {
+  constexpr double kMarginM = 0.02;
+  double back = std::numeric_limits<double>::infinity(), front = -back;
+  for (const auto& q : p) {
+    back = std::min({back, q.heel.x, q.ball.x, q.toe.x});
+    front = std::max({front, q.heel.x, q.ball.x, q.toe.x});
+  }
+  double hip_x = x_m + std::min(0.0, -kMarginM - front);
+  const auto& piece = terrain.feature_at(hip_x + back);
+  if (hip_x + front > piece.x_end - kMarginM) hip_x = piece.x_end - kMarginM - front;
+  return hip_x;
+}
 
 }  // namespace
+
+double start_x_limit_m(const world::Terrain& terrain) noexcept {
+  return terrain.scene_end_x() > 0.0 ? terrain.scene_end_x() : kLevelStartLimitM;
+}
+
+std::string check_start_x(double x_m, const world::Terrain& terrain) {
+  const double limit = start_x_limit_m(terrain);
+  if (std::isfinite(x_m) && x_m >= 0.0 && x_m <= limit) return {};
+  return "start x: expected metres along the terrain from 0 to " + std::to_string(limit) + ", got " +
+         std::to_string(x_m);
+}
 
 Result<Gait> Gait::build(const WalkSettings& settings, const world::Terrain& terrain, const ControllerSet& controllers) {
   Diagnostics problems;
@@ -251,34 +282,46 @@ CharacterState Gait::start(const StartPose& pose) const {
     }
   }
   std::array<body::LegPoints, 2> p{};
-  for (int side = 0; side < 2; ++side) {
-    p[static_cast<std::size_t>(side)] = body::leg_points(body_, {0.0, 0.0}, s.trunk_pitch, s.legs[static_cast<std::size_t>(side)].angles);
+  auto hang_legs = [&] {
+    for (std::size_t side = 0; side < 2; ++side) p[side] = body::leg_points(body_, {0.0, 0.0}, s.trunk_pitch, s.legs[side].angles);
+  };
+  hang_legs();
+  double hip_x = standing_hip_x(*terrain_, pose.x_m, p);
+  const double slope = terrain_->feature_at(hip_x + p[0].heel.x).angle_rad;
+  if (!pose.random && slope != 0.0) {
+    // Standing on a slope: the shanks stay vertical and the ankles lay the feet along the surface (which
+    // moves the toes a little: place them again).
+    for (auto& leg : s.legs) leg.angles.ankle = std::clamp(leg.angles.ankle + slope, limits_.min.ankle, limits_.max.ankle);
+    hang_legs();
+    hip_x = standing_hip_x(*terrain_, pose.x_m, p);
   }
-  s.lead = lowest_y(p[1]) < lowest_y(p[0]) - 1e-9 ? 1 : 0;
+  // The supporting foot is the one that reaches the ground first as the body comes down; none below it.
+  const std::array<double, 2> depth{foot_depth(*terrain_, hip_x, p[0]), foot_depth(*terrain_, hip_x, p[1])};
+  s.lead = depth[1] > depth[0] + 1e-9 ? 1 : 0;
   const auto& stance_points = p[s.lead];
-  // Both feet on the level lead-in behind x = 0, the supporting one on the ground.
-  double front = -std::numeric_limits<double>::infinity();
-  for (const auto& q : p) front = std::max({front, q.heel.x, q.ball.x, q.toe.x});
-  s.hip = {std::min(0.0, -0.02 - front), -lowest_y(stance_points)};
+  s.hip = {hip_x, depth[s.lead]};
+  auto ground = [&](double x) { return Vec2{x, terrain_->height_at(x)}; };
   auto& lead = s.legs[s.lead];
   lead.phase = LegPhase::kStance;
   lead.sole_pitch = body::sole_pitch(s.trunk_pitch, lead.angles);
   if (stance_points.heel.y < stance_points.ball.y - 1e-9) {
     lead.pivot_kind = Pivot::kHeel;
-    lead.pivot = {s.hip.x + stance_points.heel.x, 0.0};
+    lead.pivot = ground(s.hip.x + stance_points.heel.x);
   } else {
     lead.pivot_kind = Pivot::kBall;
-    lead.pivot = {s.hip.x + stance_points.ball.x, 0.0};
+    lead.pivot = ground(s.hip.x + stance_points.ball.x);
   }
   auto& trail = s.legs[1 - s.lead];
   const auto& trail_points = p[1 - s.lead];
-  const bool trail_grounded = std::abs(trail_points.ball.y - stance_points.ball.y) < 1e-9 &&
-                              std::abs(lowest_y(trail_points) - lowest_y(stance_points)) < 1e-9;
+  // Both feet down: the trailing ball as high above its ground as the supporting ball, and as deep.
+  auto ball_height = [&](const body::LegPoints& q) { return terrain_->height_at(s.hip.x + q.ball.x) - q.ball.y; };
+  const bool trail_grounded = std::abs(ball_height(trail_points) - ball_height(stance_points)) < 1e-9 &&
+                              std::abs(depth[1 - s.lead] - depth[s.lead]) < 1e-9;
   trail.sole_pitch = body::sole_pitch(s.trunk_pitch, trail.angles);
   if (trail_grounded) {
     trail.phase = LegPhase::kPreSwing;
     trail.pivot_kind = Pivot::kBall;
-    trail.pivot = {s.hip.x + trail_points.ball.x, 0.0};
+    trail.pivot = ground(s.hip.x + trail_points.ball.x);
   } else {
     trail.phase = LegPhase::kSwing;
     s.step_time_s = style_.double_support_share * step_period_;

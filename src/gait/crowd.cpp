@@ -22,6 +22,10 @@ Result<Crowd> Crowd::build(CrowdDescription description) {
                           "members[" + std::to_string(i) + "].gait: expected an index below " +
                               std::to_string(description.gaits.size()) + " (the number of gaits), got " +
                               std::to_string(description.members[i].gait)});
+    } else if (auto wrong = check_start_x(description.members[i].start.x_m,
+                                          description.gaits[description.members[i].gait].terrain());
+               !wrong.empty()) {
+      problems.push_back({"", 0, 0, "members[" + std::to_string(i) + "]." + wrong});
     }
   }
   if (!problems.empty()) return problems;

@@ -9,6 +9,7 @@
 // it lands when its lowest foot point reaches the surface, resolved inside the step.
 #include <array>
 #include <cstdint>
+#include <string>
 
 #include "fuzzygait/body/joint_limits.hpp"
 #include "fuzzygait/body/kinematics.hpp"
@@ -98,11 +99,23 @@ struct CharacterState {
 };
 static_assert(sizeof(CharacterState) < 1024, "a character's state stays a small plain struct");
 
-// How a walk starts: standing on both feet, or random joint angles within the limits.
+// How a walk starts: standing on both feet, or random joint angles within the limits; and where along the
+// terrain. The feet stand just behind x_m (their front 2 cm short of it, as they stand behind x = 0 by
+// default), moved back to end 2 cm short of a riser, a stair's edge or a change of slope they would cross,
+// and the supporting foot on the ground there: a standing foot flat along the surface (the shank stays
+// vertical, the ankle turns), a random one with its lowest point on the ground and none below it.
 struct StartPose {
   bool random = false;
   std::uint64_t seed = 0;
+  double x_m = 0.0;  // from 0 to start_x_limit_m(terrain); checked by Crowd::build and the C API
 };
+
+// The farthest start the terrain allows: the end of its last segment, or for level ground without
+// segments kLevelStartLimitM (far enough for any crowd, near enough that the step keeps its precision).
+inline constexpr double kLevelStartLimitM = 10000.0;
+double start_x_limit_m(const world::Terrain& terrain) noexcept;
+// Empty when x is a start the terrain allows, else what is wrong with it ("start x: expected ...").
+std::string check_start_x(double x_m, const world::Terrain& terrain);
 
 class Gait {
  public:

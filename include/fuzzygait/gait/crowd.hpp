@@ -74,8 +74,8 @@ class CrowdThreads {
 
 class Crowd {
  public:
-  // Checks the members' gait indices and the frame time, starts every character (Gait::start) and, when
-  // poses are on, writes frame 0's poses.
+  // Checks the members' gait indices, their start x (check_start_x) and the frame time, starts every
+  // character (Gait::start) and, when poses are on, writes frame 0's poses.
   static Result<Crowd> build(CrowdDescription description);
 
   // One frame: every character is stepped (Gait::step, its own gait's time_step_s) until its time reaches
