@@ -33,18 +33,33 @@ double foot_depth(const world::Terrain& terrain, double hip_x, const body::LegPo
                    terrain.height_at(hip_x + p.toe.x) - p.toe.y});
 }
 
-// The hip's x that stands both feet just behind x_m, on one piece of ground: front 2 cm short of x_m, or
-// 2 cm short of the end of the piece under the feet's back (a riser, a stair's edge, a change of slope).
-double standing_hip_x(const world::Terrain& terrain, double x_m, const std::array<body::LegPoints, 2>& p) {
+// The hip's x that stands both feet just behind x_m (their front 2 cm short of it) and, away from the
+// default start on the level lead-in (x_m = 0, kept bit for bit), the supporting foot (the one nearest the
+// ground) on one piece of ground, as it lies now and once rolled flat on its heel or ball: else moved back
+// to end 2 cm short of the end of the piece under its back (a riser, a stair's edge, a change of slope).
+double standing_hip_x(const world::Terrain& terrain, const body::SegmentLengths& body, double x_m,
+                      const std::array<body::LegPoints, 2>& p) {
   constexpr double kMarginM = 0.02;
-  double back = std::numeric_limits<double>::infinity(), front = -back;
-  for (const auto& q : p) {
-    back = std::min({back, q.heel.x, q.ball.x, q.toe.x});
-    front = std::max({front, q.heel.x, q.ball.x, q.toe.x});
-  }
+  double front = -std::numeric_limits<double>::infinity();
+  for (const auto& q : p) front = std::max({front, q.heel.x, q.ball.x, q.toe.x});
   double hip_x = x_m + std::min(0.0, -kMarginM - front);
-  const auto& piece = terrain.feature_at(hip_x + back);
-  if (hip_x + front > piece.x_end - kMarginM) hip_x = piece.x_end - kMarginM - front;
+  if (x_m == 0.0) return hip_x;
+  for (int tries = 0; tries < 4; ++tries) {  // moving back may bring the other foot down first
+    const auto& q = foot_depth(terrain, hip_x, p[1]) > foot_depth(terrain, hip_x, p[0]) ? p[1] : p[0];
+    auto depth_of = [&](Vec2 point) { return terrain.height_at(hip_x + point.x) - point.y; };
+    const bool on_heel = depth_of(q.heel) > depth_of(q.ball);  // as Gait::start picks the pivot
+    const double heel_to_ball = body.heel_back_m + body.ball_forward_m;
+    const double back = std::min(q.heel.x, on_heel ? q.heel.x : q.ball.x - heel_to_ball);
+    const double reach = std::max({q.ball.x, q.toe.x, on_heel ? q.heel.x + body.foot_length_m() : q.ball.x});
+    const auto& piece = terrain.feature_at(hip_x + back);
+    // A tread a little longer than the foot leaves it less than the margin, shared front and back; a foot
+    // longer than its piece hangs over the piece's start.
+    const double room = piece.x_end - piece.x_begin - (reach - back);
+    const double piece_end = piece.x_end - std::clamp(0.5 * room, 0.0, kMarginM);
+    if (hip_x + reach <= piece_end) break;
+    hip_x = piece_end - reach;
+    if (room < 0.0) break;
+  }
   return hip_x;
 }
 
@@ -286,14 +301,14 @@ CharacterState Gait::start(const StartPose& pose) const {
     for (std::size_t side = 0; side < 2; ++side) p[side] = body::leg_points(body_, {0.0, 0.0}, s.trunk_pitch, s.legs[side].angles);
   };
   hang_legs();
-  double hip_x = standing_hip_x(*terrain_, pose.x_m, p);
+  double hip_x = standing_hip_x(*terrain_, body_, pose.x_m, p);
   const double slope = terrain_->feature_at(hip_x + p[0].heel.x).angle_rad;
   if (!pose.random && slope != 0.0) {
     // Standing on a slope: the shanks stay vertical and the ankles lay the feet along the surface (which
     // moves the toes a little: place them again).
     for (auto& leg : s.legs) leg.angles.ankle = std::clamp(leg.angles.ankle + slope, limits_.min.ankle, limits_.max.ankle);
     hang_legs();
-    hip_x = standing_hip_x(*terrain_, pose.x_m, p);
+    hip_x = standing_hip_x(*terrain_, body_, pose.x_m, p);
   }
   // The supporting foot is the one that reaches the ground first as the body comes down; none below it.
   const std::array<double, 2> depth{foot_depth(*terrain_, hip_x, p[0]), foot_depth(*terrain_, hip_x, p[1])};
@@ -301,16 +316,17 @@ CharacterState Gait::start(const StartPose& pose) const {
   const auto& stance_points = p[s.lead];
   s.hip = {hip_x, depth[s.lead]};
   auto ground = [&](double x) { return Vec2{x, terrain_->height_at(x)}; };
+  auto depth_of = [&](Vec2 q) { return terrain_->height_at(hip_x + q.x) - q.y; };
   auto& lead = s.legs[s.lead];
   lead.phase = LegPhase::kStance;
   lead.sole_pitch = body::sole_pitch(s.trunk_pitch, lead.angles);
-  if (stance_points.heel.y < stance_points.ball.y - 1e-9) {
-    lead.pivot_kind = Pivot::kHeel;
-    lead.pivot = ground(s.hip.x + stance_points.heel.x);
-  } else {
-    lead.pivot_kind = Pivot::kBall;
-    lead.pivot = ground(s.hip.x + stance_points.ball.x);
-  }
+  const bool heel_down = depth_of(stance_points.heel) > depth_of(stance_points.ball) + 1e-9;
+  const Vec2 pivot = heel_down ? stance_points.heel : stance_points.ball;
+  lead.pivot_kind = heel_down ? Pivot::kHeel : Pivot::kBall;
+  lead.pivot = ground(s.hip.x + pivot.x);
+  // The toes touch first (ground rising ahead of a random foot): the ball bears the weight where it is,
+  // a little above the ground, rather than sink the toes.
+  if (depth_of(pivot) < depth[s.lead] - 1e-9) lead.pivot.y = s.hip.y + pivot.y;
   auto& trail = s.legs[1 - s.lead];
   const auto& trail_points = p[1 - s.lead];
   // Both feet down: the trailing ball as high above its ground as the supporting ball, and as deep.

@@ -101,9 +101,10 @@ static_assert(sizeof(CharacterState) < 1024, "a character's state stays a small 
 
 // How a walk starts: standing on both feet, or random joint angles within the limits; and where along the
 // terrain. The feet stand just behind x_m (their front 2 cm short of it, as they stand behind x = 0 by
-// default), moved back to end 2 cm short of a riser, a stair's edge or a change of slope they would cross,
-// and the supporting foot on the ground there: a standing foot flat along the surface (the shank stays
-// vertical, the ankle turns), a random one with its lowest point on the ground and none below it.
+// default), the supporting foot, as it lies and once rolled flat, moved back to end 2 cm short (less on a
+// tread barely longer than the foot) of a riser, a stair's edge or a change of slope it would cross; and
+// on the ground there: a standing foot flat along the surface (the shank stays vertical, the ankle turns),
+// a random one with its lowest point on the ground and no point of either foot below it.
 struct StartPose {
   bool random = false;
   std::uint64_t seed = 0;
