@@ -13,9 +13,9 @@
 
 namespace {
 
-void character_step_fuzzygait(benchmark::State& state) {
-  const auto& walk = fuzzygait::bench::BenchWalk::get();
-  auto workspace = walk.set->make_workspace();
+// Steps one warmed character for the whole benchmark, whatever feeds the workspace its speeds.
+void step_warmed_character(benchmark::State& state, const fuzzygait::bench::BenchWalk& walk,
+                           fuzzygait::gait::ControllerSet::Workspace& workspace) {
   auto character = fuzzygait::bench::warmed_state(*walk.gait, workspace);
   const auto steps_before = character.steps;
   for (auto _ : state) {
@@ -24,6 +24,12 @@ void character_step_fuzzygait(benchmark::State& state) {
   }
   state.counters["heel_strikes"] = static_cast<double>(character.steps - steps_before);
   if (character.stalled || !std::isfinite(character.hip.x)) state.SkipWithError("the walk stalled");
+}
+
+void character_step_fuzzygait(benchmark::State& state) {
+  const auto& walk = fuzzygait::bench::BenchWalk::get();
+  auto workspace = walk.set->make_workspace();
+  step_warmed_character(state, walk, workspace);
 }
 BENCHMARK(character_step_fuzzygait)->Name("character_step/fuzzygait");
 
@@ -48,14 +54,7 @@ void character_step_fuzzygait_controllers(benchmark::State& state) {
     controllers.workspaces.push_back(walk.set->controller(static_cast<fuzzygait::gait::ControllerId>(k)).make_workspace());
   auto workspace = walk.set->make_workspace();
   workspace.set_speed_source(&CompiledControllers::speed, &controllers);
-  auto character = fuzzygait::bench::warmed_state(*walk.gait, workspace);
-  const auto steps_before = character.steps;
-  for (auto _ : state) {
-    walk.gait->step(character, workspace);
-    benchmark::DoNotOptimize(character);
-  }
-  state.counters["heel_strikes"] = static_cast<double>(character.steps - steps_before);
-  if (character.stalled || !std::isfinite(character.hip.x)) state.SkipWithError("the walk stalled");
+  step_warmed_character(state, walk, workspace);
 }
 BENCHMARK(character_step_fuzzygait_controllers)->Name("character_step/fuzzygait_controllers");
 
