@@ -5,6 +5,14 @@
 //   fuzzygait_exact/<stem>  Controller built with exact = true, registered only where every output has
 //                           a closed form (Takagi-Sugeno, the additive Mamdani form, the exact min/max
 //                           centroid over piecewise linear terms)
+//   fuzzygait_batch/<stem>  the same exact controller through Controller::evaluate_rows, registered where it
+//                           takes the block path (the flat Takagi-Sugeno engines). ONE ITERATION EVALUATES
+//                           ALL kInputSets (1024) ROWS, in the order fuzzylite/<stem> sees them, so its Time
+//                           column is per 1024 rows; read the per-row figure, comparable with the other
+//                           rows' Time, in the counter `per_row` (seconds, with an SI prefix: "12.3n" is
+//                           12.3 ns per evaluation) or as 1 / items_per_second. Each row keeps its own
+//                           previous outputs (the values it got one iteration before), as one character
+//                           each in a crowd would.
 #include <benchmark/benchmark.h>
 #include <fl/Headers.h>
 
@@ -130,6 +138,26 @@ void run_fuzzygait(benchmark::State& state, const Subject* subject, bool exact) 
   benchmark::DoNotOptimize(sink);
 }
 
+void run_fuzzygait_batch(benchmark::State& state, const Subject* subject) {
+  auto controller = Controller::build(subject->engine, BuildOptions{true});
+  if (!controller) {
+    state.SkipWithError(to_string(controller.errors()).c_str());
+    return;
+  }
+  std::vector<double> inputs;  // kInputSets rows, row major
+  for (const auto& row : subject->inputs) inputs.insert(inputs.end(), row.begin(), row.end());
+  std::vector<double> outputs(kInputSets * controller->output_count(), kNaN);
+  auto ws = controller->make_batch_workspace();
+  for (auto _ : state) {
+    controller->evaluate_rows(inputs, outputs, ws);
+    benchmark::DoNotOptimize(outputs.data());
+    benchmark::ClobberMemory();
+  }
+  const auto rows = static_cast<double>(kInputSets);
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(kInputSets));
+  state.counters["per_row"] = benchmark::Counter(rows, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 std::vector<std::unique_ptr<Subject>>& subjects() {
   static std::vector<std::unique_ptr<Subject>> all;
   return all;
@@ -143,6 +171,8 @@ void register_subject(std::unique_ptr<Subject> subject, const std::string& suffi
   benchmark::RegisterBenchmark(("fuzzygait/" + name).c_str(), run_fuzzygait, s, false);
   auto exact = Controller::build(s->engine, BuildOptions{true});
   if (exact && exact->exact()) benchmark::RegisterBenchmark(("fuzzygait_exact/" + name).c_str(), run_fuzzygait, s, true);
+  if (exact && exact->uses_batch_path())
+    benchmark::RegisterBenchmark(("fuzzygait_batch/" + name).c_str(), run_fuzzygait_batch, s);
   subjects().push_back(std::move(subject));
 }
 

@@ -5,3 +5,7 @@ fuzzygait_add_layer(fuzzy)
 # (SLP) vectorization: it would read degrees just stored one by one with wider loads, which the processor
 # cannot forward from the stores (a stall on every evaluation).
 set_source_files_properties(sugeno_path.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fno-tree-slp-vectorize")
+# The Takagi-Sugeno path over blocks of rows: loops over the rows of a block, vectorized (and cloned for
+# AVX-512 and AVX2) only without trapping comparisons and errno-setting square roots; without contraction
+# into FMA, so that every clone rounds as the single-row path does (the same bits).
+set_source_files_properties(sugeno_rows.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fno-math-errno;-ffp-contract=off")

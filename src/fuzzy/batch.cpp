@@ -1,4 +1,5 @@
-// Row-by-row evaluation with fuzzylite's dataset semantics.
+// Dataset evaluation with fuzzylite's semantics: row after row, or all rows at once where no row depends on
+// the one before.
 #include "fuzzygait/fuzzy/batch.hpp"
 
 #include <cmath>
@@ -20,6 +21,24 @@ Result<Dataset> evaluate_dataset(const Engine& engine, const Controller& control
   Dataset result;
   for (const auto& input : engine.inputs) result.names.push_back(input.name);
   for (const auto& output : engine.outputs) result.names.push_back(output.name);
+  if (controller.uses_batch_path() && !controller.reads_previous_outputs()) {
+    // No row reads the one before it (no lock-previous, no formula reading an output; disabled outputs
+    // stay NaN either way): all rows at once, in blocks.
+    std::vector<double> inputs, outputs(data.rows.size() * engine.outputs.size(), kNaN);
+    inputs.reserve(data.rows.size() * columns.size());
+    for (const auto& row : data.rows)
+      for (const std::size_t c : columns) inputs.push_back(row[c]);
+    auto workspace = controller.make_batch_workspace();
+    controller.evaluate_rows(inputs, outputs, workspace);
+    for (std::size_t r = 0; r < data.rows.size(); ++r) {
+      std::vector<double> out_row(inputs.begin() + static_cast<std::ptrdiff_t>(r * columns.size()),
+                                  inputs.begin() + static_cast<std::ptrdiff_t>((r + 1) * columns.size()));
+      out_row.insert(out_row.end(), outputs.begin() + static_cast<std::ptrdiff_t>(r * engine.outputs.size()),
+                     outputs.begin() + static_cast<std::ptrdiff_t>((r + 1) * engine.outputs.size()));
+      result.rows.push_back(std::move(out_row));
+    }
+    return result;
+  }
   auto workspace = controller.make_workspace();
   std::vector<double> inputs(engine.inputs.size());
   std::vector<double> previous(engine.outputs.size(), kNaN), outputs(engine.outputs.size());

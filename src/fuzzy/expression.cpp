@@ -312,6 +312,9 @@ std::optional<Program> compile(std::string_view formula, const Resolver& resolve
   return Parser(formula, resolve, errors).run();
 }
 
+double apply_unary(Op op, double a) noexcept { return unary(op, a); }
+double apply_binary(Op op, double a, double b) noexcept { return binary(op, a, b); }
+
 // One dispatch per instruction: the operators written out in the one switch (the compiler turns it into a
 // jump table), the stack a fixed array, the operands read through raw pointers.
 double evaluate(std::span<const Instruction> code, std::span<const double> values) noexcept {

@@ -47,4 +47,9 @@ std::optional<Program> compile(std::string_view formula, const Resolver& resolve
 // Evaluates a compiled program over the values of its variables.
 double evaluate(std::span<const Instruction> code, std::span<const double> values) noexcept;
 
+// One operator as evaluate() applies it (a function of one or of two values; NaN for other operators):
+// for evaluators of their own, such as the one over many rows at once (sugeno_rows.cpp).
+double apply_unary(Op op, double a) noexcept;
+double apply_binary(Op op, double a, double b) noexcept;
+
 }  // namespace fuzzygait::fuzzy::expression

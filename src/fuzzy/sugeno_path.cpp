@@ -1,6 +1,7 @@
 // The flat Takagi-Sugeno path (sugeno_path.hpp): selection at build time and the evaluation loops.
 #include "sugeno_path.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 
@@ -321,6 +322,13 @@ bool make_sugeno_plan(const ControllerData& d, SugenoPlan& plan) {
   }
   add_runs(plan);
   plan.slot_count = d.slot_count;
+  plan.degree_count = static_cast<std::uint32_t>(d.rules.size() + plan.hedged_conclusions.size());
+  for (std::size_t c = 0; c < plan.conclusion_kinds.size(); ++c)
+    if (plan.conclusion_kinds[c] == Consequent::Function)
+      plan.program_depth = std::max(plan.program_depth,
+                                    static_cast<std::uint32_t>(d.programs[plan.conclusion_index[c]].stack_depth));
+  plan.reads_previous = d.reads_outputs;
+  for (const SugenoPlan::Output& output : plan.outputs) plan.reads_previous = plan.reads_previous || output.lock_previous;
   return true;
 }
 

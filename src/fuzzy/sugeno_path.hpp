@@ -77,6 +77,11 @@ struct SugenoPlan {
   std::vector<double> coefficients;
   std::uint32_t slot_count = 0;
   bool has_functions = false;  // keep the formula slots (x, inputs, outputs) up to date
+  // For the evaluation over many rows (sugeno_rows.hpp): degree slots (rules', then hedged conclusions'),
+  // the deepest stack of a Function consequent's program, and whether a row's results depend on its
+  // previous outputs (lock-previous, a formula that reads an output variable).
+  std::uint32_t degree_count = 0, program_depth = 0;
+  bool reads_previous = false;
 };
 
 // Fills `plan` and returns true when the compiled engine qualifies (see above).

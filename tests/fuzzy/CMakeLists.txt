@@ -1,6 +1,6 @@
 fuzzygait_add_test(test_fuzzy
   SOURCES datasets_test.cpp fll_reader_test.cpp fll_round_trip_test.cpp oracle_test.cpp controller_test.cpp
-          exact_test.cpp cli_test.cpp fast_path_test.cpp sugeno_path_test.cpp minmax_test.cpp
+          exact_test.cpp cli_test.cpp fast_path_test.cpp sugeno_path_test.cpp minmax_test.cpp rows_test.cpp
   LIBS fuzzygait_fuzzy)
 # Its own binary: it replaces the global operator new to count allocations.
 fuzzygait_add_test(test_fuzzy_allocation SOURCES allocation_test.cpp LIBS fuzzygait_fuzzy)

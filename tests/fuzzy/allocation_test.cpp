@@ -42,6 +42,14 @@ TEST_P(NoAllocation, DuringEvaluation) {
     const long before = g_allocations.load();
     for (const auto& row : grid.rows) controller->evaluate(row, outputs, ws);
     EXPECT_EQ(g_allocations.load() - before, 0) << path << (exact ? " (exact)" : "");
+    // Many rows at once (the block path for Takagi-Sugeno engines, row by row for others).
+    std::vector<double> rows, row_outputs(grid.rows.size() * controller->output_count(), kNaN);
+    for (const auto& row : grid.rows) rows.insert(rows.end(), row.begin(), row.end());
+    auto batch_ws = controller->make_batch_workspace();
+    const long before_rows = g_allocations.load();
+    controller->evaluate_rows(rows, row_outputs, batch_ws);
+    controller->evaluate_rows(rows, row_outputs, batch_ws);
+    EXPECT_EQ(g_allocations.load() - before_rows, 0) << path << (exact ? " (exact, rows)" : " (rows)");
   }
 }
 
@@ -57,7 +65,10 @@ INSTANTIATE_TEST_SUITE_P(ShippedEngines, NoAllocation,
                          ::testing::Values("mamdani/SimpleDimmer.fll", "mamdani/octave/investment_portfolio.fll",
                                            "takagi-sugeno/approximation.fll", "mamdani/SimpleDimmerChained.fll",
                                            "takagi-sugeno/octave/linear_tip_calculator.fll", "tsukamoto/tsukamoto.fll",
-                                           "mamdani/Laundry.fll", "hybrid/tipper.fll", "mamdani/AllTerms.fll"));
+                                           "mamdani/Laundry.fll", "hybrid/tipper.fll", "mamdani/AllTerms.fll",
+                                           "takagi-sugeno/octave/heart_disease_risk.fll",
+                                           "takagi-sugeno/octave/sugeno_tip_calculator.fll",
+                                           "takagi-sugeno/octave/cubic_approximator.fll", "takagi-sugeno/ObstacleAvoidance.fll"));
 
 }  // namespace
 }  // namespace fuzzygait::fuzzy

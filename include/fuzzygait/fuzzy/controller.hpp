@@ -57,6 +57,17 @@ class Controller {
     std::vector<std::uint32_t> indices_;
   };
 
+  // Scratch memory for evaluate_rows, sized once by make_batch_workspace(); one per thread.
+  class BatchWorkspace {
+   public:
+    BatchWorkspace() = default;
+
+   private:
+    friend class Controller;
+    Workspace row_;              // engines evaluated row by row
+    std::vector<double> lanes_;  // one block of rows, structure of arrays (the Takagi-Sugeno path)
+  };
+
   static Result<Controller> build(const Engine& engine, BuildOptions options = {});
 
   std::size_t input_count() const;
@@ -69,6 +80,20 @@ class Controller {
   // previous values (used by lock-previous when no rule fires; NaN means none) and receives the new ones.
   // Wrong sizes or a workspace from another controller: every output becomes NaN.
   void evaluate(std::span<const double> inputs, std::span<double> outputs, Workspace& ws) const noexcept;
+
+  BatchWorkspace make_batch_workspace() const;
+  // Many rows at once: `inputs` is rows x input_count() values and `outputs` rows x output_count(), both row
+  // major. Exactly evaluate() on each row with that row's own previous outputs (in/out, as in evaluate():
+  // state never passes from one row to the next; rows are independent, e.g. one per character), with
+  // the same bits. Engines on the flat Takagi-Sugeno path (uses_batch_path()) are evaluated in blocks of
+  // rows with vector instructions; others row by row. No allocation. Sizes that are not a whole number
+  // of rows, or a workspace from another controller: every output becomes NaN.
+  void evaluate_rows(std::span<const double> inputs, std::span<double> outputs, BatchWorkspace& ws) const noexcept;
+  bool uses_batch_path() const;  // evaluate_rows takes the block path
+  // Whether a row's outputs depend on the previous outputs passed in (lock-previous, a Function term that
+  // reads an output variable); disabled outputs keep theirs in any case. Dataset evaluation, where each
+  // row's previous outputs are the last row's, may use evaluate_rows only when this is false.
+  bool reads_previous_outputs() const;
 
   bool exact() const;  // every output in closed form
   bool has_exact_form(std::size_t output) const;

@@ -1,0 +1,408 @@
+// The flat Takagi-Sugeno path over blocks of rows (sugeno_rows.hpp). Every loop below runs over the kLanes
+// rows of one block (structure of arrays: one lane array per membership, degree, consequent and sum), so
+// that the compiler turns it into vector instructions; each lane computes what evaluate_sugeno computes
+// for its row, operation for operation (selects instead of skips where a skipped term would add nothing).
+#include "sugeno_rows.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "fast_shapes.hpp"
+#include "fuzzygait/fuzzy/membership.hpp"
+
+// The block's loops: compiled for AVX-512, AVX2 and plain x86-64, chosen at load time.
+#define FUZZYGAIT_LANE_LOOPS [[gnu::target_clones("avx512f", "avx2", "default")]]
+
+namespace fuzzygait::fuzzy::detail {
+namespace {
+
+constexpr std::size_t K = kLanes;
+using Consequent = SugenoPlan::Consequent;
+using Kernel = SugenoPlan::Kernel;
+using expression::Op;
+
+// Where each lane array of a block lies in the caller's memory (offsets in doubles).
+struct Layout {
+  std::size_t slots = 0;   // formula slots: x, inputs (after lock-range), outputs
+  std::size_t mu = 0;      // input terms' memberships, then derived propositions'
+  std::size_t gated = 0;   // rules' gated degrees, then hedged conclusions'
+  std::size_t linear = 0;  // Linear consequents' values
+  std::size_t stack = 0;   // Function programs' stack
+  std::size_t sums = 0;    // 8 partial sums (constants), then the weighted sum, the weights, fired
+  std::size_t result = 0;  // an output's result, a consequent's value
+  std::size_t total = 0;
+};
+
+Layout layout_of(const SugenoPlan& plan) {
+  Layout layout;
+  std::size_t at = 0;
+  const auto take = [&at](std::size_t arrays) {
+    const std::size_t offset = at;
+    at += arrays * K;
+    return offset;
+  };
+  layout.slots = take(std::max<std::size_t>(plan.slot_count, 1 + plan.antecedents.inputs.size() + plan.outputs.size()));
+  layout.mu = take(plan.antecedents.terms.size() + plan.antecedents.derived.size());
+  layout.gated = take(plan.degree_count);
+  layout.linear = take(plan.linears.size());
+  layout.stack = take(plan.program_depth);
+  layout.sums = take(11);
+  layout.result = take(2);
+  layout.total = at;
+  return layout;
+}
+
+FUZZYGAIT_HOT_INLINE double bound(double x, double minimum, double maximum) {
+  return ops::is_gt(x, maximum) ? maximum : (ops::is_lt(x, minimum) ? minimum : x);
+}
+
+// Each input's column of the block (rows past the end: 0), bounded where the input locks its range.
+FUZZYGAIT_HOT_INLINE void load_inputs(const FastPlan& plan, const double* inputs, std::size_t n, double* x) {
+  const std::size_t count = plan.inputs.size();
+  for (std::size_t i = 0; i < count; ++i) {
+    double* __restrict column = x + i * K;
+    for (std::size_t r = 0; r < n; ++r) column[r] = inputs[r * count + i];
+    for (std::size_t r = n; r < K; ++r) column[r] = 0.0;
+    const FastPlan::Input& input = plan.inputs[i];
+    if (!input.lock_range) continue;
+    const double minimum = input.minimum, maximum = input.maximum;
+    for (std::size_t l = 0; l < K; ++l) column[l] = bound(column[l], minimum, maximum);
+  }
+}
+
+// One term's memberships over the block; NaN for NaN, as evaluate_sugeno sets them per input.
+FUZZYGAIT_HOT_INLINE void term_lanes(const FastPlan::Term& term, const double* __restrict x, double* __restrict out) {
+  const double p0 = term.p[0], p1 = term.p[1], p2 = term.p[2], p3 = term.p[3];
+  const double h = term.height, rise = term.rise, fall = term.fall;
+  using fast::Ternary;
+  switch (term.shape) {
+    case FastPlan::Shape::Triangle:
+      for (std::size_t l = 0; l < K; ++l)
+        out[l] = x[l] != x[l] ? kNaN : h * fast::triangle<Ternary>(x[l], p0, p1, p2, rise, fall);
+      return;
+    case FastPlan::Shape::RampUp:
+      for (std::size_t l = 0; l < K; ++l) out[l] = x[l] != x[l] ? kNaN : h * fast::ramp_up<Ternary>(x[l], p0, p1, rise);
+      return;
+    case FastPlan::Shape::RampDown:
+      for (std::size_t l = 0; l < K; ++l) out[l] = x[l] != x[l] ? kNaN : h * fast::ramp_down<Ternary>(x[l], p0, p1, fall);
+      return;
+    case FastPlan::Shape::Trapezoid:
+      for (std::size_t l = 0; l < K; ++l)
+        out[l] = x[l] != x[l] ? kNaN : h * fast::trapezoid<Ternary>(x[l], p0, p1, p2, p3, rise, fall);
+      return;
+    case FastPlan::Shape::Other:
+      for (std::size_t l = 0; l < K; ++l)
+        out[l] = shape_membership(term.type, std::span<const double>(term.p, term.parameter_count), h, x[l]);
+      return;
+  }
+}
+
+// Each hedge's loop written out: with the hedge a variable inside the loop, GCC keeps a jump table per row.
+FUZZYGAIT_HOT_INLINE void hedge_lanes(Hedge h, double* __restrict v) {
+  const auto each = [v](auto f) {
+    for (std::size_t l = 0; l < K; ++l) v[l] = f(v[l]);
+  };
+  switch (h) {
+    case Hedge::Any: return each([](double x) { return hedge(Hedge::Any, x); });
+    case Hedge::Not: return each([](double x) { return hedge(Hedge::Not, x); });
+    case Hedge::Seldom: return each([](double x) { return hedge(Hedge::Seldom, x); });
+    case Hedge::Somewhat: return each([](double x) { return hedge(Hedge::Somewhat, x); });
+    case Hedge::Very: return each([](double x) { return hedge(Hedge::Very, x); });
+    case Hedge::Extremely: return each([](double x) { return hedge(Hedge::Extremely, x); });
+  }
+}
+
+FUZZYGAIT_HOT_INLINE void memberships(const FastPlan& plan, const double* x, double* mu) {
+  for (std::size_t i = 0; i < plan.inputs.size(); ++i) {
+    const FastPlan::Input& input = plan.inputs[i];
+    for (std::uint32_t t = input.first_term; t < input.first_term + input.term_count; ++t)
+      term_lanes(plan.terms[t], x + i * K, mu + t * K);
+  }
+  double* derived = mu + plan.terms.size() * K;
+  for (const FastPlan::Derived& slot : plan.derived) {
+    if (slot.base == FastPlan::kNoBase) {
+      std::fill(derived, derived + K, 1.0);
+    } else {
+      std::copy(mu + slot.base * K, mu + slot.base * K + K, derived);
+    }
+    for (std::uint32_t h = slot.first_hedge; h < slot.first_hedge + slot.hedge_count; ++h) hedge_lanes(plan.hedges[h], derived);
+    derived += K;
+  }
+}
+
+// One run's rules: w * (mu op mu op ...), gated at fuzzylite's activation threshold (a weight of 1 multiplies
+// exactly, so unit weights need no loop of their own). ops::min and max throughout: for numbers they are
+// `<` and `>`, which evaluate_sugeno uses only when no membership is NaN.
+template <class Norm>
+FUZZYGAIT_HOT_INLINE void run_lanes(const SugenoPlan::Run& run, const SugenoPlan& plan, const double* mu, double* gated,
+                                    Norm norm) {
+  const std::uint32_t* operand = plan.antecedents.operands.data() + run.first_operand;
+  const std::uint32_t arity = run.arity;
+  for (std::uint32_t r = run.first_rule; r < run.first_rule + run.rule_count; ++r, operand += arity) {
+    double* __restrict out = gated + r * K;
+    const double w = run.unit_weights ? 1.0 : plan.weights[r];
+    const auto finish = [w](double degree) {
+      const double weighted = w * degree;
+      return weighted >= ops::kEpsilon ? weighted : 0.0;
+    };
+    const double* __restrict m0 = mu + operand[0] * K;
+    if (arity == 1) {
+      for (std::size_t l = 0; l < K; ++l) out[l] = finish(m0[l]);
+      continue;
+    }
+    const double* __restrict m1 = mu + operand[1] * K;
+    if (arity == 2) {
+      for (std::size_t l = 0; l < K; ++l) out[l] = finish(norm(m0[l], m1[l]));
+      continue;
+    }
+    for (std::size_t l = 0; l < K; ++l) out[l] = norm(m0[l], m1[l]);
+    for (std::uint32_t k = 2; k + 1 < arity; ++k) {
+      const double* __restrict m = mu + operand[k] * K;
+      for (std::size_t l = 0; l < K; ++l) out[l] = norm(out[l], m[l]);
+    }
+    const double* __restrict last = mu + operand[arity - 1] * K;
+    for (std::size_t l = 0; l < K; ++l) out[l] = finish(norm(out[l], last[l]));
+  }
+}
+
+// The norm fixed per loop: with it a variable inside the loop, GCC keeps a jump table per row.
+template <class Run>
+FUZZYGAIT_HOT_INLINE void with_t_norm(TNorm t, Run run) {
+  switch (t) {
+    case TNorm::Minimum: return run([](double a, double b) { return t_norm(TNorm::Minimum, a, b); });
+    case TNorm::AlgebraicProduct: return run([](double a, double b) { return t_norm(TNorm::AlgebraicProduct, a, b); });
+    case TNorm::BoundedDifference: return run([](double a, double b) { return t_norm(TNorm::BoundedDifference, a, b); });
+    case TNorm::DrasticProduct: return run([](double a, double b) { return t_norm(TNorm::DrasticProduct, a, b); });
+    case TNorm::EinsteinProduct: return run([](double a, double b) { return t_norm(TNorm::EinsteinProduct, a, b); });
+    case TNorm::HamacherProduct: return run([](double a, double b) { return t_norm(TNorm::HamacherProduct, a, b); });
+    case TNorm::NilpotentMinimum: return run([](double a, double b) { return t_norm(TNorm::NilpotentMinimum, a, b); });
+    case TNorm::None: return run([](double a, double b) { return t_norm(TNorm::None, a, b); });
+  }
+}
+template <class Run>
+FUZZYGAIT_HOT_INLINE void with_s_norm(SNorm s, Run run) {
+  switch (s) {
+    case SNorm::Maximum: return run([](double a, double b) { return s_norm(SNorm::Maximum, a, b); });
+    case SNorm::AlgebraicSum: return run([](double a, double b) { return s_norm(SNorm::AlgebraicSum, a, b); });
+    case SNorm::BoundedSum: return run([](double a, double b) { return s_norm(SNorm::BoundedSum, a, b); });
+    case SNorm::DrasticSum: return run([](double a, double b) { return s_norm(SNorm::DrasticSum, a, b); });
+    case SNorm::EinsteinSum: return run([](double a, double b) { return s_norm(SNorm::EinsteinSum, a, b); });
+    case SNorm::HamacherSum: return run([](double a, double b) { return s_norm(SNorm::HamacherSum, a, b); });
+    case SNorm::NilpotentMaximum: return run([](double a, double b) { return s_norm(SNorm::NilpotentMaximum, a, b); });
+    case SNorm::NormalizedSum: return run([](double a, double b) { return s_norm(SNorm::NormalizedSum, a, b); });
+    case SNorm::UnboundedSum: return run([](double a, double b) { return s_norm(SNorm::UnboundedSum, a, b); });
+    case SNorm::None: return run([](double a, double b) { return s_norm(SNorm::None, a, b); });
+  }
+}
+
+FUZZYGAIT_HOT_INLINE void degrees(const SugenoPlan& plan, const double* mu, double* gated) {
+  for (const SugenoPlan::Run& run : plan.runs) {
+    const auto lanes = [&](auto norm) { run_lanes(run, plan, mu, gated, norm); };
+    switch (run.kernel) {
+      case Kernel::Single: lanes([](double a, double) { return a; }); break;
+      case Kernel::AndMinimum: case Kernel::AndProduct: case Kernel::AndOther: with_t_norm(run.conjunction, lanes); break;
+      case Kernel::OrMaximum: case Kernel::OrAlgebraicSum: case Kernel::OrOther: with_s_norm(run.disjunction, lanes); break;
+    }
+  }
+  // Hedged conclusions: the rule's degree modified in place, conclusion after conclusion.
+  for (const SugenoPlan::HedgedRule& rule : plan.hedged_rules) {
+    const double* w = gated + rule.rule * K;
+    for (std::uint32_t k = rule.first; k < rule.first + rule.count; ++k) {
+      const SugenoPlan::HedgedConclusion& conclusion = plan.hedged_conclusions[k];
+      double* out = gated + conclusion.slot * K;
+      std::copy(w, w + K, out);
+      for (std::uint32_t h = conclusion.first_hedge; h < conclusion.first_hedge + conclusion.hedge_count; ++h)
+        hedge_lanes(plan.hedges[h], out);
+      w = out;
+    }
+  }
+}
+
+FUZZYGAIT_HOT_INLINE void linear_lanes(const SugenoPlan& plan, const double* x, double* linear) {
+  for (std::size_t k = 0; k < plan.linears.size(); ++k) {
+    const double* p = plan.coefficients.data() + plan.linears[k].first_coefficient;
+    const std::uint32_t n = plan.linears[k].coefficient_count;
+    double* __restrict out = linear + k * K;
+    std::fill(out, out + K, 0.0);
+    for (std::uint32_t i = 0; i + 1 < n; ++i) {
+      const double c = p[i];
+      const double* __restrict column = x + i * K;
+      for (std::size_t l = 0; l < K; ++l) out[l] += c * column[l];
+    }
+    const double constant = p[n - 1];
+    for (std::size_t l = 0; l < K; ++l) out[l] = out[l] + constant;
+  }
+}
+
+bool is_unary(Op op) { return op == Op::Negate || op == Op::Not || (op >= Op::Acos && op <= Op::Tanh); }
+
+// A Function consequent's program, instruction by instruction over the block, as expression::evaluate
+// runs it for one row.
+FUZZYGAIT_HOT_INLINE void program_lanes(const expression::Program& program, const double* slots, double* stack,
+                                        double* __restrict result) {
+  std::size_t top = 0;  // values on the stack
+  for (const expression::Instruction& instruction : program.code) {
+    const Op op = instruction.op;
+    double* __restrict a = stack + (top == 0 ? 0 : top - 1) * K;  // the top value
+    double* __restrict b = a - (top > 1 ? K : 0);                 // the one below it
+    if (op == Op::Constant || op == Op::Variable) {
+      double* __restrict next = stack + top * K;
+      if (op == Op::Constant) {
+        std::fill(next, next + K, instruction.value);
+      } else {
+        std::copy(slots + instruction.slot * K, slots + instruction.slot * K + K, next);
+      }
+      ++top;
+      continue;
+    }
+    if (is_unary(op)) {
+      switch (op) {
+        case Op::Negate: for (std::size_t l = 0; l < K; ++l) a[l] = -a[l]; break;
+        case Op::Abs: for (std::size_t l = 0; l < K; ++l) a[l] = std::fabs(a[l]); break;
+        case Op::Sqrt: for (std::size_t l = 0; l < K; ++l) a[l] = std::sqrt(a[l]); break;
+        case Op::Sin: for (std::size_t l = 0; l < K; ++l) a[l] = std::sin(a[l]); break;
+        case Op::Cos: for (std::size_t l = 0; l < K; ++l) a[l] = std::cos(a[l]); break;
+        case Op::Exp: for (std::size_t l = 0; l < K; ++l) a[l] = std::exp(a[l]); break;
+        default: for (std::size_t l = 0; l < K; ++l) a[l] = expression::apply_unary(op, a[l]); break;
+      }
+      continue;
+    }
+    switch (op) {
+      case Op::Add: for (std::size_t l = 0; l < K; ++l) b[l] += a[l]; break;
+      case Op::Subtract: for (std::size_t l = 0; l < K; ++l) b[l] -= a[l]; break;
+      case Op::Multiply: for (std::size_t l = 0; l < K; ++l) b[l] *= a[l]; break;
+      case Op::Divide: for (std::size_t l = 0; l < K; ++l) b[l] /= a[l]; break;
+      default: for (std::size_t l = 0; l < K; ++l) b[l] = expression::apply_binary(op, b[l], a[l]); break;
+    }
+    --top;
+  }
+  if (top == 1) {
+    std::copy(stack, stack + K, result);
+  } else {
+    std::fill(result, result + K, kNaN);  // a program that failed to compile
+  }
+}
+
+// Finite constants: constant_sums' four partial sums (conclusion c into partial c % 4), lane by lane.
+FUZZYGAIT_HOT_INLINE void constant_sums(const SugenoPlan& plan, const SugenoPlan::Output& output, const double* gated,
+                                        double* sums, double* __restrict weighted, double* __restrict weights,
+                                        double* __restrict fired) {
+  std::fill(sums, sums + 8 * K, 0.0);
+  for (std::uint32_t c = 0; c < output.conclusion_count; ++c) {
+    const std::uint32_t at = output.first_conclusion + c;
+    const double* __restrict g = gated + plan.conclusion_rules[at] * K;
+    const double z = plan.conclusion_values[at];
+    double* __restrict s = sums + (c % 4) * K;
+    double* __restrict w = sums + (4 + c % 4) * K;
+    for (std::size_t l = 0; l < K; ++l) s[l] += g[l] * z, w[l] += g[l];
+  }
+  for (std::size_t l = 0; l < K; ++l) {
+    weighted[l] = (sums[l] + sums[K + l]) + (sums[2 * K + l] + sums[3 * K + l]);
+    weights[l] = (sums[4 * K + l] + sums[5 * K + l]) + (sums[6 * K + l] + sums[7 * K + l]);
+    fired[l] = weights[l] > 0.0 ? 1.0 : 0.0;
+  }
+}
+
+// Linear and Function consequents, hedged conclusions, non-finite constants: a conclusion adds w * z and
+// w where its rule fired, and exactly nothing elsewhere.
+FUZZYGAIT_HOT_INLINE void mixed_sums(const SugenoPlan& plan, const SugenoPlan::Output& output,
+                                     std::span<const expression::Program> programs, const Layout& layout,
+                                     double* lanes, double* __restrict weighted, double* __restrict weights,
+                                     double* __restrict fired) {
+  std::fill(weighted, weighted + K, 0.0);
+  std::fill(weights, weights + K, 0.0);
+  std::fill(fired, fired + K, 0.0);
+  const double* gated = lanes + layout.gated;
+  double* slots = lanes + layout.slots;
+  double* value = lanes + layout.result + K;
+  for (std::uint32_t c = output.first_conclusion; c < output.first_conclusion + output.conclusion_count; ++c) {
+    const double* __restrict g = gated + plan.conclusion_rules[c] * K;
+    const double* __restrict w = gated + plan.conclusion_degrees[c] * K;
+    const double* z = value;
+    switch (plan.conclusion_kinds[c]) {
+      case Consequent::Constant: std::fill(value, value + K, plan.conclusion_values[c]); break;
+      case Consequent::Linear: z = lanes + layout.linear + plan.conclusion_index[c] * K; break;
+      case Consequent::Function:
+        std::copy(w, w + K, slots);  // x: the degree the term is evaluated at
+        program_lanes(programs[plan.conclusion_index[c]], slots, lanes + layout.stack, value);
+        break;
+    }
+    for (std::size_t l = 0; l < K; ++l) {
+      const bool on = g[l] > 0.0;
+      weighted[l] += on ? w[l] * z[l] : 0.0;
+      weights[l] += on ? w[l] : 0.0;
+      fired[l] += on ? 1.0 : 0.0;
+    }
+  }
+}
+
+FUZZYGAIT_HOT_INLINE void output_lanes(const SugenoPlan& plan, std::size_t o,
+                                       std::span<const expression::Program> programs, const Layout& layout,
+                                       double* lanes, double* outputs, std::size_t n) {
+  const SugenoPlan::Output& output = plan.outputs[o];
+  const std::size_t output_count = plan.outputs.size();
+  double* sums = lanes + layout.sums;
+  double* weighted = sums + 8 * K;
+  double* weights = sums + 9 * K;
+  double* fired = sums + 10 * K;
+  if (output.constants_only) {
+    constant_sums(plan, output, lanes + layout.gated, sums, weighted, weights, fired);
+  } else {
+    mixed_sums(plan, output, programs, layout, lanes, weighted, weights, fired);
+  }
+  double* __restrict result = lanes + layout.result;
+  for (std::size_t r = 0; r < n; ++r) result[r] = outputs[r * output_count + o];  // the previous values
+  for (std::size_t r = n; r < K; ++r) result[r] = kNaN;
+  const bool weighted_sum = output.weighted_sum, lock_previous = output.lock_previous;
+  const double default_value = output.default_value;
+  for (std::size_t l = 0; l < K; ++l) {
+    const double quotient = weighted_sum ? weighted[l] : weighted[l] / weights[l];
+    const double unfired = lock_previous && std::isfinite(result[l]) ? result[l] : default_value;
+    result[l] = fired[l] > 0.0 ? quotient : unfired;
+  }
+  if (output.lock_range) {
+    const double minimum = output.minimum, maximum = output.maximum;
+    for (std::size_t l = 0; l < K; ++l) result[l] = bound(result[l], minimum, maximum);
+  }
+  for (std::size_t r = 0; r < n; ++r) outputs[r * output_count + o] = result[r];
+  if (plan.has_functions) {
+    double* slot = lanes + layout.slots + (1 + plan.antecedents.inputs.size() + o) * K;
+    std::copy(result, result + K, slot);
+  }
+}
+
+}  // namespace
+
+std::size_t sugeno_lane_count(const SugenoPlan& plan) { return layout_of(plan).total; }
+
+// One block of n <= kLanes rows.
+FUZZYGAIT_LANE_LOOPS void evaluate_sugeno_block(const SugenoPlan& plan, std::span<const expression::Program> programs,
+                                                const double* inputs, double* outputs, std::size_t n,
+                                                double* lanes) noexcept {
+  const Layout layout = layout_of(plan);
+  const std::size_t input_count = plan.antecedents.inputs.size(), output_count = plan.outputs.size();
+  double* x = lanes + layout.slots + K;  // the inputs' slots
+  load_inputs(plan.antecedents, inputs, n, x);
+  memberships(plan.antecedents, x, lanes + layout.mu);
+  degrees(plan, lanes + layout.mu, lanes + layout.gated);
+  linear_lanes(plan, x, lanes + layout.linear);
+  if (plan.has_functions) {  // outputs not yet computed read their previous values
+    for (std::size_t o = 0; o < output_count; ++o) {
+      double* slot = x + (input_count + o) * K;
+      for (std::size_t r = 0; r < n; ++r) slot[r] = outputs[r * output_count + o];
+      for (std::size_t r = n; r < K; ++r) slot[r] = kNaN;
+    }
+  }
+  for (std::size_t o = 0; o < output_count; ++o)
+    if (plan.outputs[o].enabled) output_lanes(plan, o, programs, layout, lanes, outputs, n);
+}
+
+void evaluate_sugeno_rows(const SugenoPlan& plan, std::span<const expression::Program> programs,
+                          const double* inputs, double* outputs, std::size_t rows, double* lanes) noexcept {
+  const std::size_t input_count = plan.antecedents.inputs.size(), output_count = plan.outputs.size();
+  for (std::size_t first = 0; first < rows; first += K)
+    evaluate_sugeno_block(plan, programs, inputs + first * input_count, outputs + first * output_count,
+                          std::min(K, rows - first), lanes);
+}
+
+}  // namespace fuzzygait::fuzzy::detail
