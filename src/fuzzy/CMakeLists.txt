@@ -1,4 +1,5 @@
-fuzzygait_add_layer(fuzzy)
+# mvec: glibc's vector math (sin over many rows at once, sugeno_rows.cpp).
+fuzzygait_add_layer(fuzzy LIBS mvec)
 # The Takagi-Sugeno path's shape loops are selects over columns; GCC vectorizes them only when it may assume
 # that floating-point comparisons raise no trap (no result changes: the library never reads the FP flags).
 # Not fast_path.cpp: there the option made GCC's code for the walk controllers slower. No straight-line
@@ -7,5 +8,6 @@ fuzzygait_add_layer(fuzzy)
 set_source_files_properties(sugeno_path.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fno-tree-slp-vectorize")
 # The Takagi-Sugeno path over blocks of rows: loops over the rows of a block, vectorized (and cloned for
 # AVX-512 and AVX2) only without trapping comparisons and errno-setting square roots; without contraction
-# into FMA, so that every clone rounds as the single-row path does (the same bits).
-set_source_files_properties(sugeno_rows.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fno-math-errno;-ffp-contract=off")
+# into FMA, so that every clone rounds as the single-row path does (the same bits); lane copies stay vector moves.
+set_source_files_properties(sugeno_rows.cpp PROPERTIES COMPILE_OPTIONS
+                            "-fno-trapping-math;-fno-math-errno;-ffp-contract=off;-fno-tree-loop-distribute-patterns")

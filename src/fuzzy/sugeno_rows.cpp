@@ -4,6 +4,8 @@
 // for its row, operation for operation (selects instead of skips where a skipped term would add nothing).
 #include "sugeno_rows.hpp"
 
+#include <immintrin.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -13,8 +15,34 @@
 // The block's loops: compiled for AVX-512, AVX2 and plain x86-64, chosen at load time.
 #define FUZZYGAIT_LANE_LOOPS [[gnu::target_clones("avx512f", "avx2", "default")]]
 
+// glibc's vector sine (libmvec, within 4 ulp of sin): 8 lanes with AVX-512, 4 with AVX2.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+extern "C" [[gnu::target("avx512f")]] __m512d _ZGVeN8v_sin(__m512d);
+extern "C" [[gnu::target("avx2")]] __m256d _ZGVdN4v_sin(__m256d);
+#pragma GCC diagnostic pop
+
 namespace fuzzygait::fuzzy::detail {
 namespace {
+
+[[gnu::target("avx512f")]] void sin_avx512(double* v) {
+  for (std::size_t l = 0; l < kLanes; l += 8) _mm512_storeu_pd(v + l, _ZGVeN8v_sin(_mm512_loadu_pd(v + l)));
+}
+[[gnu::target("avx2")]] void sin_avx2(double* v) {
+  for (std::size_t l = 0; l < kLanes; l += 4) _mm256_storeu_pd(v + l, _ZGVdN4v_sin(_mm256_loadu_pd(v + l)));
+}
+void sin_scalar(double* v) {
+  for (std::size_t l = 0; l < kLanes; ++l) v[l] = std::sin(v[l]);
+}
+// Chosen once, by what the processor has.
+using LaneFunction = void (*)(double*);
+LaneFunction pick_sin() {
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx512f")) return sin_avx512;
+  if (__builtin_cpu_supports("avx2")) return sin_avx2;
+  return sin_scalar;
+}
+const LaneFunction sin_lanes = pick_sin();
 
 constexpr std::size_t K = kLanes;
 using Consequent = SugenoPlan::Consequent;
@@ -52,6 +80,15 @@ Layout layout_of(const SugenoPlan& plan) {
   return layout;
 }
 
+// Lane copies and fills as plain loops (vector moves; the file is compiled without turning them into
+// memcpy and memset calls, which cost more than the 512 bytes they move).
+FUZZYGAIT_HOT_INLINE void copy_lanes(const double* __restrict from, double* __restrict to) {
+  for (std::size_t l = 0; l < K; ++l) to[l] = from[l];
+}
+FUZZYGAIT_HOT_INLINE void fill_lanes(double* __restrict to, double value) {
+  for (std::size_t l = 0; l < K; ++l) to[l] = value;
+}
+
 FUZZYGAIT_HOT_INLINE double bound(double x, double minimum, double maximum) {
   return ops::is_gt(x, maximum) ? maximum : (ops::is_lt(x, minimum) ? minimum : x);
 }
@@ -70,7 +107,8 @@ FUZZYGAIT_HOT_INLINE void load_inputs(const FastPlan& plan, const double* inputs
   }
 }
 
-// One term's memberships over the block; NaN for NaN, as evaluate_sugeno sets them per input.
+// One term's memberships over the block; NaN for NaN, as evaluate_sugeno sets them per input (triangles and
+// ramps give NaN for NaN by themselves: every select then picks a difference with NaN; trapezoids do not).
 FUZZYGAIT_HOT_INLINE void term_lanes(const FastPlan::Term& term, const double* __restrict x, double* __restrict out) {
   const double p0 = term.p[0], p1 = term.p[1], p2 = term.p[2], p3 = term.p[3];
   const double h = term.height, rise = term.rise, fall = term.fall;
@@ -78,13 +116,13 @@ FUZZYGAIT_HOT_INLINE void term_lanes(const FastPlan::Term& term, const double* _
   switch (term.shape) {
     case FastPlan::Shape::Triangle:
       for (std::size_t l = 0; l < K; ++l)
-        out[l] = x[l] != x[l] ? kNaN : h * fast::triangle<Ternary>(x[l], p0, p1, p2, rise, fall);
+        out[l] = h * fast::triangle<Ternary>(x[l], p0, p1, p2, rise, fall);
       return;
     case FastPlan::Shape::RampUp:
-      for (std::size_t l = 0; l < K; ++l) out[l] = x[l] != x[l] ? kNaN : h * fast::ramp_up<Ternary>(x[l], p0, p1, rise);
+      for (std::size_t l = 0; l < K; ++l) out[l] = h * fast::ramp_up<Ternary>(x[l], p0, p1, rise);
       return;
     case FastPlan::Shape::RampDown:
-      for (std::size_t l = 0; l < K; ++l) out[l] = x[l] != x[l] ? kNaN : h * fast::ramp_down<Ternary>(x[l], p0, p1, fall);
+      for (std::size_t l = 0; l < K; ++l) out[l] = h * fast::ramp_down<Ternary>(x[l], p0, p1, fall);
       return;
     case FastPlan::Shape::Trapezoid:
       for (std::size_t l = 0; l < K; ++l)
@@ -121,9 +159,9 @@ FUZZYGAIT_HOT_INLINE void memberships(const FastPlan& plan, const double* x, dou
   double* derived = mu + plan.terms.size() * K;
   for (const FastPlan::Derived& slot : plan.derived) {
     if (slot.base == FastPlan::kNoBase) {
-      std::fill(derived, derived + K, 1.0);
+      fill_lanes(derived, 1.0);
     } else {
-      std::copy(mu + slot.base * K, mu + slot.base * K + K, derived);
+      copy_lanes(mu + slot.base * K, derived);
     }
     for (std::uint32_t h = slot.first_hedge; h < slot.first_hedge + slot.hedge_count; ++h) hedge_lanes(plan.hedges[h], derived);
     derived += K;
@@ -210,7 +248,7 @@ FUZZYGAIT_HOT_INLINE void degrees(const SugenoPlan& plan, const double* mu, doub
     for (std::uint32_t k = rule.first; k < rule.first + rule.count; ++k) {
       const SugenoPlan::HedgedConclusion& conclusion = plan.hedged_conclusions[k];
       double* out = gated + conclusion.slot * K;
-      std::copy(w, w + K, out);
+      copy_lanes(w, out);
       for (std::uint32_t h = conclusion.first_hedge; h < conclusion.first_hedge + conclusion.hedge_count; ++h)
         hedge_lanes(plan.hedges[h], out);
       w = out;
@@ -223,11 +261,15 @@ FUZZYGAIT_HOT_INLINE void linear_lanes(const SugenoPlan& plan, const double* x, 
     const double* p = plan.coefficients.data() + plan.linears[k].first_coefficient;
     const std::uint32_t n = plan.linears[k].coefficient_count;
     double* __restrict out = linear + k * K;
-    std::fill(out, out + K, 0.0);
+    if (n < 2) fill_lanes(out, 0.0);
     for (std::uint32_t i = 0; i + 1 < n; ++i) {
       const double c = p[i];
       const double* __restrict column = x + i * K;
-      for (std::size_t l = 0; l < K; ++l) out[l] += c * column[l];
+      if (i == 0) {  // 0 + the first product, as linear_values sums (0 + -0 is +0)
+        for (std::size_t l = 0; l < K; ++l) out[l] = 0.0 + c * column[l];
+      } else {
+        for (std::size_t l = 0; l < K; ++l) out[l] += c * column[l];
+      }
     }
     const double constant = p[n - 1];
     for (std::size_t l = 0; l < K; ++l) out[l] = out[l] + constant;
@@ -238,8 +280,9 @@ bool is_unary(Op op) { return op == Op::Negate || op == Op::Not || (op >= Op::Ac
 
 // A Function consequent's program, instruction by instruction over the block, as expression::evaluate
 // runs it for one row.
-FUZZYGAIT_HOT_INLINE void program_lanes(const expression::Program& program, const double* slots, double* stack,
-                                        double* __restrict result) {
+// Returns where the result lies (the stack's bottom, or `result`).
+FUZZYGAIT_HOT_INLINE const double* program_lanes(const expression::Program& program, const double* slots, double* stack,
+                                                 double* __restrict result) {
   std::size_t top = 0;  // values on the stack
   for (const expression::Instruction& instruction : program.code) {
     const Op op = instruction.op;
@@ -248,9 +291,9 @@ FUZZYGAIT_HOT_INLINE void program_lanes(const expression::Program& program, cons
     if (op == Op::Constant || op == Op::Variable) {
       double* __restrict next = stack + top * K;
       if (op == Op::Constant) {
-        std::fill(next, next + K, instruction.value);
+        fill_lanes(next, instruction.value);
       } else {
-        std::copy(slots + instruction.slot * K, slots + instruction.slot * K + K, next);
+        copy_lanes(slots + instruction.slot * K, next);
       }
       ++top;
       continue;
@@ -260,7 +303,7 @@ FUZZYGAIT_HOT_INLINE void program_lanes(const expression::Program& program, cons
         case Op::Negate: for (std::size_t l = 0; l < K; ++l) a[l] = -a[l]; break;
         case Op::Abs: for (std::size_t l = 0; l < K; ++l) a[l] = std::fabs(a[l]); break;
         case Op::Sqrt: for (std::size_t l = 0; l < K; ++l) a[l] = std::sqrt(a[l]); break;
-        case Op::Sin: for (std::size_t l = 0; l < K; ++l) a[l] = std::sin(a[l]); break;
+        case Op::Sin: sin_lanes(a); break;
         case Op::Cos: for (std::size_t l = 0; l < K; ++l) a[l] = std::cos(a[l]); break;
         case Op::Exp: for (std::size_t l = 0; l < K; ++l) a[l] = std::exp(a[l]); break;
         default: for (std::size_t l = 0; l < K; ++l) a[l] = expression::apply_unary(op, a[l]); break;
@@ -276,25 +319,31 @@ FUZZYGAIT_HOT_INLINE void program_lanes(const expression::Program& program, cons
     }
     --top;
   }
-  if (top == 1) {
-    std::copy(stack, stack + K, result);
-  } else {
-    std::fill(result, result + K, kNaN);  // a program that failed to compile
-  }
+  if (top == 1) return stack;
+  fill_lanes(result, kNaN);  // a program that failed to compile
+  return result;
 }
 
 // Finite constants: constant_sums' four partial sums (conclusion c into partial c % 4), lane by lane.
 FUZZYGAIT_HOT_INLINE void constant_sums(const SugenoPlan& plan, const SugenoPlan::Output& output, const double* gated,
                                         double* sums, double* __restrict weighted, double* __restrict weights,
                                         double* __restrict fired) {
-  std::fill(sums, sums + 8 * K, 0.0);
-  for (std::uint32_t c = 0; c < output.conclusion_count; ++c) {
+  const std::uint32_t n = output.conclusion_count;
+  for (std::uint32_t c = n; c < 4; ++c) {  // partial sums no conclusion adds to
+    fill_lanes(sums + c * K, 0.0);
+    fill_lanes(sums + (4 + c) * K, 0.0);
+  }
+  for (std::uint32_t c = 0; c < n; ++c) {
     const std::uint32_t at = output.first_conclusion + c;
     const double* __restrict g = gated + plan.conclusion_rules[at] * K;
     const double z = plan.conclusion_values[at];
     double* __restrict s = sums + (c % 4) * K;
     double* __restrict w = sums + (4 + c % 4) * K;
-    for (std::size_t l = 0; l < K; ++l) s[l] += g[l] * z, w[l] += g[l];
+    if (c < 4) {  // the first term of each partial sum, added to 0 as in evaluate_sugeno (0 + -0 is +0)
+      for (std::size_t l = 0; l < K; ++l) s[l] = 0.0 + g[l] * z, w[l] = 0.0 + g[l];
+    } else {
+      for (std::size_t l = 0; l < K; ++l) s[l] += g[l] * z, w[l] += g[l];
+    }
   }
   for (std::size_t l = 0; l < K; ++l) {
     weighted[l] = (sums[l] + sums[K + l]) + (sums[2 * K + l] + sums[3 * K + l]);
@@ -309,9 +358,9 @@ FUZZYGAIT_HOT_INLINE void mixed_sums(const SugenoPlan& plan, const SugenoPlan::O
                                      std::span<const expression::Program> programs, const Layout& layout,
                                      double* lanes, double* __restrict weighted, double* __restrict weights,
                                      double* __restrict fired) {
-  std::fill(weighted, weighted + K, 0.0);
-  std::fill(weights, weights + K, 0.0);
-  std::fill(fired, fired + K, 0.0);
+  fill_lanes(weighted, 0.0);
+  fill_lanes(weights, 0.0);
+  fill_lanes(fired, 0.0);
   const double* gated = lanes + layout.gated;
   double* slots = lanes + layout.slots;
   double* value = lanes + layout.result + K;
@@ -320,17 +369,28 @@ FUZZYGAIT_HOT_INLINE void mixed_sums(const SugenoPlan& plan, const SugenoPlan::O
     const double* __restrict w = gated + plan.conclusion_degrees[c] * K;
     const double* z = value;
     switch (plan.conclusion_kinds[c]) {
-      case Consequent::Constant: std::fill(value, value + K, plan.conclusion_values[c]); break;
+      case Consequent::Constant: {
+        const double constant = plan.conclusion_values[c];
+        for (std::size_t l = 0; l < K; ++l) {
+          const bool on = g[l] > 0.0;
+          const double degree = w[l], product = degree * constant;  // read unconditionally: no masked loads
+          weighted[l] += on ? product : 0.0;
+          weights[l] += on ? degree : 0.0;
+          fired[l] += on ? 1.0 : 0.0;
+        }
+        continue;
+      }
       case Consequent::Linear: z = lanes + layout.linear + plan.conclusion_index[c] * K; break;
       case Consequent::Function:
-        std::copy(w, w + K, slots);  // x: the degree the term is evaluated at
-        program_lanes(programs[plan.conclusion_index[c]], slots, lanes + layout.stack, value);
+        copy_lanes(w, slots);  // x: the degree the term is evaluated at
+        z = program_lanes(programs[plan.conclusion_index[c]], slots, lanes + layout.stack, value);
         break;
     }
     for (std::size_t l = 0; l < K; ++l) {
       const bool on = g[l] > 0.0;
-      weighted[l] += on ? w[l] * z[l] : 0.0;
-      weights[l] += on ? w[l] : 0.0;
+      const double degree = w[l], product = degree * z[l];
+      weighted[l] += on ? product : 0.0;
+      weights[l] += on ? degree : 0.0;
       fired[l] += on ? 1.0 : 0.0;
     }
   }
@@ -367,7 +427,7 @@ FUZZYGAIT_HOT_INLINE void output_lanes(const SugenoPlan& plan, std::size_t o,
   for (std::size_t r = 0; r < n; ++r) outputs[r * output_count + o] = result[r];
   if (plan.has_functions) {
     double* slot = lanes + layout.slots + (1 + plan.antecedents.inputs.size() + o) * K;
-    std::copy(result, result + K, slot);
+    copy_lanes(result, slot);
   }
 }
 
