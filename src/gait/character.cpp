@@ -129,7 +129,9 @@ void Gait::plan_step(CharacterState& s) const noexcept {
   request.lead = s.target;
   request.lead.point.y -= kLandingAimM;
   request.trail_ball = ball;
-  request.trail_surface_angle = surface;
+  // A long foot on a short tread stays on its ball, heel up (resting_pitch): its key poses start from there.
+  const double rest = lead.pivot_kind == Pivot::kBall ? resting_pitch(ball, surface) : surface;
+  request.trail_surface_angle = rest;
   request.trunk_pitch = s.trunk_target;
   request.lead_knee = degrees_to_radians(style_.lead_knee_contact_deg);
   request.trail_knee = degrees_to_radians(style_.trail_knee_contact_deg);
@@ -144,7 +146,7 @@ void Gait::plan_step(CharacterState& s) const noexcept {
   const double t_rise = std::max(style_.heel_rise_share * T, t_flat + 0.05 * T);
   const double x0 = s.hip.x, x3 = s.plan.hip.x;
   const double share1 = (t_flat - now) / (T - now), share2 = (t_rise - now) / (T - now);
-  const Vec2 ankle_flat = body::ankle_from_ball(body_, ball, surface);
+  const Vec2 ankle_flat = body::ankle_from_ball(body_, ball, rest);
   const double knee_now = lead.angles.knee;
   // Going up, the stance knee straightens early so the pelvis rises before the swing foot must pass the
   // next nosing; elsewhere the knee follows the key poses of level walking.
@@ -152,8 +154,8 @@ void Gait::plan_step(CharacterState& s) const noexcept {
   const double knee_share1 = rising ? 0.5 : share1, knee_share2 = rising ? 0.9 : share2;
   const double knee1 = std::max(degrees_to_radians(style_.knee_loading_deg), knee_now + (s.plan.trail.knee - knee_now) * knee_share1);
   const double knee2 = std::max(degrees_to_radians(style_.knee_midstance_deg), knee_now + (s.plan.trail.knee - knee_now) * knee_share2);
-  s.stance_keys = {ankle_for_hip_x(ankle_flat, surface, knee1, x0 + (x3 - x0) * share1, s.trunk_target), knee1,
-                   ankle_for_hip_x(ankle_flat, surface, knee2, x0 + (x3 - x0) * share2, s.trunk_target), knee2};
+  s.stance_keys = {ankle_for_hip_x(ankle_flat, rest, knee1, x0 + (x3 - x0) * share1, s.trunk_target), knee1,
+                   ankle_for_hip_x(ankle_flat, rest, knee2, x0 + (x3 - x0) * share2, s.trunk_target), knee2};
   begin_stance_stage(s, 0);
 
   auto& trail = s.legs[1 - s.lead];
@@ -243,9 +245,14 @@ bool Gait::near_footstep(const CharacterState& s) const noexcept {
   int point = 0;
   landing_depth(s, &point);
   const Vec2 touch = point == 0 ? p.heel : point == 1 ? p.ball : p.toe;
+  const bool on_level = std::abs(terrain_->height_at(touch.x) - footstep_ground(s, touch.x)) < kStepEdgeM;
   const double early = s.target.landing == LandingPoint::kBall ? 0.15 : 0.5;  // of a foot length
-  return landing_x >= s.target.point.x - early * body_.foot_length_m() &&
-         std::abs(terrain_->height_at(touch.x) - footstep_ground(s, touch.x)) < kStepEdgeM;
+  if (landing_x >= s.target.point.x - early * body_.foot_length_m()) return on_level;
+  if (s.target.landing == LandingPoint::kHeel || !(s.target.point.y < s.legs[s.lead].pivot.y - kStepEdgeM)) return false;
+  // Forefoot first down onto a tread, shorter of the footstep: the toes meet the tread wherever the ball
+  // is over it, clear of the riser behind (the heel then stays up, Gait::resting_pitch).
+  auto over_level = [&](double x) { return std::abs(terrain_->height_at(x) - footstep_ground(s, x)) < kStepEdgeM; };
+  return on_level && over_level(p.ball.x) && over_level(p.ball.x - 0.1 * body_.foot_length_m());
 }
 
 void Gait::step(CharacterState& s, ControllerSet::Workspace& ws) const noexcept {

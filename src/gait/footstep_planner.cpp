@@ -94,6 +94,12 @@ Footstep plan_footstep(const world::Terrain& terrain, const body::SegmentLengths
       tight.edge_margin_m *= 0.25;
       tight.ball_margin_m *= 0.25;
       range = allowed_heel_range(terrain, i, body, tight);
+      const bool down = i > 0 && features[i - 1].y_end > features[i].y_begin + kLevelTolerance;
+      if (range.empty() && down && features[i].x_end - features[i].x_begin > 2.0 * rules.ball_margin_m) {
+        // Going down, a tread shorter than heel to ball: the foot stands on its ball near the nosing, the
+        // toes over the edge and the heel held up clear of the riser behind (Gait::resting_pitch).
+        range.lo = range.hi = features[i].x_end - rules.ball_margin_m - heel_to_ball_x(body, features[i].angle_rad);
+      }
     }
     if (range.empty()) continue;
     if (features[i].type == world::FeatureType::kTread && i != stance_feature) {

@@ -13,7 +13,24 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 double surface_under(const world::Terrain& terrain, Vec2 pivot) { return terrain.surface_angle_at(pivot.x); }
 
+// A heel lowered about the ball stays this far ahead of a riser behind: a judge reading the rounded files
+// puts a point at the riser's x on its upper side.
+constexpr double kHeelRiserMarginM = 0.003;
+
 }  // namespace
+
+// The flattest sole pitch a foot standing on its ball can take: the surface's, unless the tread is too
+// short behind the ball for the heel (stairs down, a long foot on a short run): then the foot stays on its
+// ball with the heel held up just ahead of the riser behind, as walkers keep it through stance.
+double Gait::resting_pitch(Vec2 ball, double surface) const noexcept {
+  const auto features = terrain_->features();
+  const std::size_t i = terrain_->feature_index_at(ball.x);
+  if (i == 0 || features[i - 1].y_end <= features[i].y_begin + 1e-9) return surface;
+  const double heel_to_ball = body_.heel_back_m + body_.ball_forward_m;
+  const double room = ball.x - features[i].x_begin - kHeelRiserMarginM;
+  if (room >= heel_to_ball * std::cos(surface)) return surface;
+  return surface - std::acos(std::clamp(room / heel_to_ball, 0.0, 1.0));
+}
 
 // The stance ankle angle (foot flat at `surface`, ankle joint at `ankle`) that puts the hip at hip_x with
 // the knee flexed by `knee`: the shank angle solved by bisection (hip x falls as the shank tilts back).
@@ -46,7 +63,8 @@ void Gait::begin_stance_stage(CharacterState& s, int stage) const noexcept {
   if (stage == 0) {
     // From an awkward start the foot takes longer to roll flat than after a heel strike.
     const double key = std::max(style_.double_support_share * T, now + (s.steps == 0 ? 0.35 : 0.1) * T);
-    s.stance[kSolePitch] = make_move(ControllerId::kFootRoll, leg.sole_pitch, surface, now, key, kNaN);
+    const double rest = leg.pivot_kind == Pivot::kBall ? resting_pitch(leg.pivot, surface) : surface;
+    s.stance[kSolePitch] = make_move(ControllerId::kFootRoll, leg.sole_pitch, rest, now, key, kNaN);
     s.stance[kStanceAnkle] = make_move(ControllerId::kAnkleStance, leg.angles.ankle, s.stance_keys[0], now, key, kNaN);
     s.stance[kStanceKnee] = make_move(ControllerId::kKneeStance, leg.angles.knee, s.stance_keys[1], now, key, kNaN);
   } else if (stage == 1) {
@@ -92,6 +110,7 @@ void Gait::advance_stance(CharacterState& s, ControllerSet::Workspace& ws, doubl
   } else {
     leg.sole_pitch = pitch;
   }
+  if (leg.pivot_kind == Pivot::kBall) leg.sole_pitch = std::min(leg.sole_pitch, resting_pitch(leg.pivot, surface));
   if (leg.pivot_kind == Pivot::kBall && leg.sole_pitch > pitch_before) {
     // The heel comes down about the ball only as far as the ground behind allows (a riser's edge on the
     // way down stairs): the foot then stays on its ball.
@@ -132,7 +151,7 @@ void Gait::solve_trail(CharacterState& s) const noexcept {
     const Vec2 d = ankle_at(pitch) - s.hip;
     return d.x * d.x + d.y * d.y > reach_sq;
   };
-  double pitch = std::min(leg.sole_pitch, surface);
+  double pitch = std::min(leg.sole_pitch, resting_pitch(leg.pivot, surface));
   if (out_of_reach(pitch)) {
     // Out of reach: the heel rises until the leg reaches, or the foot must leave the ground.
     const double lowest = surface - degrees_to_radians(style_.max_heel_rise_deg);

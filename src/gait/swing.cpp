@@ -118,7 +118,7 @@ void Gait::begin_swing(CharacterState& s) const noexcept {
   if (s.target.point.y < terrain_->height_at(p.ball.x) - kStepEdgeM && run > 0.0) {
     const double edge_x = terrain_->features()[s.target.feature].x_begin;
     constexpr double kPastEdgeM = 0.01;
-    s.swing_drop_at = std::clamp((edge_x + body_.heel_back_m + kPastEdgeM - s.swing_from.x) / run, 0.0, 0.8);
+    s.swing_drop_at = std::clamp((edge_x + body_.heel_back_m + kPastEdgeM - s.swing_from.x) / run, 0.0, 0.95);
   }
   const double style_lift = 0.03 * body_.leg_length_m() * knee_lift_;
   s.swing_lift_peak = std::max(style_lift, lift_for_clearance(s));

@@ -150,6 +150,7 @@ class Gait {
   void advance_stance(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept;
   void place_pelvis(CharacterState& s) const noexcept;
   void solve_trail(CharacterState& s) const noexcept;
+  double resting_pitch(Vec2 ball, double surface) const noexcept;
   double ankle_for_hip_x(Vec2 ankle, double surface, double knee, double hip_x, double trunk) const noexcept;
   // swing.cpp
   void begin_swing_stage(CharacterState& s, int dof, int stage) const noexcept;
