@@ -1,13 +1,17 @@
 // `fuzzygait train --bvh FILE.bvh [--from SET] --out DIR`: from a capture to a controller set. The style
 // (tempo, step length relative to leg length, stance share, the knee's key poses and its swing peak's
-// timing) is measured on the capture's steady strides; the swing knee's controllers (knee_lift, knee_reach) are fitted by hybrid learning to
-// the normalized speed profile of what they drive in the walk, the swing foot's lift above the straight
-// path from lift-off to touchdown (here: the ankle's), read with the walk's own metric (move_metric).
+// timing) is measured on the capture's steady strides; the swing controllers are fitted by hybrid learning
+// to the normalized speed profile of what they drive in the walk, read with the walk's own metric
+// (move_metric): knee_lift and knee_reach to the swing foot's lift above the straight path from lift-off
+// to touchdown (here: the ankle's), hip_swing to the ankle's progress along it. Then the walk calibration
+// (train_calibration.hpp) walks the set and picks the parameters that act through the whole walk, and
+// whether the fitted hip_swing or the starting set's makes the walk follow the capture closer.
 // `--curves TABLE.csv` instead of a capture measures the style on a reference stride (Winter's).
 // The glue needs gait, motion and learn, so it lives here (learn must not depend on gait).
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <filesystem>
@@ -17,6 +21,7 @@
 
 #include "cli_errors.hpp"
 #include "commands.hpp"
+#include "train_calibration.hpp"
 #include "fuzzygait/fuzzy/fll.hpp"
 #include "fuzzygait/gait/builtin_controllers.hpp"
 #include "fuzzygait/gait/character.hpp"
@@ -77,11 +82,13 @@ void add_move(learn::Dataset& data, gait::ControllerId id, std::span<const doubl
   move.controller = id;
   move.from = value[begin];
   move.to = value[end];
+  move.split = std::nan("");  // the swing progress is a move without a split (linear delta), as the walk makes it
   const double mean_rate = travel * fps / static_cast<double>(end - begin);
   for (std::size_t f = begin; f <= end; ++f) {
     const double speed = 0.5 * (value[f + 1] - value[f - 1]) * fps / mean_rate;
     const double metric = gait::move_metric(move, value[f]);
-    if (!std::isfinite(speed) || !(speed > 0.0) || !(metric >= 0.0 && metric <= 1.0)) continue;
+    const auto& domain = gait::controller_info(id);
+    if (!std::isfinite(speed) || !(speed > 0.0) || !(metric >= domain.metric_min && metric <= domain.metric_max)) continue;
     const double x[] = {metric};
     data.add_row(x, speed);
   }
@@ -101,9 +108,20 @@ std::vector<double> swing_lift(const motion::Clip& clip, int side, const motion:
   return lift;
 }
 
+// The swing ankle's progress from where it left the ground (0) to where it lands (1), horizontally: what
+// the walk's swing progress (the hip_swing controller's move) measures.
+std::vector<double> swing_progress(const motion::Clip& clip, int side, const motion::Stride& s) {
+  std::vector<double> progress(clip.frames.size(), 0.0);
+  const double a = clip.frames[s.toe_off_frame].legs[side].ankle.x;
+  const double run = clip.frames[s.end_frame].legs[side].ankle.x - a;
+  if (!(std::abs(run) > 0.0)) return progress;
+  for (std::size_t f = 0; f < progress.size(); ++f) progress[f] = (clip.frames[f].legs[side].ankle.x - a) / run;
+  return progress;
+}
+
 struct CaptureFacts {
   gait::Style style;
-  learn::Dataset knee_lift, knee_reach;
+  learn::Dataset knee_lift, knee_reach, hip_swing;
   std::size_t strides = 0;
 };
 
@@ -111,6 +129,8 @@ CaptureFacts measure(const motion::Clip& clip, gait::Style style) {
   CaptureFacts facts;
   facts.knee_lift.input_count = facts.knee_reach.input_count = 1;
   facts.knee_lift.names = facts.knee_reach.names = {"alpha", "velocity"};
+  facts.hip_swing.input_count = 1;
+  facts.hip_swing.names = {"delta", "velocity"};
   const auto events = motion::events_from_contacts(clip);
   std::vector<double> durations, lengths, stance, peaks, peak_shares, loading, midstance, contact, trailing,
       toe_off_knee;
@@ -144,6 +164,8 @@ CaptureFacts measure(const motion::Clip& clip, gait::Style style) {
                            lift.begin() + static_cast<std::ptrdiff_t>(s.end_frame)) - lift.begin());
       add_move(facts.knee_lift, gait::ControllerId::kKneeLift, lift, s.toe_off_frame, top, clip.fps, 0.01);
       add_move(facts.knee_reach, gait::ControllerId::kKneeReach, lift, top, s.end_frame, clip.fps, 0.01);
+      add_move(facts.hip_swing, gait::ControllerId::kHipSwing, swing_progress(clip, side, s), s.toe_off_frame,
+               s.end_frame, clip.fps, 0.5);
       ++facts.strides;
     }
   }
@@ -254,76 +276,6 @@ void write(const fs::path& path, const std::string& text) {
   if (const auto problem = io::write_file_atomically(path, text); !problem.empty()) throw UsageError(problem);
 }
 
-std::string style_json(const gait::Style& s) {
-  std::ostringstream json;
-  json.precision(6);
-  json << "{\n  \"tempo_steps_per_min\": " << s.tempo_steps_per_min << ",\n  \"step_length_leg_lengths\": "
-       << s.step_length_leg_lengths << ",\n  \"double_support_share\": " << s.double_support_share
-       << ",\n  \"knee_swing_peak_deg\": " << s.knee_swing_peak_deg << ",\n  \"knee_peak_share\": " << s.knee_peak_share
-       << ",\n  \"lead_knee_contact_deg\": " << s.lead_knee_contact_deg << ",\n  \"knee_loading_deg\": "
-       << s.knee_loading_deg << ",\n  \"knee_midstance_deg\": " << s.knee_midstance_deg
-       << ",\n  \"trail_knee_contact_deg\": " << s.trail_knee_contact_deg << ",\n  \"toe_off_knee_deg\": "
-       << s.toe_off_knee_deg << ",\n  \"knee_lift\": " << s.knee_lift
-       << ",\n  \"toe_clearance_m\": " << s.toe_clearance_m << "\n}\n";
-  return json.str();
-}
-
-// The mean knee curve (both legs, cycle normalized) of a clip's steady strides.
-motion::CycleCurve knee_curve(const motion::Clip& clip) {
-  const auto legs = motion::leg_curves(clip, motion::events_from_contacts(clip));
-  motion::CycleCurve knee{};
-  for (std::size_t k = 0; k < knee.size(); ++k) knee[k] = 0.5 * (legs[0].knee[k] + legs[1].knee[k]);
-  return knee;
-}
-
-// How far the walk of the set in `out` with `style` is from the capture's knee curve (RMSE, degrees):
-// the capture's body on level ground. Infinity when the set does not load or the walk has no stride.
-double walk_knee_rmse(const fs::path& out, const gait::Style& style, const motion::Clip& capture,
-                      const motion::CycleCurve& target) {
-  write(out / "style.json", style_json(style));
-  auto set = gait::ControllerSet::load(out);
-  auto terrain = world::Terrain::build(world::parse_terrain_spec("flat").value());
-  if (!set || !terrain) return std::numeric_limits<double>::infinity();
-  gait::WalkSettings settings;
-  settings.body = capture.body;
-  auto gait = gait::Gait::build(settings, *terrain, *set);
-  if (!gait) return std::numeric_limits<double>::infinity();
-  const auto walk = gait::simulate_walk(*gait, {16, 60.0, {}});
-  const auto knee = knee_curve(walk.clip);
-  double sum = 0.0;
-  for (std::size_t k = 0; k < knee.size(); ++k) sum += (knee[k] - target[k]) * (knee[k] - target[k]);
-  const double rmse = std::sqrt(sum / static_cast<double>(knee.size()));
-  return std::isfinite(rmse) ? rmse : std::numeric_limits<double>::infinity();
-}
-
-// The walk's knee peaks later in the swing than its lift (the foot still passes under the hip), and how
-// much later depends on the body and the style: so the lift's peak share and the toe clearance are
-// chosen by walking the trained set and comparing its knee curve with the capture's. Kept within what
-// the physical checks allow (clearance >= 1 cm).
-gait::Style calibrate_swing(const fs::path& out, gait::Style style, const motion::Clip& capture,
-                            std::ostringstream& report) {
-  const auto target = knee_curve(capture);
-  const double measured_share = style.knee_peak_share;
-  gait::Style best = style;
-  double best_rmse = walk_knee_rmse(out, style, capture, target);
-  const double first_rmse = best_rmse;
-  for (double share_scale : {1.0, 0.75, 0.5, 0.35}) {
-    for (double clearance : {0.02, 0.015, 0.01}) {
-      gait::Style candidate = style;
-      candidate.knee_peak_share = std::max(0.1, share_scale * measured_share);
-      candidate.toe_clearance_m = clearance;
-      const double rmse = walk_knee_rmse(out, candidate, capture, target);
-      if (rmse < best_rmse) {
-        best_rmse = rmse;
-        best = candidate;
-      }
-    }
-  }
-  report << "swing calibration: lift peak at " << 100.0 * best.knee_peak_share << " % of the swing, toe clearance "
-         << best.toe_clearance_m << " m: walk knee curve RMSE " << first_rmse << " -> " << best_rmse
-         << " deg against the capture's\n";
-  return best;
-}
 
 void run_train(const TrainArguments& a) {
   std::error_code ec;
@@ -359,27 +311,53 @@ void run_train(const TrainArguments& a) {
          << facts.style.trail_knee_contact_deg << " trailing, " << facts.style.toe_off_knee_deg
          << " at toe off\n";
   const fs::path out(a.out);
+  // Two candidate sets: the swing progress (hip_swing) as the starting set has it, or fitted to the
+  // capture's ankle progress too; the walk calibration keeps the one whose walk follows the capture better.
+  std::array<std::string, gait::kControllerCount> kept, fitted;
   for (std::size_t k = 0; k < gait::kControllerCount; ++k) {
     const auto id = static_cast<gait::ControllerId>(k);
     const std::string stem = gait::controller_info(id).file;
-    const std::string text = controller_text(a.from, stem);
+    kept[k] = fitted[k] = controller_text(a.from, stem);
     const learn::Dataset* data = id == gait::ControllerId::kKneeLift    ? &facts.knee_lift
                                  : id == gait::ControllerId::kKneeReach ? &facts.knee_reach
+                                 : id == gait::ControllerId::kHipSwing  ? &facts.hip_swing
                                                                         : nullptr;
-    if (!data) {
-      write(out / (stem + ".fll"), text);
-      continue;
-    }
-    const auto fit = fit_controller(text, stem + ".fll", *data, a);
-    write(out / (stem + ".fll"), fit.fll);
+    if (!data) continue;
+    const auto fit = fit_controller(kept[k], stem + ".fll", *data, a);
+    fitted[k] = fit.fll;
+    if (id != gait::ControllerId::kHipSwing) kept[k] = fit.fll;
     if (std::isnan(fit.after))
       report << stem << ": kept as it was (" << fit.samples << " samples: the source has no swing foot path)\n";
     else
       report << stem << ": " << fit.samples << " samples, normalized speed RMSE " << fit.before << " before, "
              << fit.after << " after\n";
   }
-  const gait::Style style = a.bvh.empty() ? facts.style : calibrate_swing(out, facts.style, clip, report);
-  write(out / "style.json", style_json(style));
+  const auto engines_of = [](const std::array<std::string, gait::kControllerCount>& texts) {
+    std::array<fuzzy::Engine, gait::kControllerCount> engines;
+    for (std::size_t k = 0; k < gait::kControllerCount; ++k) {
+      const std::string stem = gait::controller_info(static_cast<gait::ControllerId>(k)).file;
+      auto engine = fuzzy::read_fll(texts[k], stem + ".fll");
+      if (!engine) throw InputError(engine.errors());
+      engines[k] = std::move(engine).value();
+    }
+    return engines;
+  };
+  gait::Style style = facts.style;
+  const auto* chosen = &kept;
+  if (!a.bvh.empty()) {
+    std::ostringstream kept_report, fitted_report;
+    const auto with_kept = calibrate_style(engines_of(kept), facts.style, clip, kept_report);
+    const auto with_fitted = calibrate_style(engines_of(fitted), facts.style, clip, fitted_report);
+    const bool fit_progress = with_fitted.score.better_than(with_kept.score);
+    chosen = fit_progress ? &fitted : &kept;
+    style = fit_progress ? with_fitted.style : with_kept.style;
+    report << "hip_swing: " << (fit_progress ? "fitted to the capture's ankle progress" : "kept from the starting set")
+           << " (the walk then follows the capture closer)\n"
+           << (fit_progress ? fitted_report : kept_report).str();
+  }
+  for (std::size_t k = 0; k < gait::kControllerCount; ++k)
+    write(out / (std::string(gait::controller_info(static_cast<gait::ControllerId>(k)).file) + ".fll"), (*chosen)[k]);
+  write(out / "style.json", gait::write_style_json(style));
   write(out / "report.txt", report.str());
   // The set must load as the walk loads it (positive, finite speeds over every metric).
   if (auto trained = gait::ControllerSet::load(out); !trained) throw InputError(trained.errors());

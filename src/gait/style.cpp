@@ -100,6 +100,19 @@ Result<Style> read_style_json(std::string_view text, const std::string& file_nam
   return style;
 }
 
+std::string write_style_json(const Style& style) {
+  std::ostringstream json;
+  json.precision(17);
+  json << "{";
+  const char* separator = "\n";
+  for (const auto& k : kStyleKeys) {
+    json << separator << "  \"" << k.name << "\": " << style.*(k.member);
+    separator = ",\n";
+  }
+  json << "\n}\n";
+  return json.str();
+}
+
 Result<Style> read_style_file(const std::filesystem::path& path, const Style& defaults) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return Diagnostics{{path.string(), 0, 0, "cannot open the style file"}};

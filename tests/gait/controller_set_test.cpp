@@ -2,6 +2,7 @@
 // ease in and out, and bad sets are refused with the file and line named.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
@@ -115,6 +116,21 @@ TEST(BadSet, StyleErrorsNameLineAndKey) {
   ASSERT_TRUE(good.ok());
   EXPECT_EQ(good->knee_lift, 1.2);
   EXPECT_FALSE(read_style_json("{\"knee_lift\": ", "style.json").ok());
+}
+
+// What train writes reads back bit for bit, every member (a calibrated walk is the walk the set makes).
+TEST(StyleJson, WritesEveryMemberAndReadsBackExactly) {
+  Style style;
+  style.tempo_steps_per_min = 97.29739459469188;
+  style.contact_split = 0.1 + 0.3;  // not a short decimal
+  style.heel_strike_ankle_deg = -5.0 / 3.0;
+  style.toe_off_knee_deg = 39.017300000000006;
+  style.swing_sole_toes_up_deg = 12.0;
+  const std::string text = write_style_json(style);
+  auto back = read_style_json(text, "style.json", Style{.tempo_steps_per_min = 1.0});
+  ASSERT_TRUE(back.ok()) << to_string(back.errors()) << text;
+  EXPECT_EQ(std::memcmp(&*back, &style, sizeof(Style)), 0) << text;
+  EXPECT_NE(text.find("\"stair_ascent_trunk_deg\": 6"), std::string::npos) << text;
 }
 
 }  // namespace

@@ -1,14 +1,19 @@
 // Issue 4: a set trained on a capture (`fuzzygait train`) walks with the capture's knee curve. For every
 // level clip the team has: train through the real binary, walk the set in process the way
 // `fuzzygait walk --controllers DIR` does (1.75 m, level ground), and compare the cycle-normalized knee
-// curves (both legs, steady strides) and the stance share and swing knee peak with the capture's.
+// curves (both legs, steady strides) and the stance share and swing knee peak with the capture's; the
+// trained walk passes the walk's physical checks (judged from motion.csv and terrain.csv, as tests/gait
+// judges every walk), and the trained controllers keep the animator's rules and term names.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <unistd.h>
+#include <vector>
 
 #include "fuzzygait/body/anthropometry.hpp"
 #include "fuzzygait/gait/walk.hpp"
@@ -17,6 +22,9 @@
 #include "fuzzygait/motion/curves_csv.hpp"
 #include "fuzzygait/motion/gait_events.hpp"
 #include "fuzzygait/motion/gait_metrics.hpp"
+#include "fuzzygait/motion/motion_csv.hpp"
+#include "fuzzygait/motion/physical_checks.hpp"
+#include "fuzzygait/motion/terrain_csv.hpp"
 #include "fuzzygait/world/terrain.hpp"
 #include "fuzzygait/world/terrain_spec.hpp"
 #include "support/paths.hpp"
@@ -63,9 +71,28 @@ double pearson(const motion::CycleCurve& a, const motion::CycleCurve& b) {
   return ab / std::sqrt(aa * bb);
 }
 
+// The lines of an FLL text that an animator reads: rules, and the names (not the numbers) of terms.
+std::vector<std::string> readable_lines(const std::string& fll) {
+  std::vector<std::string> lines;
+  std::istringstream in(fll);
+  for (std::string line; std::getline(in, line);) {
+    if (line.find("rule:") != std::string::npos) lines.push_back(line);
+    const auto term = line.find("term: ");
+    if (term != std::string::npos) lines.push_back(line.substr(0, line.find(' ', term + 6)));
+  }
+  return lines;
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 struct Clip {
   const char* file;
-  double max_rmse_deg;  // what the walk reaches today (issue 4 wants 8: slow and fast captures fall short)
+  double max_rmse_deg;  // what the walk reaches today, a little rounded up (issue 4 wants 8)
 };
 
 class TrainedWalk : public ::testing::TestWithParam<Clip> {};
@@ -76,7 +103,11 @@ TEST_P(TrainedWalk, KneeCurveFollowsTheCapture) {
                                                 fs::path(GetParam().file).stem().string());
   const auto run = fuzzygait::testing::run_cli("train --bvh " + bvh_path.string() + " --out " + dir.string());
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  EXPECT_NE(run.out.find("swing calibration: "), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("walk calibration: "), std::string::npos) << run.out;
+  for (const char* stem : {"hip_swing", "knee_lift", "knee_reach"}) {
+    const auto shipped = read_text(fuzzygait::testing::source_dir() / "data/controllers/default" / (std::string(stem) + ".fll"));
+    EXPECT_EQ(readable_lines(read_text(dir / (std::string(stem) + ".fll"))), readable_lines(shipped)) << stem;
+  }
 
   auto bvh = motion::read_bvh(bvh_path);
   ASSERT_TRUE(bvh.ok());
@@ -105,11 +136,33 @@ TEST_P(TrainedWalk, KneeCurveFollowsTheCapture) {
   EXPECT_GE(r, 0.9);
   EXPECT_NEAR(got.stance_percent, want.stance_percent, 5.0);
   EXPECT_NEAR(got.swing_peak_deg, want.swing_peak_deg, 8.0);
+
+  // The physical checks of every walk, from the files.
+  const auto files = fs::temp_directory_path() / ("fuzzygait_trained_walk_files_" + std::to_string(::getpid()));
+  ASSERT_EQ(motion::write_motion_csv(files / "motion.csv", walk.clip), "");
+  ASSERT_EQ(motion::write_terrain_csv(files / "terrain.csv", terrain->vertices_between(walk.min_x - 0.5, walk.max_x + 0.5)),
+            "");
+  auto clip = motion::read_motion_csv(files / "motion.csv");
+  auto profile = motion::read_terrain_csv(files / "terrain.csv");
+  fs::remove_all(files);
+  ASSERT_TRUE(clip.ok() && profile.ok());
+  clip->body = settings.body;
+  const auto k = motion::check_physics(*clip, *profile);
+  std::printf("  physics: segments %.2f mm, penetration %.2f mm, support float %.2f mm, slide %.2f mm, "
+              "swing toe clearance %.1f mm\n",
+              k.max_segment_deviation_m * 1e3, k.max_penetration_m * 1e3, k.max_support_float_m * 1e3,
+              k.max_contact_slide_m * 1e3, k.min_swing_toe_clearance_m * 1e3);
+  EXPECT_LT(k.max_segment_deviation_m, 0.001);
+  EXPECT_LE(k.max_penetration_m, 0.005);
+  EXPECT_LE(k.max_support_float_m, 0.010);
+  EXPECT_LE(k.max_contact_slide_m, 0.005);
+  EXPECT_GE(k.min_swing_toe_clearance_m, 0.005);
+  EXPECT_GT(k.swings_judged, 10);
 }
 
 INSTANTIATE_TEST_SUITE_P(LevelCaptures, TrainedWalk,
-                         ::testing::Values(Clip{"snu_walk_normal.bvh", 8.0}, Clip{"cmu_02_01_walk.bvh", 9.0},
-                                           Clip{"snu_walk_slow.bvh", 12.0}, Clip{"snu_walk_fast.bvh", 12.0}),
+                         ::testing::Values(Clip{"snu_walk_normal.bvh", 6.2}, Clip{"cmu_02_01_walk.bvh", 7.5},
+                                           Clip{"snu_walk_slow.bvh", 6.3}, Clip{"snu_walk_fast.bvh", 7.9}),
                          [](const ::testing::TestParamInfo<Clip>& clip) {
                            return fs::path(clip.param.file).stem().string();
                          });

@@ -62,10 +62,17 @@ TEST_F(TrainCommand, LearnsTheStyleAndTheSwingKneeFromACapture) {
   EXPECT_NEAR(json_number(style, "step_length_leg_lengths"), 0.69, 0.05);
   EXPECT_NEAR(0.5 * (1.0 + json_number(style, "double_support_share")), 0.595, 0.05);
   EXPECT_NEAR(json_number(style, "knee_swing_peak_deg"), 67.0, 8.0);
-  // Pre-swing: the knee at toe off (the capture: about 39 deg), and the swing calibrated by walking.
-  EXPECT_NEAR(json_number(style, "toe_off_knee_deg"), 39.0, 6.0);
+  // Pre-swing: the knee at toe off as measured (the capture: about 39 deg); then the walk calibration
+  // moves it by at most 10 deg, and keeps the toe clearance at 1 cm or more.
+  const auto measured_at = run.out.find(" at toe off\n");
+  ASSERT_NE(measured_at, std::string::npos) << run.out;
+  const auto measured_from = run.out.rfind(' ', measured_at - 1) + 1;
+  EXPECT_NEAR(std::stod(run.out.substr(measured_from, measured_at - measured_from)), 39.0, 6.0) << run.out;
+  EXPECT_NEAR(json_number(style, "toe_off_knee_deg"), 39.0, 16.0);
   EXPECT_GE(json_number(style, "toe_clearance_m"), 0.01);
-  EXPECT_NE(run.out.find("swing calibration: lift peak at "), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("walk calibration: knee curve RMSE "), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("limits broken "), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("hip_swing: "), std::string::npos) << run.out;
 
   // The same rules with moved terms.
   const std::string original = read_text(source_dir() / "data/controllers/default/knee_lift.fll");

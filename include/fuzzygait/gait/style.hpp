@@ -48,4 +48,7 @@ struct Style {
 Result<Style> read_style_json(std::string_view text, const std::string& file_name, const Style& defaults = {});
 Result<Style> read_style_file(const std::filesystem::path& path, const Style& defaults = {});
 
+// style.json with every member above, in that order, each to full precision (reads back bit for bit).
+std::string write_style_json(const Style& style);
+
 }  // namespace fuzzygait::gait

@@ -1,0 +1,176 @@
+// train's calibration by walking the trained set (train_calibration.hpp).
+#include "train_calibration.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <ostream>
+#include <vector>
+
+#include "fuzzygait/body/anthropometry.hpp"
+#include "fuzzygait/gait/walk.hpp"
+#include "fuzzygait/motion/curves_csv.hpp"
+#include "fuzzygait/motion/gait_events.hpp"
+#include "fuzzygait/motion/gait_metrics.hpp"
+#include "fuzzygait/motion/physical_checks.hpp"
+#include "fuzzygait/motion/terrain_csv.hpp"
+#include "fuzzygait/world/terrain.hpp"
+#include "fuzzygait/world/terrain_spec.hpp"
+
+namespace fuzzygait::cli {
+namespace {
+
+// Issue 4's limits, each with a margin so that what the calibration accepts still passes once written
+// to motion.csv and read back (rounding), and on a body a little different from the one it walked.
+constexpr double kStanceMarginPoints = 3.5;  // issue: 5 points of the stride
+constexpr double kPeakMarginDeg = 6.0;       // issue: 8 deg
+constexpr double kLeastCorrelation = 0.92;   // issue: 0.9
+// The walk's physical checks (tests/gait), with margins.
+constexpr double kMostSegmentDriftM = 0.0005, kMostPenetrationM = 0.003, kMostFloatM = 0.007,
+                 kMostSlideM = 0.0035, kLeastClearanceM = 0.007;
+
+constexpr int kWalkSteps = 16;
+
+int limits_broken(const KneeFigures& got, const KneeFigures& want, const motion::PhysicalChecks& k) {
+  int broken = 0;
+  broken += std::abs(got.stance_percent - want.stance_percent) > kStanceMarginPoints;
+  broken += std::abs(got.swing_peak_deg - want.swing_peak_deg) > kPeakMarginDeg;
+  broken += !(knee_correlation(got.knee, want.knee) >= kLeastCorrelation);
+  broken += !(k.max_segment_deviation_m < kMostSegmentDriftM);
+  broken += !(k.max_penetration_m <= kMostPenetrationM);
+  broken += !(k.max_support_float_m <= kMostFloatM);
+  broken += !(k.max_contact_slide_m <= kMostSlideM);
+  broken += !(k.min_swing_toe_clearance_m >= kLeastClearanceM);
+  return broken;
+}
+
+// The values a parameter may take: its measured value and the candidates around it, within its range.
+struct Knob {
+  const char* name;
+  double gait::Style::*member;
+  std::vector<double> candidates;
+};
+
+std::vector<Knob> knobs(const gait::Style& m) {
+  auto around = [](double measured, std::initializer_list<double> offsets, double lo, double hi) {
+    std::vector<double> v;
+    for (double d : offsets) v.push_back(std::clamp(measured + d, lo, hi));
+    return v;
+  };
+  const double share = m.knee_peak_share;
+  return {
+      // The lift's peak comes earlier in the walk's swing than the capture's knee peak (the foot still
+      // passes under the hip), by how much depends on the body and the style.
+      {"knee_peak_share", &gait::Style::knee_peak_share,
+       {share, std::max(0.1, 0.75 * share), std::max(0.1, 0.5 * share), std::max(0.1, 0.35 * share)}},
+      {"toe_clearance_m", &gait::Style::toe_clearance_m, {0.02, 0.015, 0.01}},
+      // Where the pelvis is at contact, between the trailing ball and the leading ankle.
+      {"contact_split", &gait::Style::contact_split, {0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6}},
+      // The knee the contact pose is planned with: the walk lands when the heel first reaches the ground,
+      // which with the pelvis still behind its plan is a straighter knee than planned.
+      {"lead_knee_contact_deg", &gait::Style::lead_knee_contact_deg,
+       {m.lead_knee_contact_deg, 0.0, 3.0, 6.0, 10.0, 15.0, 20.0, 25.0}},
+      {"knee_loading_deg", &gait::Style::knee_loading_deg, around(m.knee_loading_deg, {-6.0, -3.0, 3.0}, 0.0, 45.0)},
+      {"knee_midstance_deg", &gait::Style::knee_midstance_deg,
+       around(m.knee_midstance_deg, {-6.0, -3.0, 3.0}, 0.0, 30.0)},
+      {"trail_knee_contact_deg", &gait::Style::trail_knee_contact_deg,
+       around(m.trail_knee_contact_deg, {-6.0, -3.0, 3.0, 6.0}, 0.0, 40.0)},
+      {"swing_sole_toes_up_deg", &gait::Style::swing_sole_toes_up_deg, {0.0, 4.0, 8.0, 12.0}},
+      {"toe_off_knee_deg", &gait::Style::toe_off_knee_deg, around(m.toe_off_knee_deg, {-10.0, -5.0, 5.0}, 0.0, 70.0)},
+      {"heel_strike_ankle_deg", &gait::Style::heel_strike_ankle_deg, {-5.0, 0.0, 5.0, 10.0}},
+      {"toe_off_heel_rise_deg", &gait::Style::toe_off_heel_rise_deg, {25.0, 35.0, 45.0}},
+      {"heel_rise_share", &gait::Style::heel_rise_share, {0.5, 0.6, 0.7, 0.8}},
+  };
+}
+
+}  // namespace
+
+KneeFigures knee_figures(const motion::Clip& clip) {
+  const auto events = motion::events_from_contacts(clip);
+  const auto legs = motion::leg_curves(clip, events);
+  const auto metrics = motion::measure_gait(clip, events);
+  KneeFigures f;
+  for (std::size_t k = 0; k < f.knee.size(); ++k) f.knee[k] = 0.5 * (legs[0].knee[k] + legs[1].knee[k]);
+  f.stance_percent = 50.0 * (metrics.stance_fraction[0] + metrics.stance_fraction[1]);
+  f.swing_peak_deg = 0.5 * (metrics.swing_knee_peak_deg[0] + metrics.swing_knee_peak_deg[1]);
+  return f;
+}
+
+double knee_rmse(const motion::CycleCurve& a, const motion::CycleCurve& b) {
+  double sum = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) sum += (a[k] - b[k]) * (a[k] - b[k]);
+  return std::sqrt(sum / static_cast<double>(a.size()));
+}
+
+double knee_correlation(const motion::CycleCurve& a, const motion::CycleCurve& b) {
+  double ma = 0.0, mb = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) ma += a[k], mb += b[k];
+  ma /= static_cast<double>(a.size());
+  mb /= static_cast<double>(b.size());
+  double ab = 0.0, aa = 0.0, bb = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    ab += (a[k] - ma) * (b[k] - mb);
+    aa += (a[k] - ma) * (a[k] - ma);
+    bb += (b[k] - mb) * (b[k] - mb);
+  }
+  return ab / std::sqrt(aa * bb);
+}
+
+WalkScore score_style(const std::array<fuzzy::Engine, gait::kControllerCount>& engines, const gait::Style& style,
+                      const motion::Clip& capture, const KneeFigures& target) {
+  constexpr double kNoWalk = 1e3;
+  const WalkScore unusable{kNoWalk, 100};
+  auto set = gait::ControllerSet::build(engines, style, "trained set");
+  if (!set) return unusable;
+  static const auto flat = world::Terrain::build(world::parse_terrain_spec("flat").value());
+  if (!flat) return unusable;
+  WalkScore score;
+  const std::array<body::SegmentLengths, 2> bodies{capture.body, body::from_height(1.75)};
+  for (const auto& b : bodies) {
+    gait::WalkSettings settings;
+    settings.body = b;
+    auto gait = gait::Gait::build(settings, *flat, *set);
+    if (!gait) return unusable;
+    const auto walk = gait::simulate_walk(*gait, {kWalkSteps, 60.0, {}});
+    const auto got = knee_figures(walk.clip);
+    const motion::TerrainPolyline ground(flat->vertices_between(walk.min_x - 0.5, walk.max_x + 0.5));
+    const auto checks = motion::check_physics(walk.clip, ground);
+    const double rmse = knee_rmse(got.knee, target.knee);
+    if (!std::isfinite(rmse)) return unusable;
+    score.rmse_deg += rmse / static_cast<double>(bodies.size());
+    score.broken_limits += limits_broken(got, target, checks);
+  }
+  return score;
+}
+
+Calibrated calibrate_style(const std::array<fuzzy::Engine, gait::kControllerCount>& engines,
+                            const gait::Style& measured, const motion::Clip& capture, std::ostream& report) {
+  const auto target = knee_figures(capture);
+  gait::Style best = measured;
+  WalkScore best_score = score_style(engines, best, capture, target);
+  const WalkScore first = best_score;
+  constexpr int kRounds = 2;
+  for (int round = 0; round < kRounds; ++round) {
+    for (const auto& knob : knobs(measured)) {
+      const gait::Style start = best;
+      for (double value : knob.candidates) {
+        if (value == start.*(knob.member)) continue;
+        gait::Style candidate = start;
+        candidate.*(knob.member) = value;
+        const auto score = score_style(engines, candidate, capture, target);
+        if (score.better_than(best_score)) {
+          best_score = score;
+          best = candidate;
+        }
+      }
+    }
+  }
+  report << "walk calibration: knee curve RMSE " << first.rmse_deg << " -> " << best_score.rmse_deg
+         << " deg against the capture's (mean of its body and 1.75 m), limits broken " << first.broken_limits
+         << " -> " << best_score.broken_limits << ";";
+  for (const auto& knob : knobs(measured)) report << " " << knob.name << " " << best.*(knob.member);
+  report << "\n";
+  return {best, best_score};
+}
+
+}  // namespace fuzzygait::cli
