@@ -9,5 +9,6 @@ set_source_files_properties(sugeno_path.cpp PROPERTIES COMPILE_OPTIONS "-fno-tra
 # The Takagi-Sugeno path over blocks of rows: loops over the rows of a block, vectorized (and cloned for
 # AVX-512 and AVX2) only without trapping comparisons and errno-setting square roots; without contraction
 # into FMA, so that every clone rounds as the single-row path does (the same bits); lane copies stay vector moves.
+# Its vector types (GCC vector extensions) never cross a function boundary: -Wno-psabi.
 set_source_files_properties(sugeno_rows.cpp PROPERTIES COMPILE_OPTIONS
-                            "-fno-trapping-math;-fno-math-errno;-ffp-contract=off;-fno-tree-loop-distribute-patterns")
+                            "-fno-trapping-math;-fno-math-errno;-ffp-contract=off;-fno-tree-loop-distribute-patterns;-Wno-psabi")

@@ -115,6 +115,7 @@ bool add_conclusions(const ControllerData& d, std::uint32_t o, const std::vector
         kind = Consequent::Function;
         index = term.program;
         output.constants_only = false;
+        output.has_functions = true;
         plan.has_functions = true;
       } else {
         return false;  // other shapes (membership of the degree, Tsukamoto's inverse): the general path

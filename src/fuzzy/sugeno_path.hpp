@@ -45,6 +45,7 @@ struct SugenoPlan {
     // degrees are read in a row, without the rule indices.
     bool consecutive = false;
     std::uint32_t first_rule = 0;
+    bool has_functions = false;  // some conclusion is a Function term
   };
   struct Linear {
     std::uint32_t first_coefficient = 0, coefficient_count = 0;  // per input, then the constant

@@ -14,6 +14,9 @@
 
 // The block's loops: compiled for AVX-512, AVX2 and plain x86-64, chosen at load time.
 #define FUZZYGAIT_LANE_LOOPS [[gnu::target_clones("avx512f", "avx2", "default")]]
+// Everything the block calls must be inlined into it: a function left out of line is compiled for plain
+// x86-64 only, whichever clone calls it (lambdas included).
+#define FUZZYGAIT_LAMBDA_INLINE __attribute__((always_inline))
 
 // glibc's vector sine (libmvec, within 4 ulp of sin): 8 lanes with AVX-512, 4 with AVX2.
 #pragma GCC diagnostic push
@@ -56,7 +59,8 @@ struct Layout {
   std::size_t gated = 0;   // rules' gated degrees, then hedged conclusions'
   std::size_t linear = 0;  // Linear consequents' values
   std::size_t stack = 0;   // Function programs' stack
-  std::size_t sums = 0;    // 8 partial sums (constants), then the weighted sum, the weights, fired
+  std::size_t sums = 0;    // 8 partial sums (constants), then the weighted sum, the weights, and the
+                           // greatest gated degree of the output's rules (> 0: some fired)
   std::size_t result = 0;  // an output's result, a consequent's value
   std::size_t total = 0;
 };
@@ -93,12 +97,49 @@ FUZZYGAIT_HOT_INLINE double bound(double x, double minimum, double maximum) {
   return ops::is_gt(x, maximum) ? maximum : (ops::is_lt(x, minimum) ? minimum : x);
 }
 
+// Row-major values to a column and back; strides known at compile time for the usual few inputs and outputs,
+// so that the compiler can use vector loads and shuffles.
+template <std::size_t Stride>
+FUZZYGAIT_HOT_INLINE void gather(const double* __restrict from, std::size_t stride, std::size_t n, double* __restrict to) {
+  const std::size_t step = Stride > 0 ? Stride : stride;
+  if (n == K) {
+    for (std::size_t r = 0; r < K; ++r) to[r] = from[r * step];
+  } else {
+    for (std::size_t r = 0; r < n; ++r) to[r] = from[r * step];
+  }
+}
+FUZZYGAIT_HOT_INLINE void gather_column(const double* from, std::size_t stride, std::size_t n, double* to) {
+  switch (stride) {
+    case 1: return gather<1>(from, stride, n, to);
+    case 2: return gather<2>(from, stride, n, to);
+    case 3: return gather<3>(from, stride, n, to);
+    default: return gather<0>(from, stride, n, to);
+  }
+}
+template <std::size_t Stride>
+FUZZYGAIT_HOT_INLINE void scatter(const double* __restrict from, std::size_t stride, std::size_t n, double* __restrict to) {
+  const std::size_t step = Stride > 0 ? Stride : stride;
+  if (n == K) {
+    for (std::size_t r = 0; r < K; ++r) to[r * step] = from[r];
+  } else {
+    for (std::size_t r = 0; r < n; ++r) to[r * step] = from[r];
+  }
+}
+FUZZYGAIT_HOT_INLINE void scatter_column(const double* from, std::size_t stride, std::size_t n, double* to) {
+  switch (stride) {
+    case 1: return scatter<1>(from, stride, n, to);
+    case 2: return scatter<2>(from, stride, n, to);
+    case 3: return scatter<3>(from, stride, n, to);
+    default: return scatter<0>(from, stride, n, to);
+  }
+}
+
 // Each input's column of the block (rows past the end: 0), bounded where the input locks its range.
 FUZZYGAIT_HOT_INLINE void load_inputs(const FastPlan& plan, const double* inputs, std::size_t n, double* x) {
   const std::size_t count = plan.inputs.size();
   for (std::size_t i = 0; i < count; ++i) {
     double* __restrict column = x + i * K;
-    for (std::size_t r = 0; r < n; ++r) column[r] = inputs[r * count + i];
+    gather_column(inputs + i, count, n, column);
     for (std::size_t r = n; r < K; ++r) column[r] = 0.0;
     const FastPlan::Input& input = plan.inputs[i];
     if (!input.lock_range) continue;
@@ -137,7 +178,7 @@ FUZZYGAIT_HOT_INLINE void term_lanes(const FastPlan::Term& term, const double* _
 
 // Each hedge's loop written out: with the hedge a variable inside the loop, GCC keeps a jump table per row.
 FUZZYGAIT_HOT_INLINE void hedge_lanes(Hedge h, double* __restrict v) {
-  const auto each = [v](auto f) {
+  const auto each = [v](auto f) FUZZYGAIT_LAMBDA_INLINE {
     for (std::size_t l = 0; l < K; ++l) v[l] = f(v[l]);
   };
   switch (h) {
@@ -148,6 +189,22 @@ FUZZYGAIT_HOT_INLINE void hedge_lanes(Hedge h, double* __restrict v) {
     case Hedge::Very: return each([](double x) { return hedge(Hedge::Very, x); });
     case Hedge::Extremely: return each([](double x) { return hedge(Hedge::Extremely, x); });
   }
+}
+
+// Whether no membership of the block can be NaN: every input a number in every row, every term one that
+// gives a number for a number (FastPlan::Input::nan_free), and no derived proposition through a square
+// root (somewhat, seldom: NaN below 0, as a negative height gives).
+FUZZYGAIT_HOT_INLINE bool block_numbers(const FastPlan& plan, const double* x) {
+  for (const FastPlan::Input& input : plan.inputs)
+    if (!input.nan_free) return false;
+  for (const Hedge h : plan.hedges)
+    if (h == Hedge::Somewhat || h == Hedge::Seldom) return false;
+  long nan_count = 0;  // an integer sum: a reduction the compiler vectorizes
+  for (std::size_t i = 0; i < plan.inputs.size(); ++i) {
+    const double* __restrict column = x + i * K;
+    for (std::size_t l = 0; l < K; ++l) nan_count += column[l] != column[l] ? 1 : 0;
+  }
+  return nan_count == 0;
 }
 
 FUZZYGAIT_HOT_INLINE void memberships(const FastPlan& plan, const double* x, double* mu) {
@@ -168,19 +225,17 @@ FUZZYGAIT_HOT_INLINE void memberships(const FastPlan& plan, const double* x, dou
   }
 }
 
-// One run's rules: w * (mu op mu op ...), gated at fuzzylite's activation threshold (a weight of 1 multiplies
-// exactly, so unit weights need no loop of their own). ops::min and max throughout: for numbers they are
-// `<` and `>`, which evaluate_sugeno uses only when no membership is NaN.
-template <class Norm>
+// One run's rules: w * (mu op mu op ...), gated at fuzzylite's activation threshold.
+template <bool UnitWeights, class Norm>
 FUZZYGAIT_HOT_INLINE void run_lanes(const SugenoPlan::Run& run, const SugenoPlan& plan, const double* mu, double* gated,
                                     Norm norm) {
   const std::uint32_t* operand = plan.antecedents.operands.data() + run.first_operand;
   const std::uint32_t arity = run.arity;
   for (std::uint32_t r = run.first_rule; r < run.first_rule + run.rule_count; ++r, operand += arity) {
     double* __restrict out = gated + r * K;
-    const double w = run.unit_weights ? 1.0 : plan.weights[r];
-    const auto finish = [w](double degree) {
-      const double weighted = w * degree;
+    const double w = UnitWeights ? 1.0 : plan.weights[r];
+    const auto finish = [w](double degree) FUZZYGAIT_LAMBDA_INLINE {
+      const double weighted = UnitWeights ? degree : w * degree;
       return weighted >= ops::kEpsilon ? weighted : 0.0;
     };
     const double* __restrict m0 = mu + operand[0] * K;
@@ -233,13 +288,35 @@ FUZZYGAIT_HOT_INLINE void with_s_norm(SNorm s, Run run) {
   }
 }
 
-FUZZYGAIT_HOT_INLINE void degrees(const SugenoPlan& plan, const double* mu, double* gated) {
+// `numbers`: no membership in the block is NaN; then Minimum and Maximum need not ignore NaN operands
+// (ops::min and max are `<` and `>` for numbers, as evaluate_sugeno takes them then).
+FUZZYGAIT_HOT_INLINE void degrees(const SugenoPlan& plan, const double* mu, bool numbers, double* gated) {
   for (const SugenoPlan::Run& run : plan.runs) {
-    const auto lanes = [&](auto norm) { run_lanes(run, plan, mu, gated, norm); };
+    const auto lanes = [&](auto norm) FUZZYGAIT_LAMBDA_INLINE {
+      if (run.unit_weights) {
+        run_lanes<true>(run, plan, mu, gated, norm);
+      } else {
+        run_lanes<false>(run, plan, mu, gated, norm);
+      }
+    };
     switch (run.kernel) {
       case Kernel::Single: lanes([](double a, double) { return a; }); break;
-      case Kernel::AndMinimum: case Kernel::AndProduct: case Kernel::AndOther: with_t_norm(run.conjunction, lanes); break;
-      case Kernel::OrMaximum: case Kernel::OrAlgebraicSum: case Kernel::OrOther: with_s_norm(run.disjunction, lanes); break;
+      case Kernel::AndMinimum:
+        if (numbers) {
+          lanes([](double a, double b) { return a < b ? a : b; });
+        } else {
+          lanes([](double a, double b) { return ops::min(a, b); });
+        }
+        break;
+      case Kernel::OrMaximum:
+        if (numbers) {
+          lanes([](double a, double b) { return a > b ? a : b; });
+        } else {
+          lanes([](double a, double b) { return ops::max(a, b); });
+        }
+        break;
+      case Kernel::AndProduct: case Kernel::AndOther: with_t_norm(run.conjunction, lanes); break;
+      case Kernel::OrAlgebraicSum: case Kernel::OrOther: with_s_norm(run.disjunction, lanes); break;
     }
   }
   // Hedged conclusions: the rule's degree modified in place, conclusion after conclusion.
@@ -324,31 +401,82 @@ FUZZYGAIT_HOT_INLINE const double* program_lanes(const expression::Program& prog
   return result;
 }
 
-// Finite constants: constant_sums' four partial sums (conclusion c into partial c % 4), lane by lane.
+// The output sums chunk by chunk of 8 rows, every conclusion's terms added into vector registers (GCC vector
+// extensions: one AVX-512 register, two AVX2 or four SSE2 ones, per chunk) instead of into lane arrays in
+// memory, which would be loaded and stored again for every conclusion.
+using Chunk = double __attribute__((vector_size(64)));
+using ChunkMask = long __attribute__((vector_size(64)));
+constexpr std::size_t kChunk = 8;
+FUZZYGAIT_HOT_INLINE Chunk load_chunk(const double* p) {
+  Chunk v;
+  __builtin_memcpy(&v, p, sizeof v);
+  return v;
+}
+FUZZYGAIT_HOT_INLINE void store_chunk(double* p, Chunk v) { __builtin_memcpy(p, &v, sizeof v); }
+FUZZYGAIT_HOT_INLINE Chunk splat(double x) { return Chunk{} + x; }
+FUZZYGAIT_HOT_INLINE Chunk select(ChunkMask on, Chunk a, Chunk b) { return on ? a : b; }
+
+// Finite constants: constant_sums' four partial sums (conclusion c into partial c % 4), its additions in
+// its order.
 FUZZYGAIT_HOT_INLINE void constant_sums(const SugenoPlan& plan, const SugenoPlan::Output& output, const double* gated,
-                                        double* sums, double* __restrict weighted, double* __restrict weights,
+                                        double* __restrict weighted, double* __restrict weights,
                                         double* __restrict fired) {
   const std::uint32_t n = output.conclusion_count;
-  for (std::uint32_t c = n; c < 4; ++c) {  // partial sums no conclusion adds to
-    fill_lanes(sums + c * K, 0.0);
-    fill_lanes(sums + (4 + c) * K, 0.0);
-  }
-  for (std::uint32_t c = 0; c < n; ++c) {
-    const std::uint32_t at = output.first_conclusion + c;
-    const double* __restrict g = gated + plan.conclusion_rules[at] * K;
-    const double z = plan.conclusion_values[at];
-    double* __restrict s = sums + (c % 4) * K;
-    double* __restrict w = sums + (4 + c % 4) * K;
-    if (c < 4) {  // the first term of each partial sum, added to 0 as in evaluate_sugeno (0 + -0 is +0)
-      for (std::size_t l = 0; l < K; ++l) s[l] = 0.0 + g[l] * z, w[l] = 0.0 + g[l];
-    } else {
-      for (std::size_t l = 0; l < K; ++l) s[l] += g[l] * z, w[l] += g[l];
+  const std::uint32_t* rule = plan.conclusion_rules.data() + output.first_conclusion;
+  const double* z = plan.conclusion_values.data() + output.first_conclusion;
+  for (std::size_t j = 0; j < K; j += kChunk) {
+    const double* g = gated + j;
+    Chunk s0{}, s1{}, s2{}, s3{}, w0{}, w1{}, w2{}, w3{};
+    std::uint32_t c = 0;
+    for (; c + 4 <= n; c += 4) {
+      const Chunk g0 = load_chunk(g + rule[c] * K), g1 = load_chunk(g + rule[c + 1] * K);
+      const Chunk g2 = load_chunk(g + rule[c + 2] * K), g3 = load_chunk(g + rule[c + 3] * K);
+      s0 += g0 * z[c], s1 += g1 * z[c + 1], s2 += g2 * z[c + 2], s3 += g3 * z[c + 3];
+      w0 += g0, w1 += g1, w2 += g2, w3 += g3;
     }
+    switch (n - c) {
+      case 3: { const Chunk g2 = load_chunk(g + rule[c + 2] * K); s2 += g2 * z[c + 2], w2 += g2; } [[fallthrough]];
+      case 2: { const Chunk g1 = load_chunk(g + rule[c + 1] * K); s1 += g1 * z[c + 1], w1 += g1; } [[fallthrough]];
+      case 1: { const Chunk g0 = load_chunk(g + rule[c] * K); s0 += g0 * z[c], w0 += g0; } break;
+      default: break;
+    }
+    const Chunk total = (w0 + w1) + (w2 + w3);
+    store_chunk(weighted + j, (s0 + s1) + (s2 + s3));
+    store_chunk(weights + j, total);
+    store_chunk(fired + j, select(total > 0.0, splat(1.0), Chunk{}));
   }
-  for (std::size_t l = 0; l < K; ++l) {
-    weighted[l] = (sums[l] + sums[K + l]) + (sums[2 * K + l] + sums[3 * K + l]);
-    weights[l] = (sums[4 * K + l] + sums[5 * K + l]) + (sums[6 * K + l] + sums[7 * K + l]);
-    fired[l] = weights[l] > 0.0 ? 1.0 : 0.0;
+}
+
+// Constant and Linear consequents (no Function), hedged conclusions, non-finite constants: a conclusion adds
+// w * z and w where its rule fired, and exactly nothing elsewhere; a Linear value computed where it is used,
+// as linear_values computes it (0 + each coefficient times its input, then the constant).
+FUZZYGAIT_HOT_INLINE void plain_sums(const SugenoPlan& plan, const SugenoPlan::Output& output, const double* gated,
+                                     const double* x, double* __restrict weighted, double* __restrict weights,
+                                     double* __restrict fired) {
+  const std::uint32_t first = output.first_conclusion, end = first + output.conclusion_count;
+  for (std::size_t j = 0; j < K; j += kChunk) {
+    Chunk sum{}, total{}, most{};
+    for (std::uint32_t c = first; c < end; ++c) {
+      const Chunk g = load_chunk(gated + plan.conclusion_rules[c] * K + j);
+      const Chunk w = load_chunk(gated + plan.conclusion_degrees[c] * K + j);
+      Chunk z;
+      if (plan.conclusion_kinds[c] == Consequent::Linear) {
+        const SugenoPlan::Linear& linear = plan.linears[plan.conclusion_index[c]];
+        const double* p = plan.coefficients.data() + linear.first_coefficient;
+        z = Chunk{};
+        for (std::uint32_t i = 0; i + 1 < linear.coefficient_count; ++i) z += p[i] * load_chunk(x + i * K + j);
+        z = z + p[linear.coefficient_count - 1];
+      } else {
+        z = splat(plan.conclusion_values[c]);
+      }
+      const ChunkMask on = g > 0.0;
+      sum += select(on, w * z, Chunk{});
+      total += select(on, w, Chunk{});
+      most = select(most > g, most, g);
+    }
+    store_chunk(weighted + j, sum);
+    store_chunk(weights + j, total);
+    store_chunk(fired + j, most);
   }
 }
 
@@ -376,7 +504,7 @@ FUZZYGAIT_HOT_INLINE void mixed_sums(const SugenoPlan& plan, const SugenoPlan::O
           const double degree = w[l], product = degree * constant;  // read unconditionally: no masked loads
           weighted[l] += on ? product : 0.0;
           weights[l] += on ? degree : 0.0;
-          fired[l] += on ? 1.0 : 0.0;
+          fired[l] = fired[l] > g[l] ? fired[l] : g[l];
         }
         continue;
       }
@@ -391,7 +519,7 @@ FUZZYGAIT_HOT_INLINE void mixed_sums(const SugenoPlan& plan, const SugenoPlan::O
       const double degree = w[l], product = degree * z[l];
       weighted[l] += on ? product : 0.0;
       weights[l] += on ? degree : 0.0;
-      fired[l] += on ? 1.0 : 0.0;
+      fired[l] = fired[l] > g[l] ? fired[l] : g[l];
     }
   }
 }
@@ -406,25 +534,34 @@ FUZZYGAIT_HOT_INLINE void output_lanes(const SugenoPlan& plan, std::size_t o,
   double* weights = sums + 9 * K;
   double* fired = sums + 10 * K;
   if (output.constants_only) {
-    constant_sums(plan, output, lanes + layout.gated, sums, weighted, weights, fired);
+    constant_sums(plan, output, lanes + layout.gated, weighted, weights, fired);
+  } else if (!output.has_functions) {
+    plain_sums(plan, output, lanes + layout.gated, lanes + layout.slots + K, weighted, weights, fired);
   } else {
     mixed_sums(plan, output, programs, layout, lanes, weighted, weights, fired);
   }
   double* __restrict result = lanes + layout.result;
-  for (std::size_t r = 0; r < n; ++r) result[r] = outputs[r * output_count + o];  // the previous values
-  for (std::size_t r = n; r < K; ++r) result[r] = kNaN;
-  const bool weighted_sum = output.weighted_sum, lock_previous = output.lock_previous;
+  const bool weighted_sum = output.weighted_sum;
   const double default_value = output.default_value;
-  for (std::size_t l = 0; l < K; ++l) {
-    const double quotient = weighted_sum ? weighted[l] : weighted[l] / weights[l];
-    const double unfired = lock_previous && std::isfinite(result[l]) ? result[l] : default_value;
-    result[l] = fired[l] > 0.0 ? quotient : unfired;
+  if (output.lock_previous) {  // unfired rows keep a finite previous value
+    gather_column(outputs + o, output_count, n, result);
+    for (std::size_t r = n; r < K; ++r) result[r] = kNaN;
+    for (std::size_t l = 0; l < K; ++l) {
+      const double quotient = weighted_sum ? weighted[l] : weighted[l] / weights[l];
+      const double unfired = std::isfinite(result[l]) ? result[l] : default_value;
+      result[l] = fired[l] > 0.0 ? quotient : unfired;
+    }
+  } else {
+    for (std::size_t l = 0; l < K; ++l) {
+      const double quotient = weighted_sum ? weighted[l] : weighted[l] / weights[l];
+      result[l] = fired[l] > 0.0 ? quotient : default_value;
+    }
   }
   if (output.lock_range) {
     const double minimum = output.minimum, maximum = output.maximum;
     for (std::size_t l = 0; l < K; ++l) result[l] = bound(result[l], minimum, maximum);
   }
-  for (std::size_t r = 0; r < n; ++r) outputs[r * output_count + o] = result[r];
+  scatter_column(result, output_count, n, outputs + o);
   if (plan.has_functions) {
     double* slot = lanes + layout.slots + (1 + plan.antecedents.inputs.size() + o) * K;
     copy_lanes(result, slot);
@@ -444,12 +581,12 @@ FUZZYGAIT_LANE_LOOPS void evaluate_sugeno_block(const SugenoPlan& plan, std::spa
   double* x = lanes + layout.slots + K;  // the inputs' slots
   load_inputs(plan.antecedents, inputs, n, x);
   memberships(plan.antecedents, x, lanes + layout.mu);
-  degrees(plan, lanes + layout.mu, lanes + layout.gated);
-  linear_lanes(plan, x, lanes + layout.linear);
+  degrees(plan, lanes + layout.mu, block_numbers(plan.antecedents, x), lanes + layout.gated);
+  if (plan.has_functions) linear_lanes(plan, x, lanes + layout.linear);  // for mixed_sums
   if (plan.has_functions) {  // outputs not yet computed read their previous values
     for (std::size_t o = 0; o < output_count; ++o) {
       double* slot = x + (input_count + o) * K;
-      for (std::size_t r = 0; r < n; ++r) slot[r] = outputs[r * output_count + o];
+      gather_column(outputs + o, output_count, n, slot);
       for (std::size_t r = n; r < K; ++r) slot[r] = kNaN;
     }
   }
