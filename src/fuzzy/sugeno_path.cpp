@@ -99,6 +99,7 @@ bool add_conclusions(const ControllerData& d, std::uint32_t o, const std::vector
       if (conclusion.output != o) continue;
       const std::uint32_t slot = slot_of[c] != ~0u ? slot_of[c] : r;
       output.constants_only = output.constants_only && slot == r;
+      output.hedged = output.hedged || slot != r;
       const CompiledTerm& term = d.terms[compiled.first_term + conclusion.term];
       Consequent kind = Consequent::Constant;
       double value = 0.0;

@@ -46,6 +46,7 @@ struct SugenoPlan {
     bool consecutive = false;
     std::uint32_t first_rule = 0;
     bool has_functions = false;  // some conclusion is a Function term
+    bool hedged = false;         // some conclusion has consequent hedges (its own degree slot)
   };
   struct Linear {
     std::uint32_t first_coefficient = 0, coefficient_count = 0;  // per input, then the constant

@@ -148,6 +148,15 @@ FUZZYGAIT_HOT_INLINE void load_inputs(const FastPlan& plan, const double* inputs
   }
 }
 
+// fast::triangle with one difference fewer: shapes::eq(x, b) tests |x - b|, which is exactly |b - x|, the
+// difference shapes::lt(x, b) tests.
+FUZZYGAIT_HOT_INLINE double triangle(double x, double a, double b, double c, double rise_k, double fall_k) {
+  const double xa = x - a, cx = c - x, bx = b - x;
+  double v = bx >= ops::kEpsilon ? xa * rise_k : cx * fall_k;
+  v = std::abs(bx) < ops::kEpsilon ? 1.0 : v;
+  return std::min(xa, cx) <= -ops::kEpsilon ? 0.0 : v;
+}
+
 // One term's memberships over the block; NaN for NaN, as evaluate_sugeno sets them per input (triangles and
 // ramps give NaN for NaN by themselves: every select then picks a difference with NaN; trapezoids do not).
 FUZZYGAIT_HOT_INLINE void term_lanes(const FastPlan::Term& term, const double* __restrict x, double* __restrict out) {
@@ -156,8 +165,11 @@ FUZZYGAIT_HOT_INLINE void term_lanes(const FastPlan::Term& term, const double* _
   using fast::Ternary;
   switch (term.shape) {
     case FastPlan::Shape::Triangle:
-      for (std::size_t l = 0; l < K; ++l)
-        out[l] = h * fast::triangle<Ternary>(x[l], p0, p1, p2, rise, fall);
+      if (h == 1.0) {  // a product by 1 changes nothing
+        for (std::size_t l = 0; l < K; ++l) out[l] = triangle(x[l], p0, p1, p2, rise, fall);
+      } else {
+        for (std::size_t l = 0; l < K; ++l) out[l] = h * triangle(x[l], p0, p1, p2, rise, fall);
+      }
       return;
     case FastPlan::Shape::RampUp:
       for (std::size_t l = 0; l < K; ++l) out[l] = h * fast::ramp_up<Ternary>(x[l], p0, p1, rise);
@@ -449,34 +461,58 @@ FUZZYGAIT_HOT_INLINE void constant_sums(const SugenoPlan& plan, const SugenoPlan
 
 // Constant and Linear consequents (no Function), hedged conclusions, non-finite constants: a conclusion adds
 // w * z and w where its rule fired, and exactly nothing elsewhere; a Linear value computed where it is used,
-// as linear_values computes it (0 + each coefficient times its input, then the constant).
+// as linear_values computes it (0 + each coefficient times its input, then the constant). Without hedges
+// w is the gated degree, +0 where the rule did not fire, so w itself adds exactly nothing there (a sum that
+// starts at +0 never becomes -0), and so does w * z for a finite constant z; some rule fired exactly where
+// the sum of the w is positive.
+template <bool Hedged>
+struct PlainSums {
+  Chunk sum{}, total{}, most{};
+
+  FUZZYGAIT_HOT_INLINE void add(const SugenoPlan& plan, std::uint32_t c, const double* gated, const double* x,
+                                std::size_t j) {
+    const Chunk g = load_chunk(gated + plan.conclusion_rules[c] * K + j);
+    const Chunk w = Hedged ? load_chunk(gated + plan.conclusion_degrees[c] * K + j) : g;
+    const ChunkMask on = g > 0.0;
+    if (plan.conclusion_kinds[c] == Consequent::Linear) {
+      const SugenoPlan::Linear& linear = plan.linears[plan.conclusion_index[c]];
+      const double* p = plan.coefficients.data() + linear.first_coefficient;
+      Chunk z{};
+      for (std::uint32_t i = 0; i + 1 < linear.coefficient_count; ++i) z += p[i] * load_chunk(x + i * K + j);
+      z = z + p[linear.coefficient_count - 1];
+      sum += select(on, w * z, Chunk{});
+    } else {
+      const double z = plan.conclusion_values[c];
+      sum += Hedged || !std::isfinite(z) ? select(on, w * z, Chunk{}) : w * z;
+    }
+    if (Hedged) {
+      total += select(on, w, Chunk{});
+      most = select(most > g, most, g);
+    } else {
+      total += w;
+    }
+  }
+  FUZZYGAIT_HOT_INLINE void store(double* weighted, double* weights, double* fired, std::size_t j) const {
+    store_chunk(weighted + j, sum);
+    store_chunk(weights + j, total);
+    store_chunk(fired + j, Hedged ? most : select(total > 0.0, splat(1.0), Chunk{}));
+  }
+};
+
+// Two chunks at a time: the conclusion's bookkeeping once for both, and two independent chains of additions.
+template <bool Hedged>
 FUZZYGAIT_HOT_INLINE void plain_sums(const SugenoPlan& plan, const SugenoPlan::Output& output, const double* gated,
                                      const double* x, double* __restrict weighted, double* __restrict weights,
                                      double* __restrict fired) {
   const std::uint32_t first = output.first_conclusion, end = first + output.conclusion_count;
-  for (std::size_t j = 0; j < K; j += kChunk) {
-    Chunk sum{}, total{}, most{};
+  for (std::size_t j = 0; j < K; j += 2 * kChunk) {
+    PlainSums<Hedged> a, b;
     for (std::uint32_t c = first; c < end; ++c) {
-      const Chunk g = load_chunk(gated + plan.conclusion_rules[c] * K + j);
-      const Chunk w = load_chunk(gated + plan.conclusion_degrees[c] * K + j);
-      Chunk z;
-      if (plan.conclusion_kinds[c] == Consequent::Linear) {
-        const SugenoPlan::Linear& linear = plan.linears[plan.conclusion_index[c]];
-        const double* p = plan.coefficients.data() + linear.first_coefficient;
-        z = Chunk{};
-        for (std::uint32_t i = 0; i + 1 < linear.coefficient_count; ++i) z += p[i] * load_chunk(x + i * K + j);
-        z = z + p[linear.coefficient_count - 1];
-      } else {
-        z = splat(plan.conclusion_values[c]);
-      }
-      const ChunkMask on = g > 0.0;
-      sum += select(on, w * z, Chunk{});
-      total += select(on, w, Chunk{});
-      most = select(most > g, most, g);
+      a.add(plan, c, gated, x, j);
+      b.add(plan, c, gated, x, j + kChunk);
     }
-    store_chunk(weighted + j, sum);
-    store_chunk(weights + j, total);
-    store_chunk(fired + j, most);
+    a.store(weighted, weights, fired, j);
+    b.store(weighted, weights, fired, j + kChunk);
   }
 }
 
@@ -535,8 +571,10 @@ FUZZYGAIT_HOT_INLINE void output_lanes(const SugenoPlan& plan, std::size_t o,
   double* fired = sums + 10 * K;
   if (output.constants_only) {
     constant_sums(plan, output, lanes + layout.gated, weighted, weights, fired);
+  } else if (!output.has_functions && output.hedged) {
+    plain_sums<true>(plan, output, lanes + layout.gated, lanes + layout.slots + K, weighted, weights, fired);
   } else if (!output.has_functions) {
-    plain_sums(plan, output, lanes + layout.gated, lanes + layout.slots + K, weighted, weights, fired);
+    plain_sums<false>(plan, output, lanes + layout.gated, lanes + layout.slots + K, weighted, weights, fired);
   } else {
     mixed_sums(plan, output, programs, layout, lanes, weighted, weights, fired);
   }
