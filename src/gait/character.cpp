@@ -138,6 +138,9 @@ void Gait::plan_step(CharacterState& s) const noexcept {
   request.max_heel_rise = degrees_to_radians(style_.max_heel_rise_deg);
   request.ankle_dorsiflexion_max = limits_.max.ankle - degrees_to_radians(3.0);
   s.plan = solve_contact_pose(body_, style_, request);
+  if (s.target.point.y < ball.y - kStepEdgeM && s.plan.trail.ankle > limits_.max.ankle) {
+    plan_shorter_step_down(s, request, heel.x, ball);
+  }
 
   // Key poses of this stance: the pelvis moves on at an even pace toward where the landing needs it.
   const double T = step_period_;

@@ -102,6 +102,10 @@ Footstep plan_footstep(const world::Terrain& terrain, const body::SegmentLengths
       }
     }
     if (range.empty()) continue;
+    if (rules.stay_above_drop && i != stance_feature && features[i].y_begin < features[i - 1].y_end - kLevelTolerance &&
+        std::isfinite(best_distance)) {
+      break;  // asked to stop at the edge: the best footstep on this level is the step
+    }
     if (features[i].type == world::FeatureType::kTread && i != stance_feature) {
       // One step per tread: the first tread ahead, the foot in the middle of its usable part. On the
       // stairs it is the only choice; on the approach, only if it is nearer the requested step.

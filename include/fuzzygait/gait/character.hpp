@@ -145,6 +145,8 @@ class Gait {
   bool near_footstep(const CharacterState& s) const noexcept;
   void toe_off(CharacterState& s) const noexcept;
   void plan_step(CharacterState& s) const noexcept;
+  // step_down.cpp
+  void plan_shorter_step_down(CharacterState& s, const ContactPoseRequest& request, double heel_x, Vec2 ball) const noexcept;
   // stance.cpp
   void begin_stance_stage(CharacterState& s, int stage) const noexcept;
   void advance_stance(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept;

@@ -28,6 +28,7 @@ struct FootstepRules {
   double ball_margin_m = 0.03;   // the ball at least this far onto a tread
   double min_step_share = 0.3;   // of the requested step, except onto a tread
   double max_step_share = 1.35;
+  bool stay_above_drop = false;  // a footstep on this level (short of a drop ahead), not down onto a tread
 };
 
 // The foot lying flat on `terrain.features()[feature]`, heel at heel_x: allowed heel positions.
