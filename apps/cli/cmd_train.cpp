@@ -178,6 +178,7 @@ CaptureFacts measure(const motion::Clip& clip, gait::Style style) {
   style.knee_swing_peak_deg = std::clamp(median(peaks), 20.0, 110.0);
   style.knee_peak_share = std::clamp(median(peak_shares), 0.1, 0.6);
   style.lead_knee_contact_deg = std::clamp(median(contact), 0.0, 30.0);
+  style.heel_strike_knee_deg = style.lead_knee_contact_deg;  // the heel strikes with the capture's knee
   style.knee_loading_deg = std::clamp(median(loading), 0.0, 45.0);
   style.knee_midstance_deg = std::clamp(median(midstance), 0.0, 30.0);
   style.trail_knee_contact_deg = std::clamp(median(trailing), 0.0, 40.0);

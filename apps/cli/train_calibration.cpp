@@ -58,7 +58,12 @@ std::vector<Knob> knobs(const gait::Style& m) {
     return v;
   };
   const double share = m.knee_peak_share;
+  const double contact = m.heel_strike_knee_deg;
   return {
+      // The knee the heel strikes with: the capture's, or less (the walk's pelvis at contact may sit lower
+      // or further back than the capture's), or straight as the starting sets land.
+      {"heel_strike_knee_deg", &gait::Style::heel_strike_knee_deg,
+       {contact, 0.0, 0.25 * contact, 0.5 * contact, 0.75 * contact}},
       // The lift's peak comes earlier in the walk's swing than the capture's knee peak (the foot still
       // passes under the hip), by how much depends on the body and the style.
       {"knee_peak_share", &gait::Style::knee_peak_share,

@@ -133,7 +133,8 @@ void Gait::plan_step(CharacterState& s) const noexcept {
   const double rest = lead.pivot_kind == Pivot::kBall ? resting_pitch(ball, surface) : surface;
   request.trail_surface_angle = rest;
   request.trunk_pitch = s.trunk_target;
-  request.lead_knee = degrees_to_radians(style_.lead_knee_contact_deg);
+  // A style that lands on a flexed knee plans the contact with at least that knee (the foot can reach).
+  request.lead_knee = degrees_to_radians(std::max(style_.lead_knee_contact_deg, style_.heel_strike_knee_deg));
   request.trail_knee = degrees_to_radians(style_.trail_knee_contact_deg);
   request.max_heel_rise = degrees_to_radians(style_.max_heel_rise_deg);
   request.ankle_dorsiflexion_max = limits_.max.ankle - degrees_to_radians(3.0);

@@ -33,6 +33,7 @@ constexpr std::array kStyleKeys{
     StyleKey{"knee_midstance_deg", &Style::knee_midstance_deg, 0.0, 30.0},
     StyleKey{"knee_swing_peak_deg", &Style::knee_swing_peak_deg, 20.0, 110.0},
     StyleKey{"lead_knee_contact_deg", &Style::lead_knee_contact_deg, 0.0, 30.0},
+    StyleKey{"heel_strike_knee_deg", &Style::heel_strike_knee_deg, 0.0, 30.0},
     StyleKey{"trail_knee_contact_deg", &Style::trail_knee_contact_deg, 0.0, 40.0},
     StyleKey{"heel_strike_ankle_deg", &Style::heel_strike_ankle_deg, -20.0, 20.0},
     StyleKey{"toe_off_heel_rise_deg", &Style::toe_off_heel_rise_deg, 0.0, 60.0},

@@ -130,6 +130,16 @@ void Gait::place_swing_leg(CharacterState& s) const noexcept {
   const double progress = s.swing_value[kSwingProgress];
   Vec2 ankle = swing_path(s, progress);
   ankle.y += s.swing_value[kSwingLift];
+  if (style_.heel_strike_knee_deg > 0.0 && progress > 0.5 && s.step_time_s <= step_period_) {
+    // Terminal swing in a style that lands on a flexed knee: the knee unfolds no further than that, the
+    // foot on the hip's line to its way (a little short of it) until the pelvis comes close enough.
+    const double knee = degrees_to_radians(style_.heel_strike_knee_deg);
+    const double span = std::sqrt(body_.thigh_m * body_.thigh_m + body_.shank_m * body_.shank_m +
+                                  2.0 * body_.thigh_m * body_.shank_m * std::cos(knee));
+    const Vec2 reach = ankle - s.hip;
+    const double distance = std::sqrt(dot(reach, reach));
+    if (distance > span) ankle = s.hip + reach * (span / distance);
+  }
   auto angles = body::solve_leg_ik(body_, s.hip, s.trunk_pitch, ankle, 0.0, leg.angles.ball).angles;
   angles.ankle = s.swing_value[kSwingAnkle];
   leg.angles = body::clamp_to_limits(angles, limits_);

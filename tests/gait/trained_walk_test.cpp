@@ -161,8 +161,8 @@ TEST_P(TrainedWalk, KneeCurveFollowsTheCapture) {
 }
 
 INSTANTIATE_TEST_SUITE_P(LevelCaptures, TrainedWalk,
-                         ::testing::Values(Clip{"snu_walk_normal.bvh", 6.2}, Clip{"cmu_02_01_walk.bvh", 7.5},
-                                           Clip{"snu_walk_slow.bvh", 6.3}, Clip{"snu_walk_fast.bvh", 7.9}),
+                         ::testing::Values(Clip{"snu_walk_normal.bvh", 6.0}, Clip{"cmu_02_01_walk.bvh", 4.5},
+                                           Clip{"snu_walk_slow.bvh", 6.2}, Clip{"snu_walk_fast.bvh", 6.6}),
                          [](const ::testing::TestParamInfo<Clip>& clip) {
                            return fs::path(clip.param.file).stem().string();
                          });

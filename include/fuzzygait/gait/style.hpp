@@ -29,6 +29,8 @@ struct Style {
   double knee_midstance_deg = 5.0;       // mid stance
   double knee_swing_peak_deg = 62.0;     // initial swing, before knee_lift scales it
   double lead_knee_contact_deg = 3.0;    // terminal swing / initial contact
+  double heel_strike_knee_deg = 0.0;     // terminal swing: the knee unfolds no further, so the heel strikes
+                                         // with it flexed (0: the knee straightens as the foot reaches)
   double trail_knee_contact_deg = 12.0;  // the trailing knee when the other foot strikes
   double heel_strike_ankle_deg = 0.0;    // ankle at initial contact
   double toe_off_heel_rise_deg = 35.0;   // sole against the surface when the trailing foot leaves

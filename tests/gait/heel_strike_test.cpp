@@ -1,0 +1,111 @@
+// Heel strike on a flexed knee: with the style's heel_strike_knee_deg the swing knee unfolds no further in
+// terminal swing and the heel strikes with it flexed (the captures land at 10-20 deg); with 0, the starting
+// sets' value, the knee straightens as the foot reaches and the walk is the one it always was.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+#include "fuzzygait/motion/physical_checks.hpp"
+#include "fuzzygait/motion/terrain_csv.hpp"
+#include "support/paths.hpp"
+#include "walk_support.hpp"
+
+namespace fuzzygait::gait::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The default controllers with an extra style.json text.
+Result<ControllerSet> default_with_style(const std::string& name, const std::string& style) {
+  const auto dir = fs::temp_directory_path() / ("fuzzygait_heel_strike_" + std::to_string(::getpid()) + "_" + name);
+  fs::create_directories(dir);
+  for (const auto& entry : fs::directory_iterator(fuzzygait::testing::source_dir() / "data/controllers/default")) {
+    fs::copy_file(entry.path(), dir / entry.path().filename(), fs::copy_options::overwrite_existing);
+  }
+  std::ofstream(dir / "style.json") << style;
+  auto set = ControllerSet::load(dir);
+  fs::remove_all(dir);
+  return set;
+}
+
+struct Landing {
+  double knee_at_strike = 0.0;     // median over heel strikes, first frame in contact
+  double least_late_swing = 90.0;  // smallest knee over the second half of every swing
+};
+
+Landing landings(const motion::Clip& clip) {
+  Landing l;
+  std::vector<double> strikes;
+  for (std::size_t side = 0; side < 2; ++side) {
+    std::size_t off = 0;
+    for (std::size_t f = 1; f < clip.frames.size(); ++f) {
+      const bool was = clip.frames[f - 1].legs[side].contact, is = clip.frames[f].legs[side].contact;
+      if (was && !is) off = f;
+      if (!was && is && off > 0) {
+        strikes.push_back(clip.frames[f].legs[side].knee_deg);
+        for (std::size_t g = off + (f - off) / 2; g < f; ++g)
+          l.least_late_swing = std::min(l.least_late_swing, clip.frames[g].legs[side].knee_deg);
+      }
+    }
+  }
+  std::sort(strikes.begin(), strikes.end());
+  l.knee_at_strike = strikes.empty() ? 0.0 : strikes[strikes.size() / 2];
+  return l;
+}
+
+WalkResult walk_with(const ControllerSet& set, const world::Terrain& terrain) {
+  WalkSettings settings;
+  settings.body = body::from_height(1.75);
+  auto gait = Gait::build(settings, terrain, set);
+  EXPECT_TRUE(gait.ok());
+  return simulate_walk(*gait, {12, 240.0, {}});
+}
+
+TEST(HeelStrike, TheKneeStaysFlexedIntoContactWhenTheStyleAsks) {
+  auto straight = default_with_style("straight", "{}");
+  auto flexed = default_with_style("flexed", "{ \"heel_strike_knee_deg\": 15 }");
+  ASSERT_TRUE(straight.ok() && flexed.ok());
+  auto terrain = world::Terrain::build(spec("flat"));
+  ASSERT_TRUE(terrain.ok());
+  const auto a = walk_with(*straight, *terrain), b = walk_with(*flexed, *terrain);
+  const auto la = landings(a.clip), lb = landings(b.clip);
+  std::printf("knee at heel strike: %.1f deg straight, %.1f deg with heel_strike_knee_deg 15 (late swing >= %.1f)\n",
+              la.knee_at_strike, lb.knee_at_strike, lb.least_late_swing);
+  EXPECT_LT(la.knee_at_strike, 6.0);
+  EXPECT_GT(lb.knee_at_strike, 12.0);
+  EXPECT_GT(lb.least_late_swing, 14.5);
+
+  // Still a clean walk at the same pace.
+  EXPECT_EQ(a.steps_taken, b.steps_taken);
+  auto clip = b.clip;
+  clip.body = body::from_height(1.75);
+  const auto checks = motion::check_physics(clip, motion::TerrainPolyline(terrain->vertices_between(b.min_x - 0.5, b.max_x + 0.5)));
+  EXPECT_LE(checks.max_contact_slide_m, 0.005);
+  EXPECT_LE(checks.max_penetration_m, 0.001);
+  EXPECT_LE(checks.max_support_float_m, 0.010);
+  EXPECT_GE(checks.min_swing_toe_clearance_m, 0.005);
+}
+
+TEST(HeelStrike, ZeroIsTheWalkAsItWas) {
+  auto zero = default_with_style("zero", "{ \"heel_strike_knee_deg\": 0 }");
+  ASSERT_TRUE(zero.ok());
+  auto terrain = world::Terrain::build(spec("flat"));
+  ASSERT_TRUE(terrain.ok());
+  const auto a = walk_with(builtin_set("default"), *terrain), b = walk_with(*zero, *terrain);
+  ASSERT_EQ(a.clip.frames.size(), b.clip.frames.size());
+  for (std::size_t f = 0; f < a.clip.frames.size(); ++f) {
+    for (std::size_t side = 0; side < 2; ++side) {
+      ASSERT_EQ(a.clip.frames[f].legs[side].knee_deg, b.clip.frames[f].legs[side].knee_deg) << f;
+      ASSERT_EQ(a.clip.frames[f].legs[side].hip_deg, b.clip.frames[f].legs[side].hip_deg) << f;
+    }
+    ASSERT_EQ(a.clip.frames[f].root.x, b.clip.frames[f].root.x) << f;
+  }
+}
+
+}  // namespace
+}  // namespace fuzzygait::gait::testing
