@@ -116,6 +116,8 @@ struct ControllerData {
   // The flat Takagi-Sugeno path (sugeno_path.hpp), tried first; `fast` only when it does not qualify.
   bool sugeno = false;
   SugenoPlan sugeno_plan;
+  // The fast path's engines for Controller::evaluate_rows (SugenoPlan::additive), when `fast`.
+  SugenoPlan additive_plan;
 
   // Workspace layout, reals: [slots: x, inputs, outputs][input memberships][stack][rule degrees]
   // [activated degrees][aggregate samples][implied samples][direct sums]; indices: [activated terms][activated implication][counts][order]

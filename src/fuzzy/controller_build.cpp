@@ -35,6 +35,7 @@ class Builder {
     decide_direct();
     data_->sugeno = options_.fast_path && detail::make_sugeno_plan(*data_, data_->sugeno_plan);
     data_->fast = options_.fast_path && !data_->sugeno && detail::make_fast_plan(*data_, data_->fast_plan);
+    if (data_->fast) detail::make_additive_plan(data_->fast_plan, data_->additive_plan);
     return data_;
   }
 

@@ -1,5 +1,5 @@
-// Controller::evaluate_rows: the flat Takagi-Sugeno path over blocks of rows (sugeno_rows.hpp), other
-// engines row by row through evaluate().
+// Controller::evaluate_rows: the flat Takagi-Sugeno path and the additive fast path over blocks of rows
+// (sugeno_rows.hpp), other engines row by row through evaluate().
 #include <algorithm>
 
 #include "compiled.hpp"
@@ -8,10 +8,17 @@
 
 namespace fuzzygait::fuzzy {
 
+namespace {
+const detail::SugenoPlan* rows_plan(const detail::ControllerData& d) {
+  if (d.sugeno) return &d.sugeno_plan;
+  return d.fast ? &d.additive_plan : nullptr;
+}
+}  // namespace
+
 Controller::BatchWorkspace Controller::make_batch_workspace() const {
   BatchWorkspace ws;
   ws.row_ = make_workspace();
-  if (data_->sugeno) ws.lanes_.assign(detail::sugeno_lane_count(data_->sugeno_plan), 0.0);
+  if (const auto* plan = rows_plan(*data_)) ws.lanes_.assign(detail::sugeno_lane_count(*plan), 0.0);
   return ws;
 }
 
@@ -20,19 +27,19 @@ void Controller::evaluate_rows(std::span<const double> inputs, std::span<double>
   const detail::ControllerData& d = *data_;
   const std::size_t input_count = d.inputs.size(), output_count = d.outputs.size();
   const std::size_t rows = output_count > 0 ? outputs.size() / output_count : 0;
-  const bool lanes_fit = !d.sugeno || ws.lanes_.size() == detail::sugeno_lane_count(d.sugeno_plan);
+  const detail::SugenoPlan* plan = rows_plan(d);
+  const bool lanes_fit = !plan || ws.lanes_.size() == detail::sugeno_lane_count(*plan);
   if (rows * output_count != outputs.size() || inputs.size() != rows * input_count || !lanes_fit ||
       ws.row_.reals_.size() != d.real_count() || ws.row_.indices_.size() != d.index_count()) {
     std::fill(outputs.begin(), outputs.end(), kNaN);
     return;
   }
-  if (d.sugeno) return detail::evaluate_sugeno_rows(d.sugeno_plan, d.programs, inputs.data(), outputs.data(), rows,
-                                                    ws.lanes_.data());
+  if (plan) return detail::evaluate_sugeno_rows(*plan, d.programs, inputs.data(), outputs.data(), rows, ws.lanes_.data());
   for (std::size_t r = 0; r < rows; ++r)
     evaluate(inputs.subspan(r * input_count, input_count), outputs.subspan(r * output_count, output_count), ws.row_);
 }
 
-bool Controller::uses_batch_path() const { return data_->sugeno; }
+bool Controller::uses_batch_path() const { return rows_plan(*data_) != nullptr; }
 
 bool Controller::reads_previous_outputs() const {
   if (data_->reads_outputs) return true;

@@ -334,6 +334,38 @@ bool make_sugeno_plan(const ControllerData& d, SugenoPlan& plan) {
   return true;
 }
 
+void make_additive_plan(const FastPlan& fast, SugenoPlan& plan) {
+  plan = SugenoPlan{};
+  plan.antecedents = fast;
+  plan.additive = true;
+  add_runs(plan);
+  plan.degree_count = static_cast<std::uint32_t>(fast.rules.size());
+  plan.slot_count = static_cast<std::uint32_t>(1 + fast.inputs.size() + fast.outputs.size());
+  for (std::uint32_t o = 0; o < fast.outputs.size(); ++o) {
+    const FastPlan::Output& from = fast.outputs[o];
+    SugenoPlan::Output output;
+    output.minimum = from.minimum, output.maximum = from.maximum, output.default_value = from.default_value;
+    output.enabled = from.enabled, output.lock_range = from.lock_range, output.lock_previous = from.lock_previous;
+    output.weighted_sum = from.weighted_sum;
+    output.first_conclusion = static_cast<std::uint32_t>(plan.conclusion_rules.size());
+    for (std::uint32_t r = 0; r < fast.rules.size(); ++r) {
+      const FastPlan::Rule& rule = fast.rules[r];
+      for (std::uint32_t c = rule.first_conclusion; c < rule.first_conclusion + rule.conclusion_count; ++c) {
+        if (fast.conclusions[c].output != o) continue;
+        plan.conclusion_rules.push_back(r);
+        plan.conclusion_degrees.push_back(r);
+        plan.conclusion_kinds.push_back(Consequent::Constant);
+        plan.conclusion_values.push_back(fast.conclusions[c].moment);
+        plan.conclusion_areas.push_back(fast.conclusions[c].area);
+        plan.conclusion_index.push_back(0);
+      }
+    }
+    output.conclusion_count = static_cast<std::uint32_t>(plan.conclusion_rules.size()) - output.first_conclusion;
+    plan.reads_previous = plan.reads_previous || output.lock_previous;
+    plan.outputs.push_back(output);
+  }
+}
+
 void evaluate_sugeno(const SugenoPlan& plan, std::span<const expression::Program> programs,
                      std::span<const double> inputs, std::span<double> outputs) noexcept {
   double mu[FastPlan::kMaxTerms];

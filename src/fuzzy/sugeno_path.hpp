@@ -84,10 +84,19 @@ struct SugenoPlan {
   // previous outputs (lock-previous, a formula that reads an output variable).
   std::uint32_t degree_count = 0, program_depth = 0;
   bool reads_previous = false;
+  // The additive fast path's engines in this form, for the evaluation over many rows: every conclusion a
+  // finite moment (in conclusion_values) and area (conclusion_areas), summed one after another in rule
+  // order as evaluate_fast sums them; an output's result is the moments' sum over the areas' (or the
+  // moments' sum alone for a weighted sum).
+  bool additive = false;
+  std::vector<double> conclusion_areas;
 };
 
 // Fills `plan` and returns true when the compiled engine qualifies (see above).
 bool make_sugeno_plan(const ControllerData& data, SugenoPlan& plan);
+
+// The same plan for an engine on the additive fast path (SugenoPlan::additive), from its FastPlan.
+void make_additive_plan(const FastPlan& fast, SugenoPlan& plan);
 
 // One evaluation; sizes already checked by Controller::evaluate. `programs`: the Function terms'.
 void evaluate_sugeno(const SugenoPlan& plan, std::span<const expression::Program> programs,

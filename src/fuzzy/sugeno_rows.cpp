@@ -516,6 +516,28 @@ FUZZYGAIT_HOT_INLINE void plain_sums(const SugenoPlan& plan, const SugenoPlan::O
   }
 }
 
+// The additive fast path's outputs: each conclusion adds g * moment and g * area, one after another in rule
+// order as evaluate_fast adds them (an unfired rule's g is +0 and adds exactly 0: moments and areas are
+// finite); some rule fired where the greatest g is positive.
+FUZZYGAIT_HOT_INLINE void additive_sums(const SugenoPlan& plan, const SugenoPlan::Output& output, const double* gated,
+                                        double* __restrict weighted, double* __restrict weights,
+                                        double* __restrict fired) {
+  const std::uint32_t first = output.first_conclusion, end = first + output.conclusion_count;
+  for (std::size_t j = 0; j < K; j += 2 * kChunk) {
+    Chunk moment0{}, area0{}, most0{}, moment1{}, area1{}, most1{};
+    for (std::uint32_t c = first; c < end; ++c) {
+      const double* g = gated + plan.conclusion_rules[c] * K + j;
+      const Chunk g0 = load_chunk(g), g1 = load_chunk(g + kChunk);
+      const double m = plan.conclusion_values[c], a = plan.conclusion_areas[c];
+      moment0 += g0 * m, area0 += g0 * a, most0 = select(most0 > g0, most0, g0);
+      moment1 += g1 * m, area1 += g1 * a, most1 = select(most1 > g1, most1, g1);
+    }
+    store_chunk(weighted + j, moment0), store_chunk(weights + j, area0), store_chunk(fired + j, most0);
+    store_chunk(weighted + j + kChunk, moment1), store_chunk(weights + j + kChunk, area1);
+    store_chunk(fired + j + kChunk, most1);
+  }
+}
+
 // Linear and Function consequents, hedged conclusions, non-finite constants: a conclusion adds w * z and
 // w where its rule fired, and exactly nothing elsewhere.
 FUZZYGAIT_HOT_INLINE void mixed_sums(const SugenoPlan& plan, const SugenoPlan::Output& output,
@@ -569,7 +591,9 @@ FUZZYGAIT_HOT_INLINE void output_lanes(const SugenoPlan& plan, std::size_t o,
   double* weighted = sums + 8 * K;
   double* weights = sums + 9 * K;
   double* fired = sums + 10 * K;
-  if (output.constants_only) {
+  if (plan.additive) {
+    additive_sums(plan, output, lanes + layout.gated, weighted, weights, fired);
+  } else if (output.constants_only) {
     constant_sums(plan, output, lanes + layout.gated, weighted, weights, fired);
   } else if (!output.has_functions && output.hedged) {
     plain_sums<true>(plan, output, lanes + layout.gated, lanes + layout.slots + K, weighted, weights, fired);

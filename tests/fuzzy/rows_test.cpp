@@ -1,7 +1,9 @@
 // Controller::evaluate_rows: the same results as evaluate() row by row (each row with its own previous
-// outputs) for every shipped Takagi-Sugeno engine and for random ones, on rows over and beyond the ranges,
+// outputs) for every shipped Takagi-Sugeno engine, the walk's controllers and random engines of both flat
+// paths, on rows over and beyond the ranges,
 // NaN and vertices included, in counts that are not whole blocks; other engines row by row; sizes checked;
 // and dataset evaluation through it.
+#include <filesystem>
 #include <random>
 #include <thread>
 
@@ -95,6 +97,38 @@ TEST(Rows, RandomTakagiSugenoEnginesAsRowByRow) {
     compared += compare_rows(*controller, *engine, 200, text);
   }
   EXPECT_GT(compared, 20000);
+}
+
+// The additive fast path in blocks too: the walk's controllers (sampled and exact) and random additive
+// and Takagi-Sugeno-constant engines of the fast path's form.
+TEST(Rows, FastPathEnginesAsRowByRow) {
+  int count = 0;
+  for (const auto& set : std::filesystem::directory_iterator(std::filesystem::path(FUZZYGAIT_SOURCE_DIR) / "data/controllers")) {
+    for (const auto& file : std::filesystem::directory_iterator(set.path())) {
+      if (file.path().extension() != ".fll") continue;
+      const Engine engine = testing::read_engine_or_fail(file.path());
+      for (const bool exact : {true, false}) {
+        auto controller = Controller::build(engine, BuildOptions{exact});
+        ASSERT_TRUE(controller.ok()) << file.path();
+        EXPECT_TRUE(controller->uses_batch_path()) << file.path();
+        EXPECT_GT(compare_rows(*controller, engine, 777, file.path().string()), 300) << file.path();
+      }
+      ++count;
+    }
+  }
+  EXPECT_GE(count, 9);
+  std::mt19937 random(4);
+  int compared = 0;
+  for (int n = 0; n < 60; ++n) {
+    const std::string text = testing::random_flat_engine(random, n % 2 == 1);
+    auto engine = read_fll(text, "random.fll");
+    ASSERT_TRUE(engine.ok()) << to_string(engine.errors()) << text;
+    auto controller = Controller::build(*engine, BuildOptions{n % 4 < 2});
+    ASSERT_TRUE(controller.ok()) << text;
+    EXPECT_TRUE(controller->uses_batch_path()) << text;
+    compared += compare_rows(*controller, *engine, 150, text);
+  }
+  EXPECT_GT(compared, 4000);
 }
 
 TEST(Rows, OtherEnginesRowByRow) {
