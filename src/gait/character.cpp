@@ -128,6 +128,8 @@ void Gait::plan_step(CharacterState& s) const noexcept {
   ContactPoseRequest request;
   request.lead = s.target;
   request.lead.point.y -= kLandingAimM;
+  // Down onto a tread shorter than heel to ball, the toes point further down so the heel meets no riser.
+  request.lead_pitch_max = resting_pitch(s.target.point, s.target.surface_angle_rad) - kHeelClearRad;
   request.trail_ball = ball;
   // A long foot on a short tread stays on its ball, heel up (resting_pitch): its key poses start from there.
   const double rest = lead.pivot_kind == Pivot::kBall ? resting_pitch(ball, surface) : surface;

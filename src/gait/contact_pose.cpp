@@ -39,6 +39,7 @@ double landing_sole_pitch(const Style& style, const Footstep& step, double lead_
 ContactPose solve_contact_pose(const body::SegmentLengths& b, const Style& style, const ContactPoseRequest& r) {
   const bool descending = r.lead.point.y < r.trail_ball.y - 0.05;
   double pitch = landing_sole_pitch(style, r.lead, degrees_to_radians(18.0), descending);
+  if (r.lead.landing == LandingPoint::kBall) pitch = std::min(pitch, r.lead_pitch_max);
   ContactPose pose;
   for (int pass = 0; pass < 2; ++pass) {
     const Vec2 ankle_b = landing_ankle(b, r.lead, pitch);

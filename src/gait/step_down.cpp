@@ -14,6 +14,7 @@ void Gait::plan_shorter_step_down(CharacterState& s, const ContactPoseRequest& r
     ContactPoseRequest shorter = request;
     shorter.lead = step;
     shorter.lead.point.y -= kLandingAimM;
+    shorter.lead_pitch_max = resting_pitch(step.point, step.surface_angle_rad) - kHeelClearRad;
     const auto pose = solve_contact_pose(body_, style_, shorter);
     if (pose.trail.ankle >= s.plan.trail.ankle) return false;
     s.target = step;

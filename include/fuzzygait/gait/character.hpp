@@ -26,6 +26,9 @@ namespace fuzzygait::gait {
 inline constexpr double kLandingAimM = 0.0005;
 // Ground this much higher or lower than a footstep is another level (a stair edge), not the footstep.
 inline constexpr double kStepEdgeM = 0.04;
+// A forefoot landing down onto a short tread points its toes this much further down than the pitch at
+// which its heel would touch the riser behind (Gait::resting_pitch).
+inline constexpr double kHeelClearRad = 0.05;
 
 // What an animator sets for one walk. Zero means "the controller set's style default".
 struct WalkSettings {
