@@ -1,9 +1,11 @@
 #pragma once
-// The flat Takagi-Sugeno path over many rows at once (Controller::evaluate_rows): blocks of kLanes rows,
-// each stage of evaluate_sugeno (lock-range, every membership, every rule kernel, every Linear and
-// Function consequent, every output sum) a loop over the block's rows that the compiler vectorizes.
-// Each row gets evaluate_sugeno's arithmetic in its order, so the results are the same bits; a row's
-// previous outputs (lock-previous, formulas reading outputs) are the values in its own output row.
+// The flat Takagi-Sugeno path over many rows at once (Controller::evaluate_rows), and the additive fast
+// path in the same form (SugenoPlan::additive): blocks of kLanes rows, each stage of evaluate_sugeno
+// (lock-range, every membership, every rule kernel, every Linear and Function consequent, every output
+// sum) a loop over the block's rows that the compiler vectorizes. Each row gets evaluate_sugeno's (or
+// evaluate_fast's) arithmetic in its order, so the results are the same bits, but for `sin` in formulas
+// (glibc's vector sine, within 4 ulp); a row's previous outputs (lock-previous, formulas reading outputs)
+// are the values in its own output row.
 #include <cstddef>
 #include <span>
 

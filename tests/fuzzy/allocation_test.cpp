@@ -53,6 +53,23 @@ TEST_P(NoAllocation, DuringEvaluation) {
   }
 }
 
+// The walk's controllers, on the additive fast path, many rows at once.
+TEST(NoAllocationRows, WalkControllers) {
+  for (const char* stem : {"hip_swing", "knee_lift"}) {
+    auto engine = read_fll_file(std::string(FUZZYGAIT_SOURCE_DIR) + "/data/controllers/default/" + stem + ".fll");
+    ASSERT_TRUE(engine.ok()) << to_string(engine.errors());
+    auto controller = Controller::build(*engine, BuildOptions{true});
+    ASSERT_TRUE(controller.ok() && controller->uses_batch_path()) << stem;
+    const Dataset grid = grid_dataset(*engine, 12);
+    std::vector<double> rows, outputs(grid.rows.size() * controller->output_count(), kNaN);
+    for (const auto& row : grid.rows) rows.insert(rows.end(), row.begin(), row.end());
+    auto ws = controller->make_batch_workspace();
+    const long before = g_allocations.load();
+    controller->evaluate_rows(rows, outputs, ws);
+    EXPECT_EQ(g_allocations.load() - before, 0) << stem;
+  }
+}
+
 TEST(AllocationCounter, CountsAllocations) {
   const long before = g_allocations.load();
   auto* p = new std::vector<double>(100);

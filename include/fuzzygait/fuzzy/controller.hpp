@@ -84,12 +84,13 @@ class Controller {
   BatchWorkspace make_batch_workspace() const;
   // Many rows at once: `inputs` is rows x input_count() values and `outputs` rows x output_count(), both row
   // major. Exactly evaluate() on each row with that row's own previous outputs (in/out, as in evaluate():
-  // state never passes from one row to the next; rows are independent, e.g. one per character), with
-  // the same bits. Engines on the flat Takagi-Sugeno path (uses_batch_path()) are evaluated in blocks of
-  // rows with vector instructions; others row by row. No allocation. Sizes that are not a whole number
-  // of rows, or a workspace from another controller: every output becomes NaN.
+  // state never passes from one row to the next; rows are independent, e.g. one per character). Engines
+  // on a flat path (uses_batch_path(): the Takagi-Sugeno path and the additive fast path) are evaluated in
+  // blocks of 64 rows with vector instructions, with evaluate()'s bits (but for `sin` in formulas: glibc's
+  // vector sine, within 4 ulp); others row by row. No allocation, no exception; one workspace per thread.
+  // Sizes that are not a whole number of rows, or a workspace from another controller: every output NaN.
   void evaluate_rows(std::span<const double> inputs, std::span<double> outputs, BatchWorkspace& ws) const noexcept;
-  bool uses_batch_path() const;  // evaluate_rows takes the block path
+  bool uses_batch_path() const;  // evaluate_rows evaluates in blocks (the flat paths)
   // Whether a row's outputs depend on the previous outputs passed in (lock-previous, a Function term that
   // reads an output variable); disabled outputs keep theirs in any case. Dataset evaluation, where each
   // row's previous outputs are the last row's, may use evaluate_rows only when this is false.
