@@ -10,6 +10,9 @@
 #include "fuzzygait/body/anthropometry.hpp"
 #include "fuzzygait/gait/walk.hpp"
 #include "fuzzygait/motion/curves_csv.hpp"
+#include "fuzzygait/motion/bvh_reader.hpp"
+#include "fuzzygait/motion/bvh_writer.hpp"
+#include "fuzzygait/motion/capture_extraction.hpp"
 #include "fuzzygait/motion/gait_events.hpp"
 #include "fuzzygait/motion/gait_metrics.hpp"
 #include "fuzzygait/motion/physical_checks.hpp"
@@ -28,6 +31,11 @@ constexpr double kLeastCorrelation = 0.92;   // issue: 0.9
 // The walk's physical checks (tests/gait), with margins.
 constexpr double kMostSegmentDriftM = 0.0005, kMostPenetrationM = 0.003, kMostFloatM = 0.007,
                  kMostSlideM = 0.0035, kLeastClearanceM = 0.007;
+
+// The walk as `analyze` sees its motion.bvh (contacts from the feet, as in a capture) counts too, as much
+// as the two walks' mean, with the issue's own limits less a little: the two ways of finding the events
+// differ by a few points of stance, and a walk judged either way should pass.
+constexpr double kAnalyzedWeight = 1.0, kAnalyzedStanceMarginPoints = 4.5, kAnalyzedLeastCorrelation = 0.9;
 
 constexpr int kWalkSteps = 16;
 
@@ -121,6 +129,22 @@ double knee_correlation(const motion::CycleCurve& a, const motion::CycleCurve& b
   return ab / std::sqrt(aa * bb);
 }
 
+// Adds how the walk scores as `analyze` sees its motion.bvh (contacts found from the feet, the capture's
+// way); false when that view has no stride to compare.
+bool add_analyzed(const motion::Clip& walk, const KneeFigures& target, WalkScore& score) {
+  auto bvh = motion::parse_bvh(motion::format_bvh(walk), "motion.bvh");
+  if (!bvh) return false;
+  auto seen = motion::extract_sagittal(*bvh);
+  if (!seen) return false;
+  const auto analyzed = knee_figures(seen->clip);
+  const double rmse = knee_rmse(analyzed.knee, target.knee);
+  if (!std::isfinite(rmse)) return false;
+  score.rmse_deg += kAnalyzedWeight * rmse;
+  score.broken_limits += std::abs(analyzed.stance_percent - target.stance_percent) > kAnalyzedStanceMarginPoints;
+  score.broken_limits += !(knee_correlation(analyzed.knee, target.knee) >= kAnalyzedLeastCorrelation);
+  return true;
+}
+
 WalkScore score_style(const std::array<fuzzy::Engine, gait::kControllerCount>& engines, const gait::Style& style,
                       const motion::Clip& capture, const KneeFigures& target) {
   constexpr double kNoWalk = 1e3;
@@ -144,6 +168,7 @@ WalkScore score_style(const std::array<fuzzy::Engine, gait::kControllerCount>& e
     if (!std::isfinite(rmse)) return unusable;
     score.rmse_deg += rmse / static_cast<double>(bodies.size());
     score.broken_limits += limits_broken(got, target, checks);
+    if (&b == &bodies[1] && !add_analyzed(walk.clip, target, score)) return unusable;
   }
   return score;
 }

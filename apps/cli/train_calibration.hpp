@@ -37,7 +37,9 @@ struct WalkScore {
 };
 
 // Walks the engines with `style` on level ground with the capture's body and with a 1.75 m body (what
-// `fuzzygait walk` uses unless told), and scores the walks against the capture's figures.
+// `fuzzygait walk` uses unless told), and scores the walks against the capture's figures: the mean RMSE of
+// the two walks (events from the walk's contacts) plus the 1.75 m walk's as `analyze` sees its
+// motion.bvh (events found from the feet, as in the capture).
 WalkScore score_style(const std::array<fuzzy::Engine, gait::kControllerCount>& engines, const gait::Style& style,
                       const motion::Clip& capture, const KneeFigures& target);
 

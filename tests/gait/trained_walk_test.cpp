@@ -18,6 +18,7 @@
 #include "fuzzygait/body/anthropometry.hpp"
 #include "fuzzygait/gait/walk.hpp"
 #include "fuzzygait/motion/bvh_reader.hpp"
+#include "fuzzygait/motion/bvh_writer.hpp"
 #include "fuzzygait/motion/capture_extraction.hpp"
 #include "fuzzygait/motion/curves_csv.hpp"
 #include "fuzzygait/motion/gait_events.hpp"
@@ -137,6 +138,21 @@ TEST_P(TrainedWalk, KneeCurveFollowsTheCapture) {
   EXPECT_NEAR(got.stance_percent, want.stance_percent, 5.0);
   EXPECT_NEAR(got.swing_peak_deg, want.swing_peak_deg, 8.0);
 
+  // The same walk as `fuzzygait analyze` sees its motion.bvh (contacts found from the feet, as in the
+  // capture): within the limits too.
+  auto seen_bvh = motion::parse_bvh(motion::format_bvh(walk.clip), "motion.bvh");
+  ASSERT_TRUE(seen_bvh.ok());
+  auto seen = motion::extract_sagittal(*seen_bvh);
+  ASSERT_TRUE(seen.ok());
+  const auto analyzed = figures(seen->clip);
+  const double ea = rmse(analyzed.knee, want.knee), ra = pearson(analyzed.knee, want.knee);
+  std::printf("  as analyze sees motion.bvh: knee RMSE %.1f deg, r %.3f; stance %.1f %%; swing knee peak %.1f deg\n", ea,
+              ra, analyzed.stance_percent, analyzed.swing_peak_deg);
+  EXPECT_LE(ea, 8.0);
+  EXPECT_GE(ra, 0.9);
+  EXPECT_NEAR(analyzed.stance_percent, want.stance_percent, 5.0);
+  EXPECT_NEAR(analyzed.swing_peak_deg, want.swing_peak_deg, 8.0);
+
   // The physical checks of every walk, from the files.
   const auto files = fs::temp_directory_path() / ("fuzzygait_trained_walk_files_" + std::to_string(::getpid()));
   ASSERT_EQ(motion::write_motion_csv(files / "motion.csv", walk.clip), "");
@@ -161,8 +177,8 @@ TEST_P(TrainedWalk, KneeCurveFollowsTheCapture) {
 }
 
 INSTANTIATE_TEST_SUITE_P(LevelCaptures, TrainedWalk,
-                         ::testing::Values(Clip{"snu_walk_normal.bvh", 6.0}, Clip{"cmu_02_01_walk.bvh", 4.5},
-                                           Clip{"snu_walk_slow.bvh", 6.2}, Clip{"snu_walk_fast.bvh", 6.6}),
+                         ::testing::Values(Clip{"snu_walk_normal.bvh", 6.0}, Clip{"cmu_02_01_walk.bvh", 4.7},
+                                           Clip{"snu_walk_slow.bvh", 5.6}, Clip{"snu_walk_fast.bvh", 6.6}),
                          [](const ::testing::TestParamInfo<Clip>& clip) {
                            return fs::path(clip.param.file).stem().string();
                          });
