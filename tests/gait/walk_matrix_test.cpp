@@ -156,5 +156,73 @@ std::string between_name(const ::testing::TestParamInfo<BetweenCase>& info) {
 
 INSTANTIATE_TEST_SUITE_P(HeightsRisersRuns, WalkBetween, ::testing::ValuesIn(between_cases()), between_name);
 
+// Down stairs where the foot is about as long as the tread or longer (tall walkers and 29-32 cm feet on
+// 25-28 cm runs: the foot lands and stays on its ball, heel up, toes over the nosing) and where the legs can
+// hardly reach the next tread (short shanks): the region a probe of 4816 walks found all its faults in.
+struct LongFootCase {
+  const char* name;
+  body::SegmentLengths lengths;
+  const char* terrain;
+  double step;
+};
+
+std::vector<LongFootCase> long_foot_cases() {
+  auto odd = [](double thigh, double shank, double foot) {
+    return body::build_segments_from_lengths(thigh, shank, foot).value();
+  };
+  struct Walker {
+    const char* name;
+    body::SegmentLengths lengths;
+    std::vector<const char*> terrains;
+  };
+  const std::vector<Walker> walkers = {
+      {"tall_1_85", body::from_height(1.85), {"stairs:-0.17:0.25:5", "stairs:-0.18:0.25:5"}},
+      {"tall_1_95", body::from_height(1.95), {"stairs:-0.15:0.25:5", "stairs:-0.17:0.25:5", "stairs:-0.18:0.25:5"}},
+      {"foot_29_long_shanks", odd(0.42, 0.56, 0.29), {"stairs:-0.18:0.25:5", "stairs:-0.18:0.28:5"}},
+      {"foot_29_long_thighs", odd(0.56, 0.40, 0.29), {"stairs:-0.15:0.28:5", "stairs:-0.16:0.28:5"}},
+      {"foot_32", odd(0.40, 0.40, 0.32), {"stairs:-0.15:0.25:5", "stairs:-0.16:0.25:5", "stairs:-0.15:0.30:5"}},
+      {"short_shanks", odd(0.36, 0.26, 0.19), {"stairs:-0.17:0.28:5", "stairs:-0.18:0.32:5"}},
+  };
+  std::vector<LongFootCase> all;
+  for (const auto& w : walkers) {
+    for (const char* terrain : w.terrains) {
+      for (double step : {0.5, 0.7, 0.9, 1.05}) all.push_back({w.name, w.lengths, terrain, step});
+    }
+  }
+  return all;
+}
+
+class WalkLongFeetDown : public ::testing::TestWithParam<LongFootCase> {};
+TEST_P(WalkLongFeetDown, PhysicsHolds) {
+  const auto& p = GetParam();
+  WalkCase c{p.terrain, p.lengths, spec(p.terrain), p.step};
+  c.steps = 14;
+  const auto judged = run_and_judge(c);
+  const auto& k = judged.checks;
+  std::printf("long feet %s %s step %.2f: penetration %.2f mm, float %.2f mm, slide %.2f mm, clearance %.1f mm\n",
+              p.name, p.terrain, p.step, k.max_penetration_m * 1e3, k.max_support_float_m * 1e3,
+              k.max_contact_slide_m * 1e3, k.min_swing_toe_clearance_m * 1e3);
+  EXPECT_FALSE(judged.walk.stalled);  // no forced landing
+  EXPECT_EQ(judged.walk.steps_taken, c.steps);
+  EXPECT_LT(k.max_segment_deviation_m, 0.001);
+  EXPECT_LE(k.max_penetration_m, 0.005);
+  EXPECT_LE(k.max_support_float_m, 0.010);
+  EXPECT_LE(k.max_contact_slide_m, 0.005);
+  EXPECT_GE(k.min_swing_toe_clearance_m, 0.005);
+  EXPECT_GT(judged.gait.progress_m, 0.5 * c.steps * judged.requested_step_m * 0.5);
+}
+
+std::string long_foot_name(const ::testing::TestParamInfo<LongFootCase>& info) {
+  std::string name = std::string(info.param.name) + "_" + info.param.terrain + "_step" +
+                     std::to_string(static_cast<int>(std::lround(info.param.step * 100)));
+  for (char& ch : name) {
+    if (ch == ':' || ch == '.') ch = '_';
+    if (ch == '-') ch = 'm';
+  }
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(TreadsShortForTheFoot, WalkLongFeetDown, ::testing::ValuesIn(long_foot_cases()), long_foot_name);
+
 }  // namespace
 }  // namespace fuzzygait::gait::testing
