@@ -6,13 +6,14 @@
 //                           a closed form (Takagi-Sugeno, the additive Mamdani form, the exact min/max
 //                           centroid over piecewise linear terms)
 //   fuzzygait_batch/<stem>  the same exact controller through Controller::evaluate_rows, registered where it
-//                           takes the block path (the flat Takagi-Sugeno engines). ONE ITERATION EVALUATES
+//                           evaluates in blocks (uses_batch_path: the flat Takagi-Sugeno engines and the
+//                           additive fast path's, the walk's controllers among them). ONE ITERATION EVALUATES
 //                           ALL kInputSets (1024) ROWS, in the order fuzzylite/<stem> sees them, so its Time
-//                           column is per 1024 rows; read the per-row figure, comparable with the other
-//                           rows' Time, in the counter `per_row` (seconds, with an SI prefix: "12.3n" is
-//                           12.3 ns per evaluation) or as 1 / items_per_second. Each row keeps its own
-//                           previous outputs (the values it got one iteration before), as one character
-//                           each in a crowd would.
+//                           and CPU columns are per 1024 rows. Read the per-row figure, comparable with the
+//                           other rows' CPU column, in the counter `per_row` (CPU time per row:
+//                           "per_row=12.3ns" is 12.3 ns per evaluation), or as 1 / items_per_second.
+//                           Each row keeps its own previous outputs (the values it got one iteration
+//                           before), as one character each in a crowd would.
 #include <benchmark/benchmark.h>
 #include <fl/Headers.h>
 

@@ -34,12 +34,17 @@ void Controller::evaluate_rows(std::span<const double> inputs, std::span<double>
     std::fill(outputs.begin(), outputs.end(), kNaN);
     return;
   }
-  if (plan) return detail::evaluate_sugeno_rows(*plan, d.programs, inputs.data(), outputs.data(), rows, ws.lanes_.data());
+  if (plan)
+    return detail::evaluate_sugeno_rows(*plan, d.programs, inputs.data(), outputs.data(), rows,
+                                        ws.lanes_.data());
   for (std::size_t r = 0; r < rows; ++r)
-    evaluate(inputs.subspan(r * input_count, input_count), outputs.subspan(r * output_count, output_count), ws.row_);
+    evaluate(inputs.subspan(r * input_count, input_count), outputs.subspan(r * output_count, output_count),
+             ws.row_);
 }
 
-bool Controller::uses_batch_path() const { return rows_plan(*data_) != nullptr; }
+bool Controller::uses_batch_path() const {
+  return rows_plan(*data_) != nullptr;
+}
 
 bool Controller::reads_previous_outputs() const {
   if (data_->reads_outputs) return true;

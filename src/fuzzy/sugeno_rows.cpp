@@ -73,7 +73,8 @@ Layout layout_of(const SugenoPlan& plan) {
     at += arrays * K;
     return offset;
   };
-  layout.slots = take(std::max<std::size_t>(plan.slot_count, 1 + plan.antecedents.inputs.size() + plan.outputs.size()));
+  layout.slots =
+      take(std::max<std::size_t>(plan.slot_count, 1 + plan.antecedents.inputs.size() + plan.outputs.size()));
   layout.mu = take(plan.antecedents.terms.size() + plan.antecedents.derived.size());
   layout.gated = take(plan.degree_count);
   layout.linear = take(plan.linears.size());
@@ -100,7 +101,8 @@ FUZZYGAIT_HOT_INLINE double bound(double x, double minimum, double maximum) {
 // Row-major values to a column and back; strides known at compile time for the usual few inputs and outputs,
 // so that the compiler can use vector loads and shuffles.
 template <std::size_t Stride>
-FUZZYGAIT_HOT_INLINE void gather(const double* __restrict from, std::size_t stride, std::size_t n, double* __restrict to) {
+FUZZYGAIT_HOT_INLINE void gather(const double* __restrict from, std::size_t stride, std::size_t n,
+                                 double* __restrict to) {
   const std::size_t step = Stride > 0 ? Stride : stride;
   if (n == K) {
     for (std::size_t r = 0; r < K; ++r) to[r] = from[r * step];
@@ -110,14 +112,19 @@ FUZZYGAIT_HOT_INLINE void gather(const double* __restrict from, std::size_t stri
 }
 FUZZYGAIT_HOT_INLINE void gather_column(const double* from, std::size_t stride, std::size_t n, double* to) {
   switch (stride) {
-    case 1: return gather<1>(from, stride, n, to);
-    case 2: return gather<2>(from, stride, n, to);
-    case 3: return gather<3>(from, stride, n, to);
-    default: return gather<0>(from, stride, n, to);
+    case 1:
+      return gather<1>(from, stride, n, to);
+    case 2:
+      return gather<2>(from, stride, n, to);
+    case 3:
+      return gather<3>(from, stride, n, to);
+    default:
+      return gather<0>(from, stride, n, to);
   }
 }
 template <std::size_t Stride>
-FUZZYGAIT_HOT_INLINE void scatter(const double* __restrict from, std::size_t stride, std::size_t n, double* __restrict to) {
+FUZZYGAIT_HOT_INLINE void scatter(const double* __restrict from, std::size_t stride, std::size_t n,
+                                  double* __restrict to) {
   const std::size_t step = Stride > 0 ? Stride : stride;
   if (n == K) {
     for (std::size_t r = 0; r < K; ++r) to[r * step] = from[r];
@@ -127,10 +134,14 @@ FUZZYGAIT_HOT_INLINE void scatter(const double* __restrict from, std::size_t str
 }
 FUZZYGAIT_HOT_INLINE void scatter_column(const double* from, std::size_t stride, std::size_t n, double* to) {
   switch (stride) {
-    case 1: return scatter<1>(from, stride, n, to);
-    case 2: return scatter<2>(from, stride, n, to);
-    case 3: return scatter<3>(from, stride, n, to);
-    default: return scatter<0>(from, stride, n, to);
+    case 1:
+      return scatter<1>(from, stride, n, to);
+    case 2:
+      return scatter<2>(from, stride, n, to);
+    case 3:
+      return scatter<3>(from, stride, n, to);
+    default:
+      return scatter<0>(from, stride, n, to);
   }
 }
 
@@ -159,7 +170,8 @@ FUZZYGAIT_HOT_INLINE double triangle(double x, double a, double b, double c, dou
 
 // One term's memberships over the block; NaN for NaN, as evaluate_sugeno sets them per input (triangles and
 // ramps give NaN for NaN by themselves: every select then picks a difference with NaN; trapezoids do not).
-FUZZYGAIT_HOT_INLINE void term_lanes(const FastPlan::Term& term, const double* __restrict x, double* __restrict out) {
+FUZZYGAIT_HOT_INLINE void term_lanes(const FastPlan::Term& term, const double* __restrict x,
+                                     double* __restrict out) {
   const double p0 = term.p[0], p1 = term.p[1], p2 = term.p[2], p3 = term.p[3];
   const double h = term.height, rise = term.rise, fall = term.fall;
   using fast::Ternary;
@@ -194,12 +206,18 @@ FUZZYGAIT_HOT_INLINE void hedge_lanes(Hedge h, double* __restrict v) {
     for (std::size_t l = 0; l < K; ++l) v[l] = f(v[l]);
   };
   switch (h) {
-    case Hedge::Any: return each([](double x) { return hedge(Hedge::Any, x); });
-    case Hedge::Not: return each([](double x) { return hedge(Hedge::Not, x); });
-    case Hedge::Seldom: return each([](double x) { return hedge(Hedge::Seldom, x); });
-    case Hedge::Somewhat: return each([](double x) { return hedge(Hedge::Somewhat, x); });
-    case Hedge::Very: return each([](double x) { return hedge(Hedge::Very, x); });
-    case Hedge::Extremely: return each([](double x) { return hedge(Hedge::Extremely, x); });
+    case Hedge::Any:
+      return each([](double x) { return hedge(Hedge::Any, x); });
+    case Hedge::Not:
+      return each([](double x) { return hedge(Hedge::Not, x); });
+    case Hedge::Seldom:
+      return each([](double x) { return hedge(Hedge::Seldom, x); });
+    case Hedge::Somewhat:
+      return each([](double x) { return hedge(Hedge::Somewhat, x); });
+    case Hedge::Very:
+      return each([](double x) { return hedge(Hedge::Very, x); });
+    case Hedge::Extremely:
+      return each([](double x) { return hedge(Hedge::Extremely, x); });
   }
 }
 
@@ -232,15 +250,16 @@ FUZZYGAIT_HOT_INLINE void memberships(const FastPlan& plan, const double* x, dou
     } else {
       copy_lanes(mu + slot.base * K, derived);
     }
-    for (std::uint32_t h = slot.first_hedge; h < slot.first_hedge + slot.hedge_count; ++h) hedge_lanes(plan.hedges[h], derived);
+    for (std::uint32_t h = slot.first_hedge; h < slot.first_hedge + slot.hedge_count; ++h)
+      hedge_lanes(plan.hedges[h], derived);
     derived += K;
   }
 }
 
 // One run's rules: w * (mu op mu op ...), gated at fuzzylite's activation threshold.
 template <bool UnitWeights, class Norm>
-FUZZYGAIT_HOT_INLINE void run_lanes(const SugenoPlan::Run& run, const SugenoPlan& plan, const double* mu, double* gated,
-                                    Norm norm) {
+FUZZYGAIT_HOT_INLINE void run_lanes(const SugenoPlan::Run& run, const SugenoPlan& plan, const double* mu,
+                                    double* gated, Norm norm) {
   const std::uint32_t* operand = plan.antecedents.operands.data() + run.first_operand;
   const std::uint32_t arity = run.arity;
   for (std::uint32_t r = run.first_rule; r < run.first_rule + run.rule_count; ++r, operand += arity) {
@@ -274,29 +293,47 @@ FUZZYGAIT_HOT_INLINE void run_lanes(const SugenoPlan::Run& run, const SugenoPlan
 template <class Run>
 FUZZYGAIT_HOT_INLINE void with_t_norm(TNorm t, Run run) {
   switch (t) {
-    case TNorm::Minimum: return run([](double a, double b) { return t_norm(TNorm::Minimum, a, b); });
-    case TNorm::AlgebraicProduct: return run([](double a, double b) { return t_norm(TNorm::AlgebraicProduct, a, b); });
-    case TNorm::BoundedDifference: return run([](double a, double b) { return t_norm(TNorm::BoundedDifference, a, b); });
-    case TNorm::DrasticProduct: return run([](double a, double b) { return t_norm(TNorm::DrasticProduct, a, b); });
-    case TNorm::EinsteinProduct: return run([](double a, double b) { return t_norm(TNorm::EinsteinProduct, a, b); });
-    case TNorm::HamacherProduct: return run([](double a, double b) { return t_norm(TNorm::HamacherProduct, a, b); });
-    case TNorm::NilpotentMinimum: return run([](double a, double b) { return t_norm(TNorm::NilpotentMinimum, a, b); });
-    case TNorm::None: return run([](double a, double b) { return t_norm(TNorm::None, a, b); });
+    case TNorm::Minimum:
+      return run([](double a, double b) { return t_norm(TNorm::Minimum, a, b); });
+    case TNorm::AlgebraicProduct:
+      return run([](double a, double b) { return t_norm(TNorm::AlgebraicProduct, a, b); });
+    case TNorm::BoundedDifference:
+      return run([](double a, double b) { return t_norm(TNorm::BoundedDifference, a, b); });
+    case TNorm::DrasticProduct:
+      return run([](double a, double b) { return t_norm(TNorm::DrasticProduct, a, b); });
+    case TNorm::EinsteinProduct:
+      return run([](double a, double b) { return t_norm(TNorm::EinsteinProduct, a, b); });
+    case TNorm::HamacherProduct:
+      return run([](double a, double b) { return t_norm(TNorm::HamacherProduct, a, b); });
+    case TNorm::NilpotentMinimum:
+      return run([](double a, double b) { return t_norm(TNorm::NilpotentMinimum, a, b); });
+    case TNorm::None:
+      return run([](double a, double b) { return t_norm(TNorm::None, a, b); });
   }
 }
 template <class Run>
 FUZZYGAIT_HOT_INLINE void with_s_norm(SNorm s, Run run) {
   switch (s) {
-    case SNorm::Maximum: return run([](double a, double b) { return s_norm(SNorm::Maximum, a, b); });
-    case SNorm::AlgebraicSum: return run([](double a, double b) { return s_norm(SNorm::AlgebraicSum, a, b); });
-    case SNorm::BoundedSum: return run([](double a, double b) { return s_norm(SNorm::BoundedSum, a, b); });
-    case SNorm::DrasticSum: return run([](double a, double b) { return s_norm(SNorm::DrasticSum, a, b); });
-    case SNorm::EinsteinSum: return run([](double a, double b) { return s_norm(SNorm::EinsteinSum, a, b); });
-    case SNorm::HamacherSum: return run([](double a, double b) { return s_norm(SNorm::HamacherSum, a, b); });
-    case SNorm::NilpotentMaximum: return run([](double a, double b) { return s_norm(SNorm::NilpotentMaximum, a, b); });
-    case SNorm::NormalizedSum: return run([](double a, double b) { return s_norm(SNorm::NormalizedSum, a, b); });
-    case SNorm::UnboundedSum: return run([](double a, double b) { return s_norm(SNorm::UnboundedSum, a, b); });
-    case SNorm::None: return run([](double a, double b) { return s_norm(SNorm::None, a, b); });
+    case SNorm::Maximum:
+      return run([](double a, double b) { return s_norm(SNorm::Maximum, a, b); });
+    case SNorm::AlgebraicSum:
+      return run([](double a, double b) { return s_norm(SNorm::AlgebraicSum, a, b); });
+    case SNorm::BoundedSum:
+      return run([](double a, double b) { return s_norm(SNorm::BoundedSum, a, b); });
+    case SNorm::DrasticSum:
+      return run([](double a, double b) { return s_norm(SNorm::DrasticSum, a, b); });
+    case SNorm::EinsteinSum:
+      return run([](double a, double b) { return s_norm(SNorm::EinsteinSum, a, b); });
+    case SNorm::HamacherSum:
+      return run([](double a, double b) { return s_norm(SNorm::HamacherSum, a, b); });
+    case SNorm::NilpotentMaximum:
+      return run([](double a, double b) { return s_norm(SNorm::NilpotentMaximum, a, b); });
+    case SNorm::NormalizedSum:
+      return run([](double a, double b) { return s_norm(SNorm::NormalizedSum, a, b); });
+    case SNorm::UnboundedSum:
+      return run([](double a, double b) { return s_norm(SNorm::UnboundedSum, a, b); });
+    case SNorm::None:
+      return run([](double a, double b) { return s_norm(SNorm::None, a, b); });
   }
 }
 
@@ -312,7 +349,9 @@ FUZZYGAIT_HOT_INLINE void degrees(const SugenoPlan& plan, const double* mu, bool
       }
     };
     switch (run.kernel) {
-      case Kernel::Single: lanes([](double a, double) { return a; }); break;
+      case Kernel::Single:
+        lanes([](double a, double) { return a; });
+        break;
       case Kernel::AndMinimum:
         if (numbers) {
           lanes([](double a, double b) { return a < b ? a : b; });
@@ -327,8 +366,14 @@ FUZZYGAIT_HOT_INLINE void degrees(const SugenoPlan& plan, const double* mu, bool
           lanes([](double a, double b) { return ops::max(a, b); });
         }
         break;
-      case Kernel::AndProduct: case Kernel::AndOther: with_t_norm(run.conjunction, lanes); break;
-      case Kernel::OrAlgebraicSum: case Kernel::OrOther: with_s_norm(run.disjunction, lanes); break;
+      case Kernel::AndProduct:
+      case Kernel::AndOther:
+        with_t_norm(run.conjunction, lanes);
+        break;
+      case Kernel::OrAlgebraicSum:
+      case Kernel::OrOther:
+        with_s_norm(run.disjunction, lanes);
+        break;
     }
   }
   // Hedged conclusions: the rule's degree modified in place, conclusion after conclusion.
@@ -365,13 +410,15 @@ FUZZYGAIT_HOT_INLINE void linear_lanes(const SugenoPlan& plan, const double* x, 
   }
 }
 
-bool is_unary(Op op) { return op == Op::Negate || op == Op::Not || (op >= Op::Acos && op <= Op::Tanh); }
+bool is_unary(Op op) {
+  return op == Op::Negate || op == Op::Not || (op >= Op::Acos && op <= Op::Tanh);
+}
 
 // A Function consequent's program, instruction by instruction over the block, as expression::evaluate
 // runs it for one row.
 // Returns where the result lies (the stack's bottom, or `result`).
-FUZZYGAIT_HOT_INLINE const double* program_lanes(const expression::Program& program, const double* slots, double* stack,
-                                                 double* __restrict result) {
+FUZZYGAIT_HOT_INLINE const double* program_lanes(const expression::Program& program, const double* slots,
+                                                 double* stack, double* __restrict result) {
   std::size_t top = 0;  // values on the stack
   for (const expression::Instruction& instruction : program.code) {
     const Op op = instruction.op;
@@ -389,22 +436,46 @@ FUZZYGAIT_HOT_INLINE const double* program_lanes(const expression::Program& prog
     }
     if (is_unary(op)) {
       switch (op) {
-        case Op::Negate: for (std::size_t l = 0; l < K; ++l) a[l] = -a[l]; break;
-        case Op::Abs: for (std::size_t l = 0; l < K; ++l) a[l] = std::fabs(a[l]); break;
-        case Op::Sqrt: for (std::size_t l = 0; l < K; ++l) a[l] = std::sqrt(a[l]); break;
-        case Op::Sin: sin_lanes(a); break;
-        case Op::Cos: for (std::size_t l = 0; l < K; ++l) a[l] = std::cos(a[l]); break;
-        case Op::Exp: for (std::size_t l = 0; l < K; ++l) a[l] = std::exp(a[l]); break;
-        default: for (std::size_t l = 0; l < K; ++l) a[l] = expression::apply_unary(op, a[l]); break;
+        case Op::Negate:
+          for (std::size_t l = 0; l < K; ++l) a[l] = -a[l];
+          break;
+        case Op::Abs:
+          for (std::size_t l = 0; l < K; ++l) a[l] = std::fabs(a[l]);
+          break;
+        case Op::Sqrt:
+          for (std::size_t l = 0; l < K; ++l) a[l] = std::sqrt(a[l]);
+          break;
+        case Op::Sin:
+          sin_lanes(a);
+          break;
+        case Op::Cos:
+          for (std::size_t l = 0; l < K; ++l) a[l] = std::cos(a[l]);
+          break;
+        case Op::Exp:
+          for (std::size_t l = 0; l < K; ++l) a[l] = std::exp(a[l]);
+          break;
+        default:
+          for (std::size_t l = 0; l < K; ++l) a[l] = expression::apply_unary(op, a[l]);
+          break;
       }
       continue;
     }
     switch (op) {
-      case Op::Add: for (std::size_t l = 0; l < K; ++l) b[l] += a[l]; break;
-      case Op::Subtract: for (std::size_t l = 0; l < K; ++l) b[l] -= a[l]; break;
-      case Op::Multiply: for (std::size_t l = 0; l < K; ++l) b[l] *= a[l]; break;
-      case Op::Divide: for (std::size_t l = 0; l < K; ++l) b[l] /= a[l]; break;
-      default: for (std::size_t l = 0; l < K; ++l) b[l] = expression::apply_binary(op, b[l], a[l]); break;
+      case Op::Add:
+        for (std::size_t l = 0; l < K; ++l) b[l] += a[l];
+        break;
+      case Op::Subtract:
+        for (std::size_t l = 0; l < K; ++l) b[l] -= a[l];
+        break;
+      case Op::Multiply:
+        for (std::size_t l = 0; l < K; ++l) b[l] *= a[l];
+        break;
+      case Op::Divide:
+        for (std::size_t l = 0; l < K; ++l) b[l] /= a[l];
+        break;
+      default:
+        for (std::size_t l = 0; l < K; ++l) b[l] = expression::apply_binary(op, b[l], a[l]);
+        break;
     }
     --top;
   }
@@ -424,15 +495,21 @@ FUZZYGAIT_HOT_INLINE Chunk load_chunk(const double* p) {
   __builtin_memcpy(&v, p, sizeof v);
   return v;
 }
-FUZZYGAIT_HOT_INLINE void store_chunk(double* p, Chunk v) { __builtin_memcpy(p, &v, sizeof v); }
-FUZZYGAIT_HOT_INLINE Chunk splat(double x) { return Chunk{} + x; }
-FUZZYGAIT_HOT_INLINE Chunk select(ChunkMask on, Chunk a, Chunk b) { return on ? a : b; }
+FUZZYGAIT_HOT_INLINE void store_chunk(double* p, Chunk v) {
+  __builtin_memcpy(p, &v, sizeof v);
+}
+FUZZYGAIT_HOT_INLINE Chunk splat(double x) {
+  return Chunk{} + x;
+}
+FUZZYGAIT_HOT_INLINE Chunk select(ChunkMask on, Chunk a, Chunk b) {
+  return on ? a : b;
+}
 
 // Finite constants: constant_sums' four partial sums (conclusion c into partial c % 4), its additions in
 // its order.
-FUZZYGAIT_HOT_INLINE void constant_sums(const SugenoPlan& plan, const SugenoPlan::Output& output, const double* gated,
-                                        double* __restrict weighted, double* __restrict weights,
-                                        double* __restrict fired) {
+FUZZYGAIT_HOT_INLINE void constant_sums(const SugenoPlan& plan, const SugenoPlan::Output& output,
+                                        const double* gated, double* __restrict weighted,
+                                        double* __restrict weights, double* __restrict fired) {
   const std::uint32_t n = output.conclusion_count;
   const std::uint32_t* rule = plan.conclusion_rules.data() + output.first_conclusion;
   const double* z = plan.conclusion_values.data() + output.first_conclusion;
@@ -447,10 +524,22 @@ FUZZYGAIT_HOT_INLINE void constant_sums(const SugenoPlan& plan, const SugenoPlan
       w0 += g0, w1 += g1, w2 += g2, w3 += g3;
     }
     switch (n - c) {
-      case 3: { const Chunk g2 = load_chunk(g + rule[c + 2] * K); s2 += g2 * z[c + 2], w2 += g2; } [[fallthrough]];
-      case 2: { const Chunk g1 = load_chunk(g + rule[c + 1] * K); s1 += g1 * z[c + 1], w1 += g1; } [[fallthrough]];
-      case 1: { const Chunk g0 = load_chunk(g + rule[c] * K); s0 += g0 * z[c], w0 += g0; } break;
-      default: break;
+      case 3: {
+        const Chunk g2 = load_chunk(g + rule[c + 2] * K);
+        s2 += g2 * z[c + 2], w2 += g2;
+      }
+        [[fallthrough]];
+      case 2: {
+        const Chunk g1 = load_chunk(g + rule[c + 1] * K);
+        s1 += g1 * z[c + 1], w1 += g1;
+      }
+        [[fallthrough]];
+      case 1: {
+        const Chunk g0 = load_chunk(g + rule[c] * K);
+        s0 += g0 * z[c], w0 += g0;
+      } break;
+      default:
+        break;
     }
     const Chunk total = (w0 + w1) + (w2 + w3);
     store_chunk(weighted + j, (s0 + s1) + (s2 + s3));
@@ -501,9 +590,9 @@ struct PlainSums {
 
 // Two chunks at a time: the conclusion's bookkeeping once for both, and two independent chains of additions.
 template <bool Hedged>
-FUZZYGAIT_HOT_INLINE void plain_sums(const SugenoPlan& plan, const SugenoPlan::Output& output, const double* gated,
-                                     const double* x, double* __restrict weighted, double* __restrict weights,
-                                     double* __restrict fired) {
+FUZZYGAIT_HOT_INLINE void plain_sums(const SugenoPlan& plan, const SugenoPlan::Output& output,
+                                     const double* gated, const double* x, double* __restrict weighted,
+                                     double* __restrict weights, double* __restrict fired) {
   const std::uint32_t first = output.first_conclusion, end = first + output.conclusion_count;
   for (std::size_t j = 0; j < K; j += 2 * kChunk) {
     PlainSums<Hedged> a, b;
@@ -519,9 +608,9 @@ FUZZYGAIT_HOT_INLINE void plain_sums(const SugenoPlan& plan, const SugenoPlan::O
 // The additive fast path's outputs: each conclusion adds g * moment and g * area, one after another in rule
 // order as evaluate_fast adds them (an unfired rule's g is +0 and adds exactly 0: moments and areas are
 // finite); some rule fired where the greatest g is positive.
-FUZZYGAIT_HOT_INLINE void additive_sums(const SugenoPlan& plan, const SugenoPlan::Output& output, const double* gated,
-                                        double* __restrict weighted, double* __restrict weights,
-                                        double* __restrict fired) {
+FUZZYGAIT_HOT_INLINE void additive_sums(const SugenoPlan& plan, const SugenoPlan::Output& output,
+                                        const double* gated, double* __restrict weighted,
+                                        double* __restrict weights, double* __restrict fired) {
   const std::uint32_t first = output.first_conclusion, end = first + output.conclusion_count;
   for (std::size_t j = 0; j < K; j += 2 * kChunk) {
     Chunk moment0{}, area0{}, most0{}, moment1{}, area1{}, most1{};
@@ -550,7 +639,8 @@ FUZZYGAIT_HOT_INLINE void mixed_sums(const SugenoPlan& plan, const SugenoPlan::O
   const double* gated = lanes + layout.gated;
   double* slots = lanes + layout.slots;
   double* value = lanes + layout.result + K;
-  for (std::uint32_t c = output.first_conclusion; c < output.first_conclusion + output.conclusion_count; ++c) {
+  for (std::uint32_t c = output.first_conclusion; c < output.first_conclusion + output.conclusion_count;
+       ++c) {
     const double* __restrict g = gated + plan.conclusion_rules[c] * K;
     const double* __restrict w = gated + plan.conclusion_degrees[c] * K;
     const double* z = value;
@@ -566,7 +656,9 @@ FUZZYGAIT_HOT_INLINE void mixed_sums(const SugenoPlan& plan, const SugenoPlan::O
         }
         continue;
       }
-      case Consequent::Linear: z = lanes + layout.linear + plan.conclusion_index[c] * K; break;
+      case Consequent::Linear:
+        z = lanes + layout.linear + plan.conclusion_index[c] * K;
+        break;
       case Consequent::Function:
         copy_lanes(w, slots);  // x: the degree the term is evaluated at
         z = program_lanes(programs[plan.conclusion_index[c]], slots, lanes + layout.stack, value);
@@ -632,10 +724,13 @@ FUZZYGAIT_HOT_INLINE void output_lanes(const SugenoPlan& plan, std::size_t o,
 
 }  // namespace
 
-std::size_t sugeno_lane_count(const SugenoPlan& plan) { return layout_of(plan).total; }
+std::size_t sugeno_lane_count(const SugenoPlan& plan) {
+  return layout_of(plan).total;
+}
 
 // One block of n <= kLanes rows.
-FUZZYGAIT_LANE_LOOPS void evaluate_sugeno_block(const SugenoPlan& plan, std::span<const expression::Program> programs,
+FUZZYGAIT_LANE_LOOPS void evaluate_sugeno_block(const SugenoPlan& plan,
+                                                std::span<const expression::Program> programs,
                                                 const double* inputs, double* outputs, std::size_t n,
                                                 double* lanes) noexcept {
   const Layout layout = layout_of(plan);

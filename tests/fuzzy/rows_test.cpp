@@ -8,9 +8,8 @@
 #include <thread>
 
 #include "fuzzy_support.hpp"
-#include "support/random_engine.hpp"
-
 #include "fuzzygait/fuzzy/controller.hpp"
+#include "support/random_engine.hpp"
 
 namespace fuzzygait::fuzzy {
 namespace {
@@ -20,7 +19,8 @@ bool is_takagi_sugeno(const Engine& engine) {
     const auto type = output.defuzzifier.type;
     if (type != DefuzzifierType::WeightedAverage && type != DefuzzifierType::WeightedSum) return false;
     for (const auto& term : output.terms)
-      if (term.type != TermType::Constant && term.type != TermType::Linear && term.type != TermType::Function) return false;
+      if (term.type != TermType::Constant && term.type != TermType::Linear && term.type != TermType::Function)
+        return false;
   }
   return !engine.outputs.empty();
 }
@@ -38,13 +38,15 @@ Rows random_rows(const Engine& engine, std::size_t rows, unsigned seed) {
     testing::random_inputs(engine, random, static_cast<int>(r), {41, 7, 13, 2, 6}, row);
     result.inputs.insert(result.inputs.end(), row.begin(), row.end());
     for (std::size_t o = 0; o < engine.outputs.size(); ++o)
-      result.previous.push_back(random() % 3 == 0 ? kNaN : std::uniform_real_distribution<double>(-2, 3)(random));
+      result.previous.push_back(random() % 3 == 0 ? kNaN
+                                                  : std::uniform_real_distribution<double>(-2, 3)(random));
   }
   return result;
 }
 
 // evaluate_rows against evaluate on each row; returns how many finite results were compared.
-int compare_rows(const Controller& controller, const Engine& engine, std::size_t rows, const std::string& what) {
+int compare_rows(const Controller& controller, const Engine& engine, std::size_t rows,
+                 const std::string& what) {
   const Rows data = random_rows(engine, rows, 5);
   const std::size_t ni = engine.inputs.size(), no = engine.outputs.size();
   std::vector<double> batch = data.previous, single = data.previous;
@@ -52,11 +54,13 @@ int compare_rows(const Controller& controller, const Engine& engine, std::size_t
   controller.evaluate_rows(data.inputs, batch, batch_ws);
   auto ws = controller.make_workspace();
   for (std::size_t r = 0; r < rows; ++r)
-    controller.evaluate(std::span<const double>(data.inputs).subspan(r * ni, ni), std::span<double>(single).subspan(r * no, no), ws);
+    controller.evaluate(std::span<const double>(data.inputs).subspan(r * ni, ni),
+                        std::span<double>(single).subspan(r * no, no), ws);
   int compared = 0;
   for (std::size_t k = 0; k < batch.size(); ++k) {
     if (std::isnan(single[k])) {
-      EXPECT_TRUE(std::isnan(batch[k])) << what << " row " << k / no << " output " << k % no << ": " << batch[k];
+      EXPECT_TRUE(std::isnan(batch[k]))
+          << what << " row " << k / no << " output " << k % no << ": " << batch[k];
     } else {
       EXPECT_NEAR(batch[k], single[k], 1e-12 * std::max(1.0, std::abs(single[k])))
           << what << " row " << k / no << " output " << k % no;
@@ -103,7 +107,8 @@ TEST(Rows, RandomTakagiSugenoEnginesAsRowByRow) {
 // and Takagi-Sugeno-constant engines of the fast path's form.
 TEST(Rows, FastPathEnginesAsRowByRow) {
   int count = 0;
-  for (const auto& set : std::filesystem::directory_iterator(std::filesystem::path(FUZZYGAIT_SOURCE_DIR) / "data/controllers")) {
+  for (const auto& set : std::filesystem::directory_iterator(std::filesystem::path(FUZZYGAIT_SOURCE_DIR) /
+                                                             "data/controllers")) {
     for (const auto& file : std::filesystem::directory_iterator(set.path())) {
       if (file.path().extension() != ".fll") continue;
       const Engine engine = testing::read_engine_or_fail(file.path());
@@ -132,7 +137,8 @@ TEST(Rows, FastPathEnginesAsRowByRow) {
 }
 
 TEST(Rows, OtherEnginesRowByRow) {
-  for (const char* name : {"mamdani/SimpleDimmer.fll", "hybrid/tipper.fll", "tsukamoto/tsukamoto.fll", "mamdani/Laundry.fll"}) {
+  for (const char* name :
+       {"mamdani/SimpleDimmer.fll", "hybrid/tipper.fll", "tsukamoto/tsukamoto.fll", "mamdani/Laundry.fll"}) {
     const Engine engine = testing::read_engine_or_fail(testing::fuzzylite_examples() / name);
     auto controller = Controller::build(engine);
     ASSERT_TRUE(controller.ok()) << name;
@@ -142,7 +148,8 @@ TEST(Rows, OtherEnginesRowByRow) {
 }
 
 TEST(Rows, WrongSizesOrWorkspaceGiveNaN) {
-  const Engine engine = testing::read_engine_or_fail(testing::fuzzylite_examples() / "takagi-sugeno/octave/linear_tip_calculator.fll");
+  const Engine engine = testing::read_engine_or_fail(testing::fuzzylite_examples() /
+                                                     "takagi-sugeno/octave/linear_tip_calculator.fll");
   auto controller = Controller::build(engine);
   ASSERT_TRUE(controller.ok());
   auto ws = controller->make_batch_workspace();
@@ -160,7 +167,8 @@ TEST(Rows, WrongSizesOrWorkspaceGiveNaN) {
 }
 
 TEST(Rows, OneWorkspacePerThread) {
-  const Engine engine = testing::read_engine_or_fail(testing::fuzzylite_examples() / "takagi-sugeno/approximation.fll");
+  const Engine engine =
+      testing::read_engine_or_fail(testing::fuzzylite_examples() / "takagi-sugeno/approximation.fll");
   auto controller = Controller::build(engine, BuildOptions{true});
   ASSERT_TRUE(controller.ok());
   const Rows data = random_rows(engine, 5000, 9);
@@ -212,10 +220,13 @@ TEST(Rows, DatasetEvaluationAsRowAfterRow) {
       }
     }
   }
-  const Engine heart = testing::read_engine_or_fail(testing::fuzzylite_examples() / "takagi-sugeno/octave/heart_disease_risk.fll");
-  const Engine approximation = testing::read_engine_or_fail(testing::fuzzylite_examples() / "takagi-sugeno/approximation.fll");
+  const Engine heart = testing::read_engine_or_fail(testing::fuzzylite_examples() /
+                                                    "takagi-sugeno/octave/heart_disease_risk.fll");
+  const Engine approximation =
+      testing::read_engine_or_fail(testing::fuzzylite_examples() / "takagi-sugeno/approximation.fll");
   EXPECT_FALSE(Controller::build(heart)->reads_previous_outputs());
-  EXPECT_TRUE(Controller::build(approximation)->reads_previous_outputs());  // lock-previous, outputs in formulas
+  EXPECT_TRUE(
+      Controller::build(approximation)->reads_previous_outputs());  // lock-previous, outputs in formulas
 }
 
 }  // namespace

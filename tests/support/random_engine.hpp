@@ -19,21 +19,24 @@ struct InputPattern {
   int vertex_period = 31, vertex_phase = 3, vertex_steps = 4;
 };
 
-inline void random_inputs(const fuzzy::Engine& engine, std::mt19937& random, int row, const InputPattern& pattern,
-                          std::vector<double>& inputs) {
+inline void random_inputs(const fuzzy::Engine& engine, std::mt19937& random, int row,
+                          const InputPattern& pattern, std::vector<double>& inputs) {
   inputs.resize(engine.inputs.size());
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     const auto& input = engine.inputs[i];
     const double span = input.maximum - input.minimum;
-    inputs[i] = std::uniform_real_distribution<double>(input.minimum - 0.2 * span, input.maximum + 0.2 * span)(random);
+    inputs[i] = std::uniform_real_distribution<double>(input.minimum - 0.2 * span,
+                                                       input.maximum + 0.2 * span)(random);
     if (row % pattern.nan_period == pattern.nan_phase) inputs[i] = std::nan("");
     if (row % pattern.vertex_period == pattern.vertex_phase)
-      inputs[i] = input.minimum + span * static_cast<double>(row % (pattern.vertex_steps + 1)) / static_cast<double>(pattern.vertex_steps);
+      inputs[i] = input.minimum + span * static_cast<double>(row % (pattern.vertex_steps + 1)) /
+                                      static_cast<double>(pattern.vertex_steps);
   }
 }
 
 // A random engine: 1-3 inputs of Ramp/Triangle/Trapezoid/Gaussian terms (some lock-range), rules that
-// chain one operator over propositions with hedges or `any`, weights, and outputs either additive Mamdani or Takagi-Sugeno constants.
+// chain one operator over propositions with hedges or `any`, weights, and outputs either additive Mamdani or
+// Takagi-Sugeno constants.
 inline std::string random_flat_engine(std::mt19937& random, bool takagi_sugeno) {
   auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(random); };
   auto pick = [&](int n) { return std::uniform_int_distribution<int>(0, n - 1)(random); };
@@ -43,22 +46,33 @@ inline std::string random_flat_engine(std::mt19937& random, bool takagi_sugeno) 
   const int inputs = 1 + pick(3);
   std::vector<int> term_counts;
   for (int i = 0; i < inputs; ++i) {
-    fll << "InputVariable: in" << i << "\n  range: -1 1\n  lock-range: " << (pick(2) ? "true" : "false") << "\n";
+    fll << "InputVariable: in" << i << "\n  range: -1 1\n  lock-range: " << (pick(2) ? "true" : "false")
+        << "\n";
     term_counts.push_back(2 + pick(4));
     for (int t = 0; t < term_counts.back(); ++t) {
       const double c = uniform(-1.2, 1.2), w = uniform(0.1, 1.0);
       switch (pick(4)) {
-        case 0: fll << "  term: t" << t << " Ramp " << c << " " << (pick(2) ? c + w : c - w) << "\n"; break;
-        case 1: fll << "  term: t" << t << " Triangle " << c - w << " " << c << " " << c + uniform(0.1, 1) << "\n"; break;
-        case 2: fll << "  term: t" << t << " Trapezoid " << c - w << " " << c - 0.3 * w << " " << c + 0.2 * w << " " << c + w << "\n"; break;
-        default: fll << "  term: t" << t << " Gaussian " << c << " " << w << " " << uniform(0.5, 1.0) << "\n"; break;
+        case 0:
+          fll << "  term: t" << t << " Ramp " << c << " " << (pick(2) ? c + w : c - w) << "\n";
+          break;
+        case 1:
+          fll << "  term: t" << t << " Triangle " << c - w << " " << c << " " << c + uniform(0.1, 1) << "\n";
+          break;
+        case 2:
+          fll << "  term: t" << t << " Trapezoid " << c - w << " " << c - 0.3 * w << " " << c + 0.2 * w << " "
+              << c + w << "\n";
+          break;
+        default:
+          fll << "  term: t" << t << " Gaussian " << c << " " << w << " " << uniform(0.5, 1.0) << "\n";
+          break;
       }
     }
   }
   const int outputs = 1 + pick(2);
   for (int o = 0; o < outputs; ++o) {
     fll << "OutputVariable: out" << o << "\n  range: -2 3\n  lock-range: " << (pick(2) ? "true" : "false")
-        << "\n  lock-previous: " << (pick(2) ? "true" : "false") << "\n  default: " << (pick(2) ? "nan" : "0.25") << "\n";
+        << "\n  lock-previous: " << (pick(2) ? "true" : "false")
+        << "\n  default: " << (pick(2) ? "nan" : "0.25") << "\n";
     if (takagi_sugeno) {
       fll << "  defuzzifier: " << (pick(3) ? "WeightedAverage" : "WeightedSum") << " TakagiSugeno\n";
       for (int t = 0; t < 4; ++t) fll << "  term: o" << t << " Constant " << uniform(-2, 3) << "\n";
@@ -72,7 +86,8 @@ inline std::string random_flat_engine(std::mt19937& random, bool takagi_sugeno) 
   }
   const char* conjunctions[] = {"Minimum", "AlgebraicProduct", "BoundedDifference", "EinsteinProduct"};
   const char* disjunctions[] = {"Maximum", "AlgebraicSum", "BoundedSum", "NormalizedSum"};
-  fll << "RuleBlock: rules\n  conjunction: " << conjunctions[pick(4)] << "\n  disjunction: " << disjunctions[pick(4)]
+  fll << "RuleBlock: rules\n  conjunction: " << conjunctions[pick(4)]
+      << "\n  disjunction: " << disjunctions[pick(4)]
       << "\n  implication: AlgebraicProduct\n  activation: General\n";
   const int rules = 1 + pick(8);
   for (int r = 0; r < rules; ++r) {
@@ -108,24 +123,39 @@ inline std::string random_takagi_sugeno_engine(std::mt19937& random) {
   const int inputs = 1 + pick(3);
   std::vector<int> term_counts;
   for (int i = 0; i < inputs; ++i) {
-    fll << "InputVariable: in" << i << "\n  range: -1 1\n  lock-range: " << (pick(2) ? "true" : "false") << "\n";
+    fll << "InputVariable: in" << i << "\n  range: -1 1\n  lock-range: " << (pick(2) ? "true" : "false")
+        << "\n";
     term_counts.push_back(2 + pick(4));
     for (int t = 0; t < term_counts.back(); ++t) {
       const double c = uniform(-1.2, 1.2), w = uniform(0.1, 1.0);
       switch (pick(5)) {
-        case 0: fll << "  term: t" << t << " Ramp " << c << " " << (pick(2) ? c + w : c - w) << "\n"; break;
-        case 1: fll << "  term: t" << t << " Triangle " << c - w << " " << c << " " << c + uniform(0.1, 1) << "\n"; break;
-        case 2: fll << "  term: t" << t << " Trapezoid " << c - w << " " << c - 0.3 * w << " " << c + 0.2 * w << " " << c + w << "\n"; break;
-        case 3: fll << "  term: t" << t << " Bell " << c << " " << w << " 2\n"; break;
-        default: fll << "  term: t" << t << " Gaussian " << c << " " << w << " " << uniform(0.5, 1.0) << "\n"; break;
+        case 0:
+          fll << "  term: t" << t << " Ramp " << c << " " << (pick(2) ? c + w : c - w) << "\n";
+          break;
+        case 1:
+          fll << "  term: t" << t << " Triangle " << c - w << " " << c << " " << c + uniform(0.1, 1) << "\n";
+          break;
+        case 2:
+          fll << "  term: t" << t << " Trapezoid " << c - w << " " << c - 0.3 * w << " " << c + 0.2 * w << " "
+              << c + w << "\n";
+          break;
+        case 3:
+          fll << "  term: t" << t << " Bell " << c << " " << w << " 2\n";
+          break;
+        default:
+          fll << "  term: t" << t << " Gaussian " << c << " " << w << " " << uniform(0.5, 1.0) << "\n";
+          break;
       }
     }
   }
   const int outputs = 1 + pick(3);
   for (int o = 0; o < outputs; ++o) {
-    fll << "OutputVariable: out" << o << "\n  enabled: " << (pick(8) ? "true" : "false") << "\n  range: -2 3\n"
-        << "  lock-range: " << (pick(2) ? "true" : "false") << "\n  lock-previous: " << (pick(2) ? "true" : "false")
-        << "\n  default: " << (pick(2) ? "nan" : "0.25") << "\n  defuzzifier: " << (pick(3) ? "WeightedAverage" : "WeightedSum")
+    fll << "OutputVariable: out" << o << "\n  enabled: " << (pick(8) ? "true" : "false")
+        << "\n  range: -2 3\n"
+        << "  lock-range: " << (pick(2) ? "true" : "false")
+        << "\n  lock-previous: " << (pick(2) ? "true" : "false")
+        << "\n  default: " << (pick(2) ? "nan" : "0.25")
+        << "\n  defuzzifier: " << (pick(3) ? "WeightedAverage" : "WeightedSum")
         << (pick(2) ? " TakagiSugeno" : " Automatic") << "\n";
     for (int t = 0; t < 4; ++t) {
       fll << "  term: o" << t;
@@ -135,21 +165,26 @@ inline std::string random_takagi_sugeno_engine(std::mt19937& random) {
           for (int i = 0; i <= inputs; ++i) fll << " " << uniform(-2, 2);
           break;
         }
-        case 1: fll << " Function " << (o > 0 && pick(2) ? "out0 * x + in0" : "sin(in0) * x - 0.5 ^ x"); break;
-        default: fll << " Constant " << uniform(-2, 3); break;
+        case 1:
+          fll << " Function " << (o > 0 && pick(2) ? "out0 * x + in0" : "sin(in0) * x - 0.5 ^ x");
+          break;
+        default:
+          fll << " Constant " << uniform(-2, 3);
+          break;
       }
       fll << "\n";
     }
   }
-  const char* conjunctions[] = {"Minimum", "AlgebraicProduct", "BoundedDifference", "EinsteinProduct", "HamacherProduct"};
+  const char* conjunctions[] = {"Minimum", "AlgebraicProduct", "BoundedDifference", "EinsteinProduct",
+                                "HamacherProduct"};
   const char* disjunctions[] = {"Maximum", "AlgebraicSum", "BoundedSum", "NormalizedSum", "DrasticSum"};
   const char* hedges[] = {"", "", "", "very ", "not ", "somewhat ", "seldom ", "extremely very "};
   // Not `seldom` on conclusions: near a degree of 1 it turns the ulps by which the paths' memberships may
   // differ (reciprocal edge widths) into 1e-8 (1 - sqrt((1 - w) / 2)), after an or-chain that saturates.
   const char* conclusion_hedges[] = {"", "very ", "not ", "somewhat ", "extremely very "};
   for (int block = 1 + pick(2); block > 0; --block) {
-    fll << "RuleBlock: rules\n  conjunction: " << conjunctions[pick(5)] << "\n  disjunction: " << disjunctions[pick(5)]
-        << "\n  activation: General\n";
+    fll << "RuleBlock: rules\n  conjunction: " << conjunctions[pick(5)]
+        << "\n  disjunction: " << disjunctions[pick(5)] << "\n  activation: General\n";
     for (int r = 1 + pick(10); r > 0; --r) {
       const char* op = pick(2) ? " and " : " or ";
       fll << "  rule: if ";
@@ -162,8 +197,10 @@ inline std::string random_takagi_sugeno_engine(std::mt19937& random) {
           fll << hedges[pick(8)] << "t" << pick(term_counts[static_cast<std::size_t>(i)]);
         }
       }
-      fll << " then out" << pick(outputs) << " is " << (pick(4) ? "" : conclusion_hedges[pick(5)]) << "o" << pick(4);
-      if (outputs > 1 && pick(2)) fll << " and out" << (outputs - 1) << " is " << conclusion_hedges[pick(5)] << "o" << pick(4);
+      fll << " then out" << pick(outputs) << " is " << (pick(4) ? "" : conclusion_hedges[pick(5)]) << "o"
+          << pick(4);
+      if (outputs > 1 && pick(2))
+        fll << " and out" << (outputs - 1) << " is " << conclusion_hedges[pick(5)] << "o" << pick(4);
       if (pick(3) == 0) fll << " with " << uniform(0.0, 1.0);
       fll << "\n";
     }
