@@ -93,6 +93,8 @@ std::vector<Knob> knobs(const gait::Style& m) {
       {"heel_strike_ankle_deg", &gait::Style::heel_strike_ankle_deg, {-5.0, 0.0, 5.0, 10.0}},
       {"toe_off_heel_rise_deg", &gait::Style::toe_off_heel_rise_deg, {25.0, 35.0, 45.0}},
       {"heel_rise_share", &gait::Style::heel_rise_share, {0.5, 0.6, 0.7, 0.8}},
+      // Terminal swing on the way's line, the knee unfolding before the landing (captures extend early).
+      {"knee_reach_share", &gait::Style::knee_reach_share, {1.0, 0.95, 0.9, 0.85, 0.8}},
   };
 }
 

@@ -27,6 +27,7 @@ constexpr std::array kStyleKeys{
     StyleKey{"double_support_share", &Style::double_support_share, 0.05, 0.45},
     StyleKey{"heel_rise_share", &Style::heel_rise_share, 0.3, 0.95},
     StyleKey{"knee_peak_share", &Style::knee_peak_share, 0.1, 0.6},
+    StyleKey{"knee_reach_share", &Style::knee_reach_share, 0.6, 1.0},
     StyleKey{"hip_peak_share", &Style::hip_peak_share, 0.2, 0.9},
     StyleKey{"ankle_clear_share", &Style::ankle_clear_share, 0.1, 0.9},
     StyleKey{"knee_loading_deg", &Style::knee_loading_deg, 0.0, 45.0},

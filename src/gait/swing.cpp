@@ -79,6 +79,8 @@ void Gait::begin_swing_stage(CharacterState& s, int dof, int stage) const noexce
   const double t_lift = t0 + style_.knee_peak_share * swing_time;
   const double t_pitch = t0 + style_.ankle_clear_share * swing_time;
   const double t_ball = t0 + 0.3 * swing_time;
+  // The lift is down by the style's share of the swing (1: at the tempo's time, as the shipped sets do).
+  const double t_reach = style_.knee_reach_share < 1.0 ? std::max(now, t0 + style_.knee_reach_share * swing_time) : T;
   const auto value = [&](int k) { return s.swing_value[static_cast<std::size_t>(k)]; };
   Move m;
   switch (dof) {
@@ -87,7 +89,7 @@ void Gait::begin_swing_stage(CharacterState& s, int dof, int stage) const noexce
       break;
     case kSwingLift:
       m = stage == 0 ? make_move(ControllerId::kKneeLift, value(kSwingLift), s.swing_lift_peak, now, t_lift, kNaN)
-                     : make_move(ControllerId::kKneeReach, value(kSwingLift), 0.0, now, T, kNaN);
+                     : make_move(ControllerId::kKneeReach, value(kSwingLift), 0.0, now, t_reach, kNaN);
       break;
     case kSwingAnkle:
       // About neutral by mid swing (Winter), then the contact angle.

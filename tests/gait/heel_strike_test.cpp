@@ -1,6 +1,8 @@
-// Heel strike on a flexed knee: with the style's heel_strike_knee_deg the swing knee unfolds no further in
-// terminal swing and the heel strikes with it flexed (the captures land at 10-20 deg); with 0, the starting
-// sets' value, the knee straightens as the foot reaches and the walk is the one it always was.
+// Terminal swing as a trained style shapes it. Heel strike on a flexed knee: with heel_strike_knee_deg the
+// swing knee unfolds no further in terminal swing and the heel strikes with it flexed (the captures land at
+// 10-20 deg); with 0, the starting sets' value, the knee straightens as the foot reaches and the walk is
+// the one it always was. An early reach: with knee_reach_share below 1 the lift is down before the landing
+// (the knee unfolds earlier, as in the captures); 1 keeps the walk as it was.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -36,11 +38,13 @@ Result<ControllerSet> default_with_style(const std::string& name, const std::str
 struct Landing {
   double knee_at_strike = 0.0;     // median over heel strikes, first frame in contact
   double least_late_swing = 90.0;  // smallest knee over the second half of every swing
+  double mean_terminal_swing = 0.0;  // mean knee over 70-90 % of every swing
 };
 
 Landing landings(const motion::Clip& clip) {
   Landing l;
   std::vector<double> strikes;
+  double terminal_frames = 0.0;
   for (std::size_t side = 0; side < 2; ++side) {
     std::size_t off = 0;
     for (std::size_t f = 1; f < clip.frames.size(); ++f) {
@@ -50,11 +54,16 @@ Landing landings(const motion::Clip& clip) {
         strikes.push_back(clip.frames[f].legs[side].knee_deg);
         for (std::size_t g = off + (f - off) / 2; g < f; ++g)
           l.least_late_swing = std::min(l.least_late_swing, clip.frames[g].legs[side].knee_deg);
+        for (std::size_t g = off + 7 * (f - off) / 10; g < off + 9 * (f - off) / 10; ++g) {
+          l.mean_terminal_swing += clip.frames[g].legs[side].knee_deg;
+          terminal_frames += 1.0;
+        }
       }
     }
   }
   std::sort(strikes.begin(), strikes.end());
   l.knee_at_strike = strikes.empty() ? 0.0 : strikes[strikes.size() / 2];
+  l.mean_terminal_swing /= std::max(terminal_frames, 1.0);
   return l;
 }
 
@@ -91,8 +100,29 @@ TEST(HeelStrike, TheKneeStaysFlexedIntoContactWhenTheStyleAsks) {
   EXPECT_GE(checks.min_swing_toe_clearance_m, 0.005);
 }
 
+TEST(EarlyReach, TheKneeUnfoldsEarlierWhenTheStyleAsks) {
+  auto late = default_with_style("late", "{}");
+  auto early = default_with_style("early", "{ \"knee_reach_share\": 0.8 }");
+  ASSERT_TRUE(late.ok() && early.ok());
+  auto terrain = world::Terrain::build(spec("flat"));
+  ASSERT_TRUE(terrain.ok());
+  const auto a = walk_with(*late, *terrain), b = walk_with(*early, *terrain);
+  const auto la = landings(a.clip), lb = landings(b.clip);
+  std::printf("knee over 70-90 %% of the swing: %.1f deg reaching at the landing, %.1f with knee_reach_share 0.8\n",
+              la.mean_terminal_swing, lb.mean_terminal_swing);
+  EXPECT_LT(lb.mean_terminal_swing, la.mean_terminal_swing - 3.0);
+  EXPECT_EQ(a.steps_taken, b.steps_taken);
+  auto clip = b.clip;
+  clip.body = body::from_height(1.75);
+  const auto checks = motion::check_physics(clip, motion::TerrainPolyline(terrain->vertices_between(b.min_x - 0.5, b.max_x + 0.5)));
+  EXPECT_LE(checks.max_penetration_m, 0.001);
+  EXPECT_LE(checks.max_support_float_m, 0.010);
+  // Not asserted: the toes pass lower late in the swing (with the default set's timing, under 5 mm);
+  // train keeps a share only where its walk still clears 7 mm (tests/gait/trained_walk_test.cpp).
+}
+
 TEST(HeelStrike, ZeroIsTheWalkAsItWas) {
-  auto zero = default_with_style("zero", "{ \"heel_strike_knee_deg\": 0 }");
+  auto zero = default_with_style("zero", "{ \"heel_strike_knee_deg\": 0, \"knee_reach_share\": 1 }");
   ASSERT_TRUE(zero.ok());
   auto terrain = world::Terrain::build(spec("flat"));
   ASSERT_TRUE(terrain.ok());

@@ -148,7 +148,7 @@ TEST_P(TrainedWalk, KneeCurveFollowsTheCapture) {
   const double ea = rmse(analyzed.knee, want.knee), ra = pearson(analyzed.knee, want.knee);
   std::printf("  as analyze sees motion.bvh: knee RMSE %.1f deg, r %.3f; stance %.1f %%; swing knee peak %.1f deg\n", ea,
               ra, analyzed.stance_percent, analyzed.swing_peak_deg);
-  EXPECT_LE(ea, 8.0);
+  EXPECT_LE(ea, 7.0);
   EXPECT_GE(ra, 0.9);
   EXPECT_NEAR(analyzed.stance_percent, want.stance_percent, 5.0);
   EXPECT_NEAR(analyzed.swing_peak_deg, want.swing_peak_deg, 8.0);
@@ -177,8 +177,8 @@ TEST_P(TrainedWalk, KneeCurveFollowsTheCapture) {
 }
 
 INSTANTIATE_TEST_SUITE_P(LevelCaptures, TrainedWalk,
-                         ::testing::Values(Clip{"snu_walk_normal.bvh", 6.0}, Clip{"cmu_02_01_walk.bvh", 4.7},
-                                           Clip{"snu_walk_slow.bvh", 5.6}, Clip{"snu_walk_fast.bvh", 6.6}),
+                         ::testing::Values(Clip{"snu_walk_normal.bvh", 5.8}, Clip{"cmu_02_01_walk.bvh", 3.7},
+                                           Clip{"snu_walk_slow.bvh", 5.0}, Clip{"snu_walk_fast.bvh", 5.9}),
                          [](const ::testing::TestParamInfo<Clip>& clip) {
                            return fs::path(clip.param.file).stem().string();
                          });

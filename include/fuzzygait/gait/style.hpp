@@ -21,6 +21,9 @@ struct Style {
   double double_support_share = 0.2;     // 10 % of the stride at each end of single support (Winter)
   double heel_rise_share = 0.6;          // the stance heel leaves the ground (about 30 % of the stride)
   double knee_peak_share = 0.28;         // of the swing: knee peak at about 71 % of the stride (Winter)
+  double knee_reach_share = 1.0;         // of the swing: the lift is down, the foot on its way's line (1: at
+                                         // the landing; less: the knee unfolds earlier and the toes pass
+                                         // lower late in the swing; train checks the clearance it leaves)
   double hip_peak_share = 0.6;           // of the swing: hip peak flexion at about 83 % of the stride
   double ankle_clear_share = 0.65;       // of the swing: the foot is level again by mid swing
 
