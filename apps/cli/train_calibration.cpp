@@ -198,7 +198,8 @@ Calibrated calibrate_style(const std::array<fuzzy::Engine, gait::kControllerCoun
     }
   }
   report << "walk calibration: knee curve RMSE " << first.rmse_deg << " -> " << best_score.rmse_deg
-         << " deg against the capture's (mean of its body and 1.75 m), limits broken " << first.broken_limits
+         << " deg against the capture's (the mean of its body's and 1.75 m's walks, plus the 1.75 m walk as analyze"
+            " sees it), limits broken " << first.broken_limits
          << " -> " << best_score.broken_limits << ";";
   for (const auto& knob : knobs(measured)) report << " " << knob.name << " " << best.*(knob.member);
   report << "\n";
