@@ -189,13 +189,18 @@ double Gait::footstep_ground(const CharacterState& s, double x) const noexcept {
 }
 
 // Lowest clearance of the swing foot's heel, ball, toe and ankle over the ground under them; a riser just
-// ahead (ground rising steeper than any walkable slope) counts as ground already.
-double Gait::swing_clearance(const body::LegPoints& p, double lookahead) const noexcept {
+// ahead (ground rising steeper than any walkable slope) counts as ground already, and so, with lookbehind,
+// does an edge just behind (the toes leaving a tread over its nosing swing back over it as the knee folds).
+double Gait::swing_clearance(const body::LegPoints& p, double lookahead, double lookbehind) const noexcept {
   double lowest = std::numeric_limits<double>::infinity();
   for (Vec2 q : {p.heel, p.ball, p.toe, p.ankle}) {
     const double under = terrain_->height_at(q.x);
     const double ahead = terrain_->height_at(q.x + lookahead);
-    const double ground = ahead - under > 0.5 * lookahead ? ahead : under;
+    double ground = ahead - under > 0.5 * lookahead ? ahead : under;
+    if (lookbehind > 0.0) {
+      const double behind = terrain_->height_at(q.x - lookbehind);
+      if (behind - under > 0.5 * lookbehind) ground = std::max(ground, behind);
+    }
     lowest = std::min(lowest, q.y - ground);
   }
   return lowest;
@@ -216,7 +221,9 @@ void Gait::guard_clearance(CharacterState& s, double dt) const noexcept {
   const double wanted = toe_clearance_ * taper;
   if (wanted <= 0.0) return;
   constexpr double kLookahead = 0.05;
-  const double clearance = swing_clearance(points, kLookahead);
+  // Early in the swing the foot may drift back over the edge it left (stairs down).
+  const double lookbehind = progress < 0.3 ? kLookahead : 0.0;
+  const double clearance = swing_clearance(points, kLookahead, lookbehind);
   if (clearance >= wanted) return;
   constexpr double kLiftRate = 1.5;  // m/s at the full deficit
   s.swing_value[kSwingLift] += kLiftRate * dt * std::min(1.0, (wanted - clearance) / wanted);

@@ -157,8 +157,9 @@ std::string between_name(const ::testing::TestParamInfo<BetweenCase>& info) {
 INSTANTIATE_TEST_SUITE_P(HeightsRisersRuns, WalkBetween, ::testing::ValuesIn(between_cases()), between_name);
 
 // Down stairs where the foot is about as long as the tread or longer (tall walkers and 29-32 cm feet on
-// 25-28 cm runs: the foot lands and stays on its ball, heel up, toes over the nosing) and where the legs can
-// hardly reach the next tread (short shanks): the region a probe of 4816 walks found all its faults in.
+// 25-28 cm runs: the foot lands and stays on its ball, heel up, toes over the nosing; the toes leaving a
+// tread swing back over its nosing) and where the legs can hardly reach the next tread (short shanks): the
+// region a probe of 4816 walks found all its faults in.
 struct LongFootCase {
   const char* name;
   body::SegmentLengths lengths;
@@ -179,8 +180,9 @@ std::vector<LongFootCase> long_foot_cases() {
       {"tall_1_85", body::from_height(1.85), {"stairs:-0.17:0.25:5", "stairs:-0.18:0.25:5"}},
       {"tall_1_95", body::from_height(1.95), {"stairs:-0.15:0.25:5", "stairs:-0.17:0.25:5", "stairs:-0.18:0.25:5"}},
       {"foot_29_long_shanks", odd(0.42, 0.56, 0.29), {"stairs:-0.18:0.25:5", "stairs:-0.18:0.28:5"}},
-      {"foot_29_long_thighs", odd(0.56, 0.40, 0.29), {"stairs:-0.15:0.28:5", "stairs:-0.16:0.28:5"}},
-      {"foot_32", odd(0.40, 0.40, 0.32), {"stairs:-0.15:0.25:5", "stairs:-0.16:0.25:5", "stairs:-0.15:0.30:5"}},
+      {"foot_29_long_thighs", odd(0.56, 0.40, 0.29), {"stairs:-0.15:0.28:5", "stairs:-0.16:0.28:5", "stairs:-0.18:0.25:5"}},
+      {"foot_32", odd(0.40, 0.40, 0.32),
+       {"stairs:-0.15:0.25:5", "stairs:-0.16:0.25:5", "stairs:-0.15:0.30:5", "stairs:-0.17:0.28:5", "stairs:-0.18:0.28:5"}},
       {"short_shanks", odd(0.36, 0.26, 0.19), {"stairs:-0.17:0.28:5", "stairs:-0.18:0.32:5"}},
   };
   std::vector<LongFootCase> all;

@@ -168,7 +168,7 @@ class Gait {
   double footstep_ground(const CharacterState& s, double x) const noexcept;
   double lift_for_clearance(const CharacterState& s) const noexcept;
   Vec2 swing_path(const CharacterState& s, double progress) const noexcept;
-  double swing_clearance(const body::LegPoints& swing_points, double lookahead) const noexcept;
+  double swing_clearance(const body::LegPoints& swing_points, double lookahead, double lookbehind) const noexcept;
   double landing_depth(const CharacterState& s, int* point) const noexcept;
   // moves
   Move make_move(ControllerId id, double from, double to, double now, double key_time, double split) const noexcept;
