@@ -12,10 +12,11 @@
 #include "fast_shapes.hpp"
 #include "fuzzygait/fuzzy/membership.hpp"
 
-// The block's loops: compiled for AVX-512, AVX2 and plain x86-64, chosen at load time.
-#define FUZZYGAIT_LANE_LOOPS [[gnu::target_clones("avx512f", "avx2", "default")]]
-// Everything the block calls must be inlined into it: a function left out of line is compiled for plain
-// x86-64 only, whichever clone calls it (lambdas included).
+// The block's loops are compiled three times, for AVX-512, AVX2 and plain x86-64 (block_avx512 and the
+// others below), and chosen at run time. Everything the block calls must be inlined into it: a function
+// left out of line is compiled for plain x86-64 only, whichever version calls it (lambdas included).
+#include <atomic>
+
 #define FUZZYGAIT_LAMBDA_INLINE __attribute__((always_inline))
 
 // glibc's vector sine (libmvec, within 4 ulp of sin): 8 lanes with AVX-512, 4 with AVX2.
@@ -37,15 +38,8 @@ namespace {
 void sin_scalar(double* v) {
   for (std::size_t l = 0; l < kLanes; ++l) v[l] = std::sin(v[l]);
 }
-// Chosen once, by what the processor has.
+// The block's version of sin: the one of its instruction set.
 using LaneFunction = void (*)(double*);
-LaneFunction pick_sin() {
-  __builtin_cpu_init();
-  if (__builtin_cpu_supports("avx512f")) return sin_avx512;
-  if (__builtin_cpu_supports("avx2")) return sin_avx2;
-  return sin_scalar;
-}
-const LaneFunction sin_lanes = pick_sin();
 
 constexpr std::size_t K = kLanes;
 using Consequent = SugenoPlan::Consequent;
@@ -417,8 +411,9 @@ bool is_unary(Op op) {
 // A Function consequent's program, instruction by instruction over the block, as expression::evaluate
 // runs it for one row.
 // Returns where the result lies (the stack's bottom, or `result`).
-FUZZYGAIT_HOT_INLINE const double* program_lanes(const expression::Program& program, const double* slots,
-                                                 double* stack, double* __restrict result) {
+FUZZYGAIT_HOT_INLINE const double* program_lanes(LaneFunction sin_lanes, const expression::Program& program,
+                                                 const double* slots, double* stack,
+                                                 double* __restrict result) {
   std::size_t top = 0;  // values on the stack
   for (const expression::Instruction& instruction : program.code) {
     const Op op = instruction.op;
@@ -629,7 +624,8 @@ FUZZYGAIT_HOT_INLINE void additive_sums(const SugenoPlan& plan, const SugenoPlan
 
 // Linear and Function consequents, hedged conclusions, non-finite constants: a conclusion adds w * z and
 // w where its rule fired, and exactly nothing elsewhere.
-FUZZYGAIT_HOT_INLINE void mixed_sums(const SugenoPlan& plan, const SugenoPlan::Output& output,
+FUZZYGAIT_HOT_INLINE void mixed_sums(LaneFunction sin_lanes, const SugenoPlan& plan,
+                                     const SugenoPlan::Output& output,
                                      std::span<const expression::Program> programs, const Layout& layout,
                                      double* lanes, double* __restrict weighted, double* __restrict weights,
                                      double* __restrict fired) {
@@ -661,7 +657,7 @@ FUZZYGAIT_HOT_INLINE void mixed_sums(const SugenoPlan& plan, const SugenoPlan::O
         break;
       case Consequent::Function:
         copy_lanes(w, slots);  // x: the degree the term is evaluated at
-        z = program_lanes(programs[plan.conclusion_index[c]], slots, lanes + layout.stack, value);
+        z = program_lanes(sin_lanes, programs[plan.conclusion_index[c]], slots, lanes + layout.stack, value);
         break;
     }
     for (std::size_t l = 0; l < K; ++l) {
@@ -674,7 +670,7 @@ FUZZYGAIT_HOT_INLINE void mixed_sums(const SugenoPlan& plan, const SugenoPlan::O
   }
 }
 
-FUZZYGAIT_HOT_INLINE void output_lanes(const SugenoPlan& plan, std::size_t o,
+FUZZYGAIT_HOT_INLINE void output_lanes(LaneFunction sin_lanes, const SugenoPlan& plan, std::size_t o,
                                        std::span<const expression::Program> programs, const Layout& layout,
                                        double* lanes, double* outputs, std::size_t n) {
   const SugenoPlan::Output& output = plan.outputs[o];
@@ -692,7 +688,7 @@ FUZZYGAIT_HOT_INLINE void output_lanes(const SugenoPlan& plan, std::size_t o,
   } else if (!output.has_functions) {
     plain_sums<false>(plan, output, lanes + layout.gated, lanes + layout.slots + K, weighted, weights, fired);
   } else {
-    mixed_sums(plan, output, programs, layout, lanes, weighted, weights, fired);
+    mixed_sums(sin_lanes, plan, output, programs, layout, lanes, weighted, weights, fired);
   }
   double* __restrict result = lanes + layout.result;
   const bool weighted_sum = output.weighted_sum;
@@ -722,41 +718,80 @@ FUZZYGAIT_HOT_INLINE void output_lanes(const SugenoPlan& plan, std::size_t o,
   }
 }
 
-}  // namespace
-
-std::size_t sugeno_lane_count(const SugenoPlan& plan) {
-  return layout_of(plan).total;
-}
-
 // One block of n <= kLanes rows.
-FUZZYGAIT_LANE_LOOPS void evaluate_sugeno_block(const SugenoPlan& plan,
-                                                std::span<const expression::Program> programs,
-                                                const double* inputs, double* outputs, std::size_t n,
-                                                double* lanes) noexcept {
+FUZZYGAIT_HOT_INLINE void evaluate_block(LaneFunction sin_lanes, const SugenoPlan& plan,
+                                         std::span<const expression::Program> programs, const double* inputs,
+                                         double* outputs, std::size_t n, double* lanes) noexcept {
   const Layout layout = layout_of(plan);
   const std::size_t input_count = plan.antecedents.inputs.size(), output_count = plan.outputs.size();
   double* x = lanes + layout.slots + K;  // the inputs' slots
   load_inputs(plan.antecedents, inputs, n, x);
   memberships(plan.antecedents, x, lanes + layout.mu);
   degrees(plan, lanes + layout.mu, block_numbers(plan.antecedents, x), lanes + layout.gated);
-  if (plan.has_functions) linear_lanes(plan, x, lanes + layout.linear);  // for mixed_sums
-  if (plan.has_functions) {  // outputs not yet computed read their previous values
-    for (std::size_t o = 0; o < output_count; ++o) {
+  if (plan.has_functions) {
+    linear_lanes(plan, x, lanes + layout.linear);     // for mixed_sums
+    for (std::size_t o = 0; o < output_count; ++o) {  // outputs not yet computed read their previous values
       double* slot = x + (input_count + o) * K;
       gather_column(outputs + o, output_count, n, slot);
       for (std::size_t r = n; r < K; ++r) slot[r] = kNaN;
     }
   }
   for (std::size_t o = 0; o < output_count; ++o)
-    if (plan.outputs[o].enabled) output_lanes(plan, o, programs, layout, lanes, outputs, n);
+    if (plan.outputs[o].enabled) output_lanes(sin_lanes, plan, o, programs, layout, lanes, outputs, n);
+}
+
+using Block = void (*)(const SugenoPlan&, std::span<const expression::Program>, const double*, double*,
+                       std::size_t, double*) noexcept;
+
+[[gnu::target("avx512f")]] void block_avx512(const SugenoPlan& plan,
+                                             std::span<const expression::Program> programs,
+                                             const double* inputs, double* outputs, std::size_t n,
+                                             double* lanes) noexcept {
+  evaluate_block(sin_avx512, plan, programs, inputs, outputs, n, lanes);
+}
+[[gnu::target("avx2")]] void block_avx2(const SugenoPlan& plan, std::span<const expression::Program> programs,
+                                        const double* inputs, double* outputs, std::size_t n,
+                                        double* lanes) noexcept {
+  evaluate_block(sin_avx2, plan, programs, inputs, outputs, n, lanes);
+}
+void block_baseline(const SugenoPlan& plan, std::span<const expression::Program> programs,
+                    const double* inputs, double* outputs, std::size_t n, double* lanes) noexcept {
+  evaluate_block(sin_scalar, plan, programs, inputs, outputs, n, lanes);
+}
+
+std::atomic<RowsIsa> forced_isa{RowsIsa::Best};
+
+// Function-local: the processor is asked on first use, after the run time has initialized its model.
+Block block_for(RowsIsa isa) {
+  static const bool avx512 = __builtin_cpu_supports("avx512f"), avx2 = __builtin_cpu_supports("avx2");
+  if (avx512 && (isa == RowsIsa::Best || isa == RowsIsa::Avx512)) return block_avx512;
+  if (avx2 && (isa == RowsIsa::Best || isa == RowsIsa::Avx512 || isa == RowsIsa::Avx2)) return block_avx2;
+  return block_baseline;
+}
+
+}  // namespace
+
+std::size_t sugeno_lane_count(const SugenoPlan& plan) {
+  return layout_of(plan).total;
+}
+
+void force_rows_isa(RowsIsa isa) noexcept {
+  forced_isa.store(isa, std::memory_order_relaxed);
+}
+
+bool has_rows_isa(RowsIsa isa) {
+  if (isa == RowsIsa::Avx512) return __builtin_cpu_supports("avx512f");
+  if (isa == RowsIsa::Avx2) return __builtin_cpu_supports("avx2");
+  return true;
 }
 
 void evaluate_sugeno_rows(const SugenoPlan& plan, std::span<const expression::Program> programs,
                           const double* inputs, double* outputs, std::size_t rows, double* lanes) noexcept {
+  const Block block = block_for(forced_isa.load(std::memory_order_relaxed));
   const std::size_t input_count = plan.antecedents.inputs.size(), output_count = plan.outputs.size();
   for (std::size_t first = 0; first < rows; first += K)
-    evaluate_sugeno_block(plan, programs, inputs + first * input_count, outputs + first * output_count,
-                          std::min(K, rows - first), lanes);
+    block(plan, programs, inputs + first * input_count, outputs + first * output_count,
+          std::min(K, rows - first), lanes);
 }
 
 }  // namespace fuzzygait::fuzzy::detail

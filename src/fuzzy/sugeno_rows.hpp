@@ -7,6 +7,7 @@
 // (glibc's vector sine, within 4 ulp); a row's previous outputs (lock-previous, formulas reading outputs)
 // are the values in its own output row.
 #include <cstddef>
+#include <cstdint>
 #include <span>
 
 #include "expression.hpp"
@@ -23,5 +24,11 @@ std::size_t sugeno_lane_count(const SugenoPlan& plan);
 // `lanes`: sugeno_lane_count(plan) doubles.
 void evaluate_sugeno_rows(const SugenoPlan& plan, std::span<const expression::Program> programs,
                           const double* inputs, double* outputs, std::size_t rows, double* lanes) noexcept;
+
+// Which compiled version of the block loops evaluate_sugeno_rows runs: the best the processor has, or (for
+// tests, which compare every version with evaluate()) the one named, where the processor has it.
+enum class RowsIsa : std::uint8_t { Best, Avx512, Avx2, Baseline };
+void force_rows_isa(RowsIsa isa) noexcept;
+bool has_rows_isa(RowsIsa isa);
 
 }  // namespace fuzzygait::fuzzy::detail

@@ -9,6 +9,7 @@
 
 #include "fuzzy_support.hpp"
 #include "fuzzygait/fuzzy/controller.hpp"
+#include "sugeno_rows.hpp"  // src/fuzzy: the versions of the block loops
 #include "support/random_engine.hpp"
 
 namespace fuzzygait::fuzzy {
@@ -134,6 +135,45 @@ TEST(Rows, FastPathEnginesAsRowByRow) {
     compared += compare_rows(*controller, *engine, 150, text);
   }
   EXPECT_GT(compared, 4000);
+}
+
+// Every compiled version of the block loops the processor can run (AVX-512, AVX2, plain x86-64: only the
+// best one runs otherwise), on the shipped Takagi-Sugeno engines, the walk's controllers and random engines.
+TEST(Rows, EveryInstructionSetAsRowByRow) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& path : testing::example_files(".fll")) files.push_back(path);
+  for (const auto& set : std::filesystem::directory_iterator(std::filesystem::path(FUZZYGAIT_SOURCE_DIR) / "data/controllers"))
+    for (const auto& file : std::filesystem::directory_iterator(set.path()))
+      if (file.path().extension() == ".fll") files.push_back(file.path());
+  int versions = 0;
+  for (const auto isa : {detail::RowsIsa::Avx512, detail::RowsIsa::Avx2, detail::RowsIsa::Baseline}) {
+    if (!detail::has_rows_isa(isa)) continue;
+    detail::force_rows_isa(isa);
+    int engines = 0, compared = 0;
+    for (const auto& path : files) {
+      const Engine engine = testing::read_engine_or_fail(path);
+      auto controller = Controller::build(engine, BuildOptions{true});
+      ASSERT_TRUE(controller.ok()) << path;
+      if (!controller->uses_batch_path()) continue;
+      compared += compare_rows(*controller, engine, 300, path.string() + " isa " + std::to_string(static_cast<int>(isa)));
+      ++engines;
+    }
+    std::mt19937 random(12);
+    for (int n = 0; n < 30; ++n) {
+      const std::string text = n % 3 == 0 ? testing::random_flat_engine(random, n % 2 == 1)
+                                          : testing::random_takagi_sugeno_engine(random);
+      auto engine = read_fll(text, "random.fll");
+      ASSERT_TRUE(engine.ok()) << text;
+      auto controller = Controller::build(*engine, BuildOptions{true});
+      ASSERT_TRUE(controller.ok()) << text;
+      compared += compare_rows(*controller, *engine, 150, text);
+    }
+    EXPECT_GE(engines, 21) << static_cast<int>(isa);  // 12 shipped Takagi-Sugeno engines, 9+ walk controllers
+    EXPECT_GT(compared, 5000) << static_cast<int>(isa);
+    ++versions;
+  }
+  detail::force_rows_isa(detail::RowsIsa::Best);
+  EXPECT_GE(versions, 1);
 }
 
 TEST(Rows, OtherEnginesRowByRow) {
