@@ -3,7 +3,9 @@
 // whole foot rests on one piece of ground. On stairs one step per tread, the foot in the middle of the
 // part of the tread it may use: going up, the toes clear of the next riser (the heel may overhang the
 // tread's back edge, it is in the air); going down, the heel clear of the riser behind (the toes may
-// overhang the nosing). On a slope the sole lies along the surface; a foot never straddles a kink.
+// overhang the nosing; on a tread shorter than heel to ball the ball goes near the nosing and the foot
+// stands on it heel up, Gait::resting_pitch). On a slope the sole lies along the surface; a foot never
+// straddles a kink.
 #include <cstddef>
 #include <cstdint>
 
