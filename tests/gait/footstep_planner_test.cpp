@@ -69,5 +69,39 @@ TEST(FootstepPlanner, StairsDownHeelClearOfTheRiserBehind) {
   EXPECT_GE(treads, 5);
 }
 
+TEST(FootstepPlanner, StairsDownATreadShorterThanHeelToBallGetsTheBallNearTheNosing) {
+  const auto t = terrain("stairs:-0.16:0.25:5");
+  const auto body = body::build_segments_from_lengths(0.40, 0.40, 0.32).value();  // heel to ball 0.24 m
+  double heel = 1.4;
+  int treads = 0;
+  for (int k = 0; k < 7; ++k) {
+    const auto step = plan_footstep(t, body, heel, 0.55);
+    const auto& f = t.features()[step.feature];
+    const bool drop_ahead = step.feature + 1 < t.features().size() && t.features()[step.feature + 1].y_begin < f.y_end;
+    if (f.type == world::FeatureType::kTread && drop_ahead) {
+      ++treads;
+      EXPECT_EQ(step.landing, LandingPoint::kBall);
+      EXPECT_NEAR(step.point.x, f.x_end - FootstepRules{}.ball_margin_m, 1e-9);  // not strided over
+      EXPECT_DOUBLE_EQ(step.point.y, f.y_begin);
+    }
+    EXPECT_GT(step.heel_x, heel);
+    heel = step.heel_x;
+  }
+  EXPECT_EQ(treads, 4);
+}
+
+TEST(FootstepPlanner, StayAboveDropStopsShortOfTheEdge) {
+  const auto t = terrain("stairs:-0.18:0.30:5");  // the top level ends at x = 2
+  const auto body = body::from_height(1.75);
+  FootstepRules rules;
+  const auto down = plan_footstep(t, body, 1.55, 0.7, rules);
+  EXPECT_LT(down.point.y, -0.1);  // a step down onto the first tread
+  rules.stay_above_drop = true;
+  const auto edge = plan_footstep(t, body, 1.55, 0.7, rules);
+  EXPECT_DOUBLE_EQ(edge.point.y, 0.0);
+  EXPECT_GT(edge.heel_x, 1.55);
+  EXPECT_LE(edge.point.x, 2.0);  // the ball still on the top level, the toes may overhang
+}
+
 }  // namespace
 }  // namespace fuzzygait::gait
