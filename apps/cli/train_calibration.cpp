@@ -9,13 +9,12 @@
 
 #include "fuzzygait/body/anthropometry.hpp"
 #include "fuzzygait/gait/walk.hpp"
-#include "fuzzygait/motion/curves_csv.hpp"
 #include "fuzzygait/motion/bvh_reader.hpp"
 #include "fuzzygait/motion/bvh_writer.hpp"
 #include "fuzzygait/motion/capture_extraction.hpp"
-#include "fuzzygait/motion/gait_events.hpp"
-#include "fuzzygait/motion/gait_metrics.hpp"
+#include "fuzzygait/motion/knee_figures.hpp"
 #include "fuzzygait/motion/physical_checks.hpp"
+#include "fuzzygait/motion/reference_curves.hpp"
 #include "fuzzygait/motion/terrain_csv.hpp"
 #include "fuzzygait/world/terrain.hpp"
 #include "fuzzygait/world/terrain_spec.hpp"
@@ -39,11 +38,12 @@ constexpr double kAnalyzedWeight = 1.0, kAnalyzedStanceMarginPoints = 4.5, kAnal
 
 constexpr int kWalkSteps = 16;
 
-int limits_broken(const KneeFigures& got, const KneeFigures& want, const motion::PhysicalChecks& k) {
+int limits_broken(const motion::KneeFigures& got, const motion::KneeFigures& want,
+                  const motion::PhysicalChecks& k) {
   int broken = 0;
   broken += std::abs(got.stance_percent - want.stance_percent) > kStanceMarginPoints;
   broken += std::abs(got.swing_peak_deg - want.swing_peak_deg) > kPeakMarginDeg;
-  broken += !(knee_correlation(got.knee, want.knee) >= kLeastCorrelation);
+  broken += !(motion::compare_curves(got.knee, want.knee).r >= kLeastCorrelation);
   broken += !(k.max_segment_deviation_m < kMostSegmentDriftM);
   broken += !(k.max_penetration_m <= kMostPenetrationM);
   broken += !(k.max_support_float_m <= kMostFloatM);
@@ -70,26 +70,31 @@ std::vector<Knob> knobs(const gait::Style& m) {
   return {
       // The knee the heel strikes with: the capture's, or less (the walk's pelvis at contact may sit lower
       // or further back than the capture's), or straight as the starting sets land.
-      {"heel_strike_knee_deg", &gait::Style::heel_strike_knee_deg,
+      {"heel_strike_knee_deg",
+       &gait::Style::heel_strike_knee_deg,
        {contact, 0.0, 0.25 * contact, 0.5 * contact, 0.75 * contact}},
       // The lift's peak comes earlier in the walk's swing than the capture's knee peak (the foot still
       // passes under the hip), by how much depends on the body and the style.
-      {"knee_peak_share", &gait::Style::knee_peak_share,
+      {"knee_peak_share",
+       &gait::Style::knee_peak_share,
        {share, std::max(0.1, 0.75 * share), std::max(0.1, 0.5 * share), std::max(0.1, 0.35 * share)}},
       {"toe_clearance_m", &gait::Style::toe_clearance_m, {0.02, 0.015, 0.01}},
       // Where the pelvis is at contact, between the trailing ball and the leading ankle.
       {"contact_split", &gait::Style::contact_split, {0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6}},
       // The knee the contact pose is planned with: the walk lands when the heel first reaches the ground,
       // which with the pelvis still behind its plan is a straighter knee than planned.
-      {"lead_knee_contact_deg", &gait::Style::lead_knee_contact_deg,
+      {"lead_knee_contact_deg",
+       &gait::Style::lead_knee_contact_deg,
        {m.lead_knee_contact_deg, 0.0, 3.0, 6.0, 10.0, 15.0, 20.0, 25.0}},
-      {"knee_loading_deg", &gait::Style::knee_loading_deg, around(m.knee_loading_deg, {-6.0, -3.0, 3.0}, 0.0, 45.0)},
+      {"knee_loading_deg", &gait::Style::knee_loading_deg,
+       around(m.knee_loading_deg, {-6.0, -3.0, 3.0}, 0.0, 45.0)},
       {"knee_midstance_deg", &gait::Style::knee_midstance_deg,
        around(m.knee_midstance_deg, {-6.0, -3.0, 3.0}, 0.0, 30.0)},
       {"trail_knee_contact_deg", &gait::Style::trail_knee_contact_deg,
        around(m.trail_knee_contact_deg, {-6.0, -3.0, 3.0, 6.0}, 0.0, 40.0)},
       {"swing_sole_toes_up_deg", &gait::Style::swing_sole_toes_up_deg, {0.0, 4.0, 8.0, 12.0}},
-      {"toe_off_knee_deg", &gait::Style::toe_off_knee_deg, around(m.toe_off_knee_deg, {-10.0, -5.0, 5.0}, 0.0, 70.0)},
+      {"toe_off_knee_deg", &gait::Style::toe_off_knee_deg,
+       around(m.toe_off_knee_deg, {-10.0, -5.0, 5.0}, 0.0, 70.0)},
       {"heel_strike_ankle_deg", &gait::Style::heel_strike_ankle_deg, {-5.0, 0.0, 5.0, 10.0}},
       {"toe_off_heel_rise_deg", &gait::Style::toe_off_heel_rise_deg, {25.0, 35.0, 45.0}},
       {"heel_rise_share", &gait::Style::heel_rise_share, {0.5, 0.6, 0.7, 0.8}},
@@ -100,55 +105,26 @@ std::vector<Knob> knobs(const gait::Style& m) {
 
 }  // namespace
 
-KneeFigures knee_figures(const motion::Clip& clip) {
-  const auto events = motion::events_from_contacts(clip);
-  const auto legs = motion::leg_curves(clip, events);
-  const auto metrics = motion::measure_gait(clip, events);
-  KneeFigures f;
-  for (std::size_t k = 0; k < f.knee.size(); ++k) f.knee[k] = 0.5 * (legs[0].knee[k] + legs[1].knee[k]);
-  f.stance_percent = 50.0 * (metrics.stance_fraction[0] + metrics.stance_fraction[1]);
-  f.swing_peak_deg = 0.5 * (metrics.swing_knee_peak_deg[0] + metrics.swing_knee_peak_deg[1]);
-  return f;
-}
-
-double knee_rmse(const motion::CycleCurve& a, const motion::CycleCurve& b) {
-  double sum = 0.0;
-  for (std::size_t k = 0; k < a.size(); ++k) sum += (a[k] - b[k]) * (a[k] - b[k]);
-  return std::sqrt(sum / static_cast<double>(a.size()));
-}
-
-double knee_correlation(const motion::CycleCurve& a, const motion::CycleCurve& b) {
-  double ma = 0.0, mb = 0.0;
-  for (std::size_t k = 0; k < a.size(); ++k) ma += a[k], mb += b[k];
-  ma /= static_cast<double>(a.size());
-  mb /= static_cast<double>(b.size());
-  double ab = 0.0, aa = 0.0, bb = 0.0;
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    ab += (a[k] - ma) * (b[k] - mb);
-    aa += (a[k] - ma) * (a[k] - ma);
-    bb += (b[k] - mb) * (b[k] - mb);
-  }
-  return ab / std::sqrt(aa * bb);
-}
-
 // Adds how the walk scores as `analyze` sees its motion.bvh (contacts found from the feet, the capture's
 // way); false when that view has no stride to compare.
-bool add_analyzed(const motion::Clip& walk, const KneeFigures& target, WalkScore& score) {
+bool add_analyzed(const motion::Clip& walk, const motion::KneeFigures& target, WalkScore& score) {
   auto bvh = motion::parse_bvh(motion::format_bvh(walk), "motion.bvh");
   if (!bvh) return false;
   auto seen = motion::extract_sagittal(*bvh);
   if (!seen) return false;
-  const auto analyzed = knee_figures(seen->clip);
-  const double rmse = knee_rmse(analyzed.knee, target.knee);
-  if (!std::isfinite(rmse)) return false;
-  score.rmse_deg += kAnalyzedWeight * rmse;
-  score.broken_limits += std::abs(analyzed.stance_percent - target.stance_percent) > kAnalyzedStanceMarginPoints;
-  score.broken_limits += !(knee_correlation(analyzed.knee, target.knee) >= kAnalyzedLeastCorrelation);
+  const auto analyzed = motion::knee_figures(seen->clip);
+  const auto similarity = motion::compare_curves(analyzed.knee, target.knee);
+  if (!std::isfinite(similarity.rmse_deg)) return false;
+  score.rmse_deg += kAnalyzedWeight * similarity.rmse_deg;
+  score.broken_limits +=
+      std::abs(analyzed.stance_percent - target.stance_percent) > kAnalyzedStanceMarginPoints;
+  score.broken_limits += !(similarity.r >= kAnalyzedLeastCorrelation);
   return true;
 }
 
-WalkScore score_style(const std::array<fuzzy::Engine, gait::kControllerCount>& engines, const gait::Style& style,
-                      const motion::Clip& capture, const KneeFigures& target) {
+WalkScore score_style(const std::array<fuzzy::Engine, gait::kControllerCount>& engines,
+                      const gait::Style& style, const motion::Clip& capture,
+                      const motion::KneeFigures& target) {
   constexpr double kNoWalk = 1e3;
   const WalkScore unusable{kNoWalk, 100};
   auto set = gait::ControllerSet::build(engines, style, "trained set");
@@ -163,10 +139,10 @@ WalkScore score_style(const std::array<fuzzy::Engine, gait::kControllerCount>& e
     auto gait = gait::Gait::build(settings, *flat, *set);
     if (!gait) return unusable;
     const auto walk = gait::simulate_walk(*gait, {kWalkSteps, 60.0, {}});
-    const auto got = knee_figures(walk.clip);
+    const auto got = motion::knee_figures(walk.clip);
     const motion::TerrainPolyline ground(flat->vertices_between(walk.min_x - 0.5, walk.max_x + 0.5));
     const auto checks = motion::check_physics(walk.clip, ground);
-    const double rmse = knee_rmse(got.knee, target.knee);
+    const double rmse = motion::compare_curves(got.knee, target.knee).rmse_deg;
     if (!std::isfinite(rmse)) return unusable;
     score.rmse_deg += rmse / static_cast<double>(bodies.size());
     score.broken_limits += limits_broken(got, target, checks);
@@ -176,8 +152,8 @@ WalkScore score_style(const std::array<fuzzy::Engine, gait::kControllerCount>& e
 }
 
 Calibrated calibrate_style(const std::array<fuzzy::Engine, gait::kControllerCount>& engines,
-                            const gait::Style& measured, const motion::Clip& capture, std::ostream& report) {
-  const auto target = knee_figures(capture);
+                           const gait::Style& measured, const motion::Clip& capture, std::ostream& report) {
+  const auto target = motion::knee_figures(capture);
   gait::Style best = measured;
   WalkScore best_score = score_style(engines, best, capture, target);
   const WalkScore first = best_score;
@@ -198,9 +174,10 @@ Calibrated calibrate_style(const std::array<fuzzy::Engine, gait::kControllerCoun
     }
   }
   report << "walk calibration: knee curve RMSE " << first.rmse_deg << " -> " << best_score.rmse_deg
-         << " deg against the capture's (the mean of its body's and 1.75 m's walks, plus the 1.75 m walk as analyze"
-            " sees it), limits broken " << first.broken_limits
-         << " -> " << best_score.broken_limits << ";";
+         << " deg against the capture's (the mean of its body's and 1.75 m's walks, plus the 1.75 m walk as "
+            "analyze"
+            " sees it), limits broken "
+         << first.broken_limits << " -> " << best_score.broken_limits << ";";
   for (const auto& knob : knobs(measured)) report << " " << knob.name << " " << best.*(knob.member);
   report << "\n";
   return {best, best_score};

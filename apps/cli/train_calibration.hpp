@@ -11,20 +11,9 @@
 #include "fuzzygait/gait/controller_set.hpp"
 #include "fuzzygait/gait/style.hpp"
 #include "fuzzygait/motion/clip.hpp"
-#include "fuzzygait/motion/cycle.hpp"
+#include "fuzzygait/motion/knee_figures.hpp"
 
 namespace fuzzygait::cli {
-
-// A walk's (or a capture's) knee over the cycle: the mean of both legs over the steady strides, the stance
-// share and the swing knee peak (the medians per stride, as `analyze` reports them).
-struct KneeFigures {
-  motion::CycleCurve knee{};
-  double stance_percent = 0.0, swing_peak_deg = 0.0;
-};
-
-KneeFigures knee_figures(const motion::Clip& clip);
-double knee_rmse(const motion::CycleCurve& a, const motion::CycleCurve& b);
-double knee_correlation(const motion::CycleCurve& a, const motion::CycleCurve& b);
 
 // How a candidate style walks, judged against the capture: the RMSE (mean over the bodies walked), and
 // how many of the limits it breaks (0: a walk the issue accepts, with a margin).
@@ -32,7 +21,8 @@ struct WalkScore {
   double rmse_deg = 0.0;
   int broken_limits = 0;
   bool better_than(const WalkScore& other) const {
-    return broken_limits != other.broken_limits ? broken_limits < other.broken_limits : rmse_deg < other.rmse_deg;
+    return broken_limits != other.broken_limits ? broken_limits < other.broken_limits
+                                                : rmse_deg < other.rmse_deg;
   }
 };
 
@@ -40,8 +30,9 @@ struct WalkScore {
 // `fuzzygait walk` uses unless told), and scores the walks against the capture's figures: the mean RMSE of
 // the two walks (events from the walk's contacts) plus the 1.75 m walk's as `analyze` sees its
 // motion.bvh (events found from the feet, as in the capture).
-WalkScore score_style(const std::array<fuzzy::Engine, gait::kControllerCount>& engines, const gait::Style& style,
-                      const motion::Clip& capture, const KneeFigures& target);
+WalkScore score_style(const std::array<fuzzy::Engine, gait::kControllerCount>& engines,
+                      const gait::Style& style, const motion::Clip& capture,
+                      const motion::KneeFigures& target);
 
 // Coordinate search from the measured style over the calibrated parameters; writes what it chose to
 // `report`.
@@ -50,6 +41,6 @@ struct Calibrated {
   WalkScore score;
 };
 Calibrated calibrate_style(const std::array<fuzzy::Engine, gait::kControllerCount>& engines,
-                            const gait::Style& measured, const motion::Clip& capture, std::ostream& report);
+                           const gait::Style& measured, const motion::Clip& capture, std::ostream& report);
 
 }  // namespace fuzzygait::cli

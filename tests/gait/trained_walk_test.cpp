@@ -5,6 +5,7 @@
 // trained walk passes the walk's physical checks (judged from motion.csv and terrain.csv, as tests/gait
 // judges every walk), and the trained controllers keep the animator's rules and term names.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -12,7 +13,6 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "fuzzygait/body/anthropometry.hpp"
@@ -20,11 +20,10 @@
 #include "fuzzygait/motion/bvh_reader.hpp"
 #include "fuzzygait/motion/bvh_writer.hpp"
 #include "fuzzygait/motion/capture_extraction.hpp"
-#include "fuzzygait/motion/curves_csv.hpp"
-#include "fuzzygait/motion/gait_events.hpp"
-#include "fuzzygait/motion/gait_metrics.hpp"
+#include "fuzzygait/motion/knee_figures.hpp"
 #include "fuzzygait/motion/motion_csv.hpp"
 #include "fuzzygait/motion/physical_checks.hpp"
+#include "fuzzygait/motion/reference_curves.hpp"
 #include "fuzzygait/motion/terrain_csv.hpp"
 #include "fuzzygait/world/terrain.hpp"
 #include "fuzzygait/world/terrain_spec.hpp"
@@ -35,42 +34,6 @@ namespace fuzzygait::gait::testing {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct KneeFigures {
-  motion::CycleCurve knee{};
-  double stance_percent = 0.0, swing_peak_deg = 0.0;
-};
-
-KneeFigures figures(const motion::Clip& clip) {
-  const auto events = motion::events_from_contacts(clip);
-  const auto legs = motion::leg_curves(clip, events);
-  const auto metrics = motion::measure_gait(clip, events);
-  KneeFigures f;
-  for (std::size_t k = 0; k < f.knee.size(); ++k) f.knee[k] = 0.5 * (legs[0].knee[k] + legs[1].knee[k]);
-  f.stance_percent = 50.0 * (metrics.stance_fraction[0] + metrics.stance_fraction[1]);
-  f.swing_peak_deg = 0.5 * (metrics.swing_knee_peak_deg[0] + metrics.swing_knee_peak_deg[1]);
-  return f;
-}
-
-double rmse(const motion::CycleCurve& a, const motion::CycleCurve& b) {
-  double sum = 0.0;
-  for (std::size_t k = 0; k < a.size(); ++k) sum += (a[k] - b[k]) * (a[k] - b[k]);
-  return std::sqrt(sum / static_cast<double>(a.size()));
-}
-
-double pearson(const motion::CycleCurve& a, const motion::CycleCurve& b) {
-  double ma = 0.0, mb = 0.0;
-  for (std::size_t k = 0; k < a.size(); ++k) ma += a[k], mb += b[k];
-  ma /= static_cast<double>(a.size());
-  mb /= static_cast<double>(b.size());
-  double ab = 0.0, aa = 0.0, bb = 0.0;
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    ab += (a[k] - ma) * (b[k] - mb);
-    aa += (a[k] - ma) * (a[k] - ma);
-    bb += (b[k] - mb) * (b[k] - mb);
-  }
-  return ab / std::sqrt(aa * bb);
-}
 
 // The lines of an FLL text that an animator reads: rules, and the names (not the numbers) of terms.
 std::vector<std::string> readable_lines(const std::string& fll) {
@@ -106,7 +69,8 @@ TEST_P(TrainedWalk, KneeCurveFollowsTheCapture) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("walk calibration: "), std::string::npos) << run.out;
   for (const char* stem : {"hip_swing", "knee_lift", "knee_reach"}) {
-    const auto shipped = read_text(fuzzygait::testing::source_dir() / "data/controllers/default" / (std::string(stem) + ".fll"));
+    const auto shipped = read_text(fuzzygait::testing::source_dir() / "data/controllers/default" /
+                                   (std::string(stem) + ".fll"));
     EXPECT_EQ(readable_lines(read_text(dir / (std::string(stem) + ".fll"))), readable_lines(shipped)) << stem;
   }
 
@@ -114,7 +78,7 @@ TEST_P(TrainedWalk, KneeCurveFollowsTheCapture) {
   ASSERT_TRUE(bvh.ok());
   auto capture = motion::extract_sagittal(*bvh);
   ASSERT_TRUE(capture.ok());
-  const auto want = figures(capture->clip);
+  const auto want = motion::knee_figures(capture->clip);
 
   auto set = ControllerSet::load(dir);
   fs::remove_all(dir);
@@ -127,12 +91,14 @@ TEST_P(TrainedWalk, KneeCurveFollowsTheCapture) {
   auto gait = Gait::build(settings, *terrain, *set);
   ASSERT_TRUE(gait.ok());
   const auto walk = simulate_walk(*gait, {16, 60.0, {}});
-  const auto got = figures(walk.clip);
+  const auto got = motion::knee_figures(walk.clip);
 
-  const double e = rmse(got.knee, want.knee), r = pearson(got.knee, want.knee);
-  std::printf("trained on %s: knee RMSE %.1f deg, r %.3f; stance %.1f %% (capture %.1f); swing knee peak %.1f deg "
-              "(capture %.1f)\n",
-              GetParam().file, e, r, got.stance_percent, want.stance_percent, got.swing_peak_deg, want.swing_peak_deg);
+  const auto [e, r] = motion::compare_curves(got.knee, want.knee);
+  std::printf(
+      "trained on %s: knee RMSE %.1f deg, r %.3f; stance %.1f %% (capture %.1f); swing knee peak %.1f deg "
+      "(capture %.1f)\n",
+      GetParam().file, e, r, got.stance_percent, want.stance_percent, got.swing_peak_deg,
+      want.swing_peak_deg);
   EXPECT_LE(e, GetParam().max_rmse_deg);
   EXPECT_GE(r, 0.9);
   EXPECT_NEAR(got.stance_percent, want.stance_percent, 5.0);
@@ -144,19 +110,22 @@ TEST_P(TrainedWalk, KneeCurveFollowsTheCapture) {
   ASSERT_TRUE(seen_bvh.ok());
   auto seen = motion::extract_sagittal(*seen_bvh);
   ASSERT_TRUE(seen.ok());
-  const auto analyzed = figures(seen->clip);
-  const double ea = rmse(analyzed.knee, want.knee), ra = pearson(analyzed.knee, want.knee);
-  std::printf("  as analyze sees motion.bvh: knee RMSE %.1f deg, r %.3f; stance %.1f %%; swing knee peak %.1f deg\n", ea,
-              ra, analyzed.stance_percent, analyzed.swing_peak_deg);
+  const auto analyzed = motion::knee_figures(seen->clip);
+  const auto [ea, ra] = motion::compare_curves(analyzed.knee, want.knee);
+  std::printf(
+      "  as analyze sees motion.bvh: knee RMSE %.1f deg, r %.3f; stance %.1f %%; swing knee peak %.1f deg\n",
+      ea, ra, analyzed.stance_percent, analyzed.swing_peak_deg);
   EXPECT_LE(ea, 7.0);
   EXPECT_GE(ra, 0.9);
   EXPECT_NEAR(analyzed.stance_percent, want.stance_percent, 5.0);
   EXPECT_NEAR(analyzed.swing_peak_deg, want.swing_peak_deg, 8.0);
 
   // The physical checks of every walk, from the files.
-  const auto files = fs::temp_directory_path() / ("fuzzygait_trained_walk_files_" + std::to_string(::getpid()));
+  const auto files =
+      fs::temp_directory_path() / ("fuzzygait_trained_walk_files_" + std::to_string(::getpid()));
   ASSERT_EQ(motion::write_motion_csv(files / "motion.csv", walk.clip), "");
-  ASSERT_EQ(motion::write_terrain_csv(files / "terrain.csv", terrain->vertices_between(walk.min_x - 0.5, walk.max_x + 0.5)),
+  ASSERT_EQ(motion::write_terrain_csv(files / "terrain.csv",
+                                      terrain->vertices_between(walk.min_x - 0.5, walk.max_x + 0.5)),
             "");
   auto clip = motion::read_motion_csv(files / "motion.csv");
   auto profile = motion::read_terrain_csv(files / "terrain.csv");
@@ -164,10 +133,11 @@ TEST_P(TrainedWalk, KneeCurveFollowsTheCapture) {
   ASSERT_TRUE(clip.ok() && profile.ok());
   clip->body = settings.body;
   const auto k = motion::check_physics(*clip, *profile);
-  std::printf("  physics: segments %.2f mm, penetration %.2f mm, support float %.2f mm, slide %.2f mm, "
-              "swing toe clearance %.1f mm\n",
-              k.max_segment_deviation_m * 1e3, k.max_penetration_m * 1e3, k.max_support_float_m * 1e3,
-              k.max_contact_slide_m * 1e3, k.min_swing_toe_clearance_m * 1e3);
+  std::printf(
+      "  physics: segments %.2f mm, penetration %.2f mm, support float %.2f mm, slide %.2f mm, "
+      "swing toe clearance %.1f mm\n",
+      k.max_segment_deviation_m * 1e3, k.max_penetration_m * 1e3, k.max_support_float_m * 1e3,
+      k.max_contact_slide_m * 1e3, k.min_swing_toe_clearance_m * 1e3);
   EXPECT_LT(k.max_segment_deviation_m, 0.001);
   EXPECT_LE(k.max_penetration_m, 0.005);
   EXPECT_LE(k.max_support_float_m, 0.010);
