@@ -9,35 +9,34 @@
 // `--curves TABLE.csv` instead of a capture measures the style on a reference stride (Winter's).
 // The glue needs gait, motion and learn, so it lives here (learn must not depend on gait).
 #include <CLI/CLI.hpp>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <sstream>
 
 #include "cli_errors.hpp"
 #include "commands.hpp"
-#include "train_calibration.hpp"
 #include "fuzzygait/fuzzy/fll.hpp"
 #include "fuzzygait/gait/builtin_controllers.hpp"
 #include "fuzzygait/gait/character.hpp"
 #include "fuzzygait/gait/controller_set.hpp"
+#include "fuzzygait/gait/walk.hpp"
 #include "fuzzygait/io/atomic_file.hpp"
 #include "fuzzygait/learn/engine_network.hpp"
 #include "fuzzygait/learn/training.hpp"
 #include "fuzzygait/math/vec2.hpp"
 #include "fuzzygait/motion/bvh_reader.hpp"
 #include "fuzzygait/motion/capture_extraction.hpp"
-#include "fuzzygait/motion/gait_events.hpp"
-#include "fuzzygait/gait/walk.hpp"
 #include "fuzzygait/motion/curves_csv.hpp"
+#include "fuzzygait/motion/gait_events.hpp"
 #include "fuzzygait/motion/text_file.hpp"
 #include "fuzzygait/world/terrain.hpp"
 #include "fuzzygait/world/terrain_spec.hpp"
+#include "train_calibration.hpp"
 
 namespace fuzzygait::cli {
 namespace {
@@ -82,13 +81,16 @@ void add_move(learn::Dataset& data, gait::ControllerId id, std::span<const doubl
   move.controller = id;
   move.from = value[begin];
   move.to = value[end];
-  move.split = std::nan("");  // the swing progress is a move without a split (linear delta), as the walk makes it
+  move.split =
+      std::nan("");  // the swing progress is a move without a split (linear delta), as the walk makes it
   const double mean_rate = travel * fps / static_cast<double>(end - begin);
   for (std::size_t f = begin; f <= end; ++f) {
     const double speed = 0.5 * (value[f + 1] - value[f - 1]) * fps / mean_rate;
     const double metric = gait::move_metric(move, value[f]);
     const auto& domain = gait::controller_info(id);
-    if (!std::isfinite(speed) || !(speed > 0.0) || !(metric >= domain.metric_min && metric <= domain.metric_max)) continue;
+    if (!std::isfinite(speed) || !(speed > 0.0) ||
+        !(metric >= domain.metric_min && metric <= domain.metric_max))
+      continue;
     const double x[] = {metric};
     data.add_row(x, speed);
   }
@@ -115,7 +117,8 @@ std::vector<double> swing_progress(const motion::Clip& clip, int side, const mot
   const double a = clip.frames[s.toe_off_frame].legs[side].ankle.x;
   const double run = clip.frames[s.end_frame].legs[side].ankle.x - a;
   if (!(std::abs(run) > 0.0)) return progress;
-  for (std::size_t f = 0; f < progress.size(); ++f) progress[f] = (clip.frames[f].legs[side].ankle.x - a) / run;
+  for (std::size_t f = 0; f < progress.size(); ++f)
+    progress[f] = (clip.frames[f].legs[side].ankle.x - a) / run;
   return progress;
 }
 
@@ -144,12 +147,14 @@ CaptureFacts measure(const motion::Clip& clip, gait::Style style) {
       stance.push_back(static_cast<double>(s.toe_off_frame - s.begin_frame) / frames);
       const auto peak = static_cast<std::size_t>(
           std::max_element(knee.begin() + static_cast<std::ptrdiff_t>(s.toe_off_frame),
-                           knee.begin() + static_cast<std::ptrdiff_t>(s.end_frame)) - knee.begin());
+                           knee.begin() + static_cast<std::ptrdiff_t>(s.end_frame)) -
+          knee.begin());
       peaks.push_back(knee[peak]);
       peak_shares.push_back(static_cast<double>(peak - s.toe_off_frame) /
                             static_cast<double>(s.end_frame - s.toe_off_frame));
       // Stance key poses at their usual places in the stride (gait_facts.md): contact at 0 %, the
-      // loading peak within the first quarter, mid stance between 20 and 50 %, the other foot's contact at 50 %.
+      // loading peak within the first quarter, mid stance between 20 and 50 %, the other foot's contact at 50
+      // %.
       const auto at = [&](double share) { return s.begin_frame + static_cast<std::size_t>(share * frames); };
       const auto first = knee.begin() + static_cast<std::ptrdiff_t>(s.begin_frame);
       contact.push_back(knee[s.begin_frame]);
@@ -161,7 +166,8 @@ CaptureFacts measure(const motion::Clip& clip, gait::Style style) {
       const auto lift = swing_lift(clip, side, s);
       const auto top = static_cast<std::size_t>(
           std::max_element(lift.begin() + static_cast<std::ptrdiff_t>(s.toe_off_frame),
-                           lift.begin() + static_cast<std::ptrdiff_t>(s.end_frame)) - lift.begin());
+                           lift.begin() + static_cast<std::ptrdiff_t>(s.end_frame)) -
+          lift.begin());
       add_move(facts.knee_lift, gait::ControllerId::kKneeLift, lift, s.toe_off_frame, top, clip.fps, 0.01);
       add_move(facts.knee_reach, gait::ControllerId::kKneeReach, lift, top, s.end_frame, clip.fps, 0.01);
       add_move(facts.hip_swing, gait::ControllerId::kHipSwing, swing_progress(clip, side, s), s.toe_off_frame,
@@ -169,11 +175,13 @@ CaptureFacts measure(const motion::Clip& clip, gait::Style style) {
       ++facts.strides;
     }
   }
-  if (facts.strides == 0) throw InputError("the capture has no steady stride (heel strike, toe off, heel strike)");
+  if (facts.strides == 0)
+    throw InputError("the capture has no steady stride (heel strike, toe off, heel strike)");
   // A stride is two steps; stance = two double supports + one single support, so each double support
   // is (stance - 1/2) of the stride, and the style counts double support per step: 2 stance - 1.
   style.tempo_steps_per_min = std::clamp(120.0 / median(durations), 20.0, 250.0);
-  style.step_length_leg_lengths = std::clamp(0.5 * std::abs(median(lengths)) / clip.body.leg_length_m(), 0.2, 1.5);
+  style.step_length_leg_lengths =
+      std::clamp(0.5 * std::abs(median(lengths)) / clip.body.leg_length_m(), 0.2, 1.5);
   style.double_support_share = std::clamp(2.0 * median(stance) - 1.0, 0.05, 0.45);
   style.knee_swing_peak_deg = std::clamp(median(peaks), 20.0, 110.0);
   style.knee_peak_share = std::clamp(median(peak_shares), 0.1, 0.6);
@@ -205,22 +213,28 @@ motion::Clip clip_from_curves(const std::string& path, const TrainArguments& a) 
     std::istringstream row(line);
     for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
     if (percent_column < 0) {
-      const auto find = [&](const char* name) { return std::find(cells.begin(), cells.end(), name) - cells.begin(); };
+      const auto find = [&](const char* name) {
+        return std::find(cells.begin(), cells.end(), name) - cells.begin();
+      };
       percent_column = find("percent_stride");
       knee_column = find("knee_flexion_deg");
-      if (percent_column == static_cast<std::ptrdiff_t>(cells.size()) || knee_column == static_cast<std::ptrdiff_t>(cells.size()))
-        throw InputError(Diagnostics{{path, number, 1, "expected a header with percent_stride and knee_flexion_deg"}});
+      if (percent_column == static_cast<std::ptrdiff_t>(cells.size()) ||
+          knee_column == static_cast<std::ptrdiff_t>(cells.size()))
+        throw InputError(
+            Diagnostics{{path, number, 1, "expected a header with percent_stride and knee_flexion_deg"}});
       continue;
     }
     try {
       percent.push_back(std::stod(cells.at(static_cast<std::size_t>(percent_column))));
       knee.push_back(std::stod(cells.at(static_cast<std::size_t>(knee_column))));
     } catch (const std::exception&) {
-      problems.push_back({path, number, 1, "expected numbers in the percent_stride and knee_flexion_deg columns"});
+      problems.push_back(
+          {path, number, 1, "expected numbers in the percent_stride and knee_flexion_deg columns"});
     }
   }
   if (!problems.empty()) throw InputError(problems);
-  if (percent.size() < 4) throw InputError(Diagnostics{{path, 0, 0, "expected at least 4 rows of the stride"}});
+  if (percent.size() < 4)
+    throw InputError(Diagnostics{{path, 0, 0, "expected at least 4 rows of the stride"}});
   motion::Clip clip;
   clip.fps = 100.0 / a.stride_s;  // one frame per percent of the stride
   const double scale = a.leg_length_m / clip.body.leg_length_m();
@@ -277,15 +291,16 @@ void write(const fs::path& path, const std::string& text) {
   if (const auto problem = io::write_file_atomically(path, text); !problem.empty()) throw UsageError(problem);
 }
 
-
 void run_train(const TrainArguments& a) {
   std::error_code ec;
-  if (a.bvh.empty() == a.curves.empty()) throw UsageError("give one of --bvh (a capture) or --curves (a stride table)");
+  if (a.bvh.empty() == a.curves.empty())
+    throw UsageError("give one of --bvh (a capture) or --curves (a stride table)");
   const std::string& source = a.bvh.empty() ? a.curves : a.bvh;
   if (!fs::is_regular_file(source, ec)) throw UsageError(source + ": no such file");
   if (!gait::ControllerSet::is_builtin(a.from) && !fs::is_directory(a.from, ec))
     throw UsageError("--from " + a.from + ": neither a shipped set (default, light, heavy) nor a folder");
-  if (a.epochs == 0 || !(a.step_size > 0.0)) throw UsageError("--epochs must be at least 1, --step-size positive");
+  if (a.epochs == 0 || !(a.step_size > 0.0))
+    throw UsageError("--epochs must be at least 1, --step-size positive");
   motion::Clip clip;
   if (!a.bvh.empty()) {
     auto bvh = motion::read_bvh(a.bvh);
@@ -328,7 +343,8 @@ void run_train(const TrainArguments& a) {
     fitted[k] = fit.fll;
     if (id != gait::ControllerId::kHipSwing) kept[k] = fit.fll;
     if (std::isnan(fit.after))
-      report << stem << ": kept as it was (" << fit.samples << " samples: the source has no swing foot path)\n";
+      report << stem << ": kept as it was (" << fit.samples
+             << " samples: the source has no swing foot path)\n";
     else
       report << stem << ": " << fit.samples << " samples, normalized speed RMSE " << fit.before << " before, "
              << fit.after << " after\n";
@@ -345,6 +361,7 @@ void run_train(const TrainArguments& a) {
   };
   gait::Style style = facts.style;
   const auto* chosen = &kept;
+  int broken_limits = 0;
   if (!a.bvh.empty()) {
     std::ostringstream kept_report, fitted_report;
     const auto with_kept = calibrate_style(engines_of(kept), facts.style, clip, kept_report);
@@ -352,35 +369,51 @@ void run_train(const TrainArguments& a) {
     const bool fit_progress = with_fitted.score.better_than(with_kept.score);
     chosen = fit_progress ? &fitted : &kept;
     style = fit_progress ? with_fitted.style : with_kept.style;
-    report << "hip_swing: " << (fit_progress ? "fitted to the capture's ankle progress" : "kept from the starting set")
+    broken_limits = (fit_progress ? with_fitted : with_kept).score.broken_limits;
+    report << "hip_swing: "
+           << (fit_progress ? "fitted to the capture's ankle progress" : "kept from the starting set")
            << " (the walk then follows the capture closer)\n"
            << (fit_progress ? fitted_report : kept_report).str();
   }
   for (std::size_t k = 0; k < gait::kControllerCount; ++k)
-    write(out / (std::string(gait::controller_info(static_cast<gait::ControllerId>(k)).file) + ".fll"), (*chosen)[k]);
+    write(out / (std::string(gait::controller_info(static_cast<gait::ControllerId>(k)).file) + ".fll"),
+          (*chosen)[k]);
   write(out / "style.json", gait::write_style_json(style));
   write(out / "report.txt", report.str());
   // The set must load as the walk loads it (positive, finite speeds over every metric).
   if (auto trained = gait::ControllerSet::load(out); !trained) throw InputError(trained.errors());
   std::cout << report.str() << "wrote " << out.string() << "\n";
+  // Still written (it is the closest walk found), but the animator should know it is not a faithful one.
+  if (broken_limits > 0)
+    std::cerr
+        << "warning: no calibrated walk kept every limit (knee r, stance share, swing knee peak, physical "
+           "checks, with margins): the written set breaks "
+        << broken_limits << "; see " << (out / "report.txt").string() << "\n";
 }
 
 }  // namespace
 
 void add_train_commands(CLI::App& app) {
   auto args = std::make_shared<TrainArguments>();
-  auto* train = app.add_subcommand("train", "Learn a controller set (style and swing knee timing) from a capture");
+  auto* train =
+      app.add_subcommand("train", "Learn a controller set (style and swing knee timing) from a capture");
   train->add_option("--bvh", args->bvh, "The capture (BVH) of a walk");
-  train->add_option("--curves", args->curves,
-                    "Instead of a capture, a stride table (CSV: percent_stride, knee_flexion_deg), e.g. Winter's");
-  train->add_option("--toe-off-percent", args->toe_off_percent, "With --curves: toe off (default 61, Winter)");
+  train->add_option(
+      "--curves", args->curves,
+      "Instead of a capture, a stride table (CSV: percent_stride, knee_flexion_deg), e.g. Winter's");
+  train->add_option("--toe-off-percent", args->toe_off_percent,
+                    "With --curves: toe off (default 61, Winter)");
   train->add_option("--stride-s", args->stride_s, "With --curves: stride duration (default 0.987 s, Winter)");
-  train->add_option("--stride-length-m", args->stride_length_m, "With --curves: stride length (default 1.414 m)");
-  train->add_option("--leg-length-m", args->leg_length_m, "With --curves: the subject's leg length (default 0.80 m)");
-  train->add_option("--from", args->from, "Starting set: default, light, heavy or a folder (default: default)");
+  train->add_option("--stride-length-m", args->stride_length_m,
+                    "With --curves: stride length (default 1.414 m)");
+  train->add_option("--leg-length-m", args->leg_length_m,
+                    "With --curves: the subject's leg length (default 0.80 m)");
+  train->add_option("--from", args->from,
+                    "Starting set: default, light, heavy or a folder (default: default)");
   train->add_option("--epochs", args->epochs, "Epochs of hybrid learning per controller (default 50)");
   train->add_option("--step-size", args->step_size, "Initial step size of the term updates (default 0.01)");
-  train->add_option("--out", args->out, "Folder for the controller set (FLL files, style.json, report.txt)")->required();
+  train->add_option("--out", args->out, "Folder for the controller set (FLL files, style.json, report.txt)")
+      ->required();
   train->callback([args] { run_train(*args); });
 }
 

@@ -1,9 +1,9 @@
 // `fuzzygait train`: a capture to a controller set the walk loads, through the real binary.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <cstdlib>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -50,8 +50,9 @@ TEST_F(TrainCommand, LearnsTheStyleAndTheSwingKneeFromACapture) {
   const auto run = run_cli("train --bvh " + bvh.string() + " --out " + out.string());
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("knee_lift: "), std::string::npos) << run.out;
-  for (const char* stem : {"hip_swing", "knee_lift", "knee_reach", "knee_stance", "ankle_swing", "ankle_stance",
-                           "ball_swing", "foot_roll", "heel_rise"})
+  EXPECT_EQ(run.err.find("warning"), std::string::npos) << run.err;  // a level walk it can follow
+  for (const char* stem : {"hip_swing", "knee_lift", "knee_reach", "knee_stance", "ankle_swing",
+                           "ankle_stance", "ball_swing", "foot_roll", "heel_rise"})
     EXPECT_TRUE(fs::exists(out / (std::string(stem) + ".fll"))) << stem;
   EXPECT_TRUE(fs::exists(out / "report.txt"));
 
@@ -82,14 +83,16 @@ TEST_F(TrainCommand, LearnsTheStyleAndTheSwingKneeFromACapture) {
   EXPECT_EQ(trained.find("term: fast Triangle 1.000 1.500 2.000"), std::string::npos);
 
   // The walk uses the set; an animator's change to one term changes the walk.
-  const auto walk = run_cli("walk --controllers " + out.string() + " --steps 6 --out " + (dir_ / "w1").string());
+  const auto walk =
+      run_cli("walk --controllers " + out.string() + " --steps 6 --out " + (dir_ / "w1").string());
   ASSERT_EQ(walk.exit_code, 0) << walk.err;
   std::string edited = trained;
   const auto at = edited.find("term: fast Triangle");
   const auto end = edited.find('\n', at);
   edited.replace(at, end - at, "term: fast Triangle 0.9 1.2 1.6");
   std::ofstream(out / "knee_lift.fll") << edited;
-  const auto changed = run_cli("walk --controllers " + out.string() + " --steps 6 --out " + (dir_ / "w2").string());
+  const auto changed =
+      run_cli("walk --controllers " + out.string() + " --steps 6 --out " + (dir_ / "w2").string());
   ASSERT_EQ(changed.exit_code, 0) << changed.err;
   EXPECT_NE(read_text(dir_ / "w1/motion.csv"), read_text(dir_ / "w2/motion.csv"));
 }
@@ -97,23 +100,38 @@ TEST_F(TrainCommand, LearnsTheStyleAndTheSwingKneeFromACapture) {
 // Winter's stride table instead of a capture: the style of that stride (0.987 s, 1.414 m, toe off 61 %).
 TEST_F(TrainCommand, LearnsTheStyleOfAReferenceStrideTable) {
   const auto out = dir_ / "winter";
-  const auto run = run_cli("train --curves " + (shared_dir() / "reference/winter2009_stride.csv").string() + " --out " +
-                           out.string());
+  const auto run = run_cli("train --curves " + (shared_dir() / "reference/winter2009_stride.csv").string() +
+                           " --out " + out.string());
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("knee_lift: kept as it was"), std::string::npos) << run.out;
   const std::string style = read_text(out / "style.json");
   EXPECT_NEAR(json_number(style, "tempo_steps_per_min"), 120.0 / 0.987, 0.5);
   EXPECT_NEAR(json_number(style, "double_support_share"), 2 * 0.61 - 1, 0.011);
   EXPECT_NEAR(json_number(style, "knee_swing_peak_deg"), 66.5, 1.0);
-  const auto walk = run_cli("walk --controllers " + out.string() + " --steps 4 --out " + (dir_ / "w").string());
+  const auto walk =
+      run_cli("walk --controllers " + out.string() + " --steps 4 --out " + (dir_ / "w").string());
   EXPECT_EQ(walk.exit_code, 0) << walk.err;
   const auto both = run_cli("train --curves a.csv --bvh b.bvh --out " + out.string());
   EXPECT_EQ(both.exit_code, 2);
-  EXPECT_NE(both.err.find("give one of --bvh (a capture) or --curves (a stride table)"), std::string::npos) << both.err;
+  EXPECT_NE(both.err.find("give one of --bvh (a capture) or --curves (a stride table)"), std::string::npos)
+      << both.err;
+}
+
+// A capture the level walk cannot follow (a 10 degree slope): the closest set is still written, with a
+// warning that names how many limits it breaks.
+TEST_F(TrainCommand, WarnsWhenTheCalibratedWalkBreaksLimits) {
+  const auto out = dir_ / "slope";
+  const auto run = run_cli("train --bvh " + (shared_dir() / "mocap/snu_slope_10deg.bvh").string() +
+                           " --out " + out.string());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.err.find("warning: no calibrated walk kept every limit"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("report.txt"), std::string::npos) << run.err;
+  EXPECT_TRUE(fs::exists(out / "style.json"));
 }
 
 TEST_F(TrainCommand, MissingCaptureIsAUsageError) {
-  const auto run = run_cli("train --bvh " + (dir_ / "none.bvh").string() + " --out " + (dir_ / "set").string());
+  const auto run =
+      run_cli("train --bvh " + (dir_ / "none.bvh").string() + " --out " + (dir_ / "set").string());
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("none.bvh: no such file"), std::string::npos) << run.err;
   const auto set = run_cli("train --bvh " + (shared_dir() / "mocap/snu_walk_normal.bvh").string() +
