@@ -331,6 +331,14 @@ bool make_sugeno_plan(const ControllerData& d, SugenoPlan& plan) {
                                     static_cast<std::uint32_t>(d.programs[plan.conclusion_index[c]].stack_depth));
   plan.reads_previous = d.reads_outputs;
   for (const SugenoPlan::Output& output : plan.outputs) plan.reads_previous = plan.reads_previous || output.lock_previous;
+  for (std::size_t c = 0; c < plan.conclusion_kinds.size(); ++c) {
+    SugenoPlan::RowTerm term{plan.conclusion_rules[c], plan.conclusion_degrees[c], 0, 0, plan.conclusion_values[c]};
+    if (plan.conclusion_kinds[c] == Consequent::Linear) {
+      const SugenoPlan::Linear& linear = plan.linears[plan.conclusion_index[c]];
+      term.first_coefficient = linear.first_coefficient, term.coefficient_count = linear.coefficient_count;
+    }
+    plan.row_terms.push_back(term);
+  }
   return true;
 }
 

@@ -90,6 +90,14 @@ struct SugenoPlan {
   // moments' sum alone for a weighted sum).
   bool additive = false;
   std::vector<double> conclusion_areas;
+  // Per conclusion, what the evaluation over rows reads, in one record: the rule's and the degree's slots, a
+  // Linear consequent's coefficients (count 0: a constant z).
+  struct RowTerm {
+    std::uint32_t rule = 0, degree = 0;
+    std::uint32_t first_coefficient = 0, coefficient_count = 0;
+    double z = 0.0;
+  };
+  std::vector<RowTerm> row_terms;
 };
 
 // Fills `plan` and returns true when the compiled engine qualifies (see above).

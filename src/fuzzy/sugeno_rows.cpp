@@ -553,21 +553,19 @@ template <bool Hedged>
 struct PlainSums {
   Chunk sum{}, total{}, most{};
 
-  FUZZYGAIT_HOT_INLINE void add(const SugenoPlan& plan, std::uint32_t c, const double* gated, const double* x,
-                                std::size_t j) {
-    const Chunk g = load_chunk(gated + plan.conclusion_rules[c] * K + j);
-    const Chunk w = Hedged ? load_chunk(gated + plan.conclusion_degrees[c] * K + j) : g;
+  FUZZYGAIT_HOT_INLINE void add(const SugenoPlan::RowTerm& term, const double* coefficients,
+                                const double* gated, const double* x, std::size_t j) {
+    const Chunk g = load_chunk(gated + term.rule * K + j);
+    const Chunk w = Hedged ? load_chunk(gated + term.degree * K + j) : g;
     const ChunkMask on = g > 0.0;
-    if (plan.conclusion_kinds[c] == Consequent::Linear) {
-      const SugenoPlan::Linear& linear = plan.linears[plan.conclusion_index[c]];
-      const double* p = plan.coefficients.data() + linear.first_coefficient;
+    if (term.coefficient_count > 0) {  // Linear
+      const double* p = coefficients + term.first_coefficient;
       Chunk z{};
-      for (std::uint32_t i = 0; i + 1 < linear.coefficient_count; ++i) z += p[i] * load_chunk(x + i * K + j);
-      z = z + p[linear.coefficient_count - 1];
+      for (std::uint32_t i = 0; i + 1 < term.coefficient_count; ++i) z += p[i] * load_chunk(x + i * K + j);
+      z = z + p[term.coefficient_count - 1];
       sum += select(on, w * z, Chunk{});
     } else {
-      const double z = plan.conclusion_values[c];
-      sum += Hedged || !std::isfinite(z) ? select(on, w * z, Chunk{}) : w * z;
+      sum += Hedged || !std::isfinite(term.z) ? select(on, w * term.z, Chunk{}) : w * term.z;
     }
     if (Hedged) {
       total += select(on, w, Chunk{});
@@ -592,8 +590,9 @@ FUZZYGAIT_HOT_INLINE void plain_sums(const SugenoPlan& plan, const SugenoPlan::O
   for (std::size_t j = 0; j < K; j += 2 * kChunk) {
     PlainSums<Hedged> a, b;
     for (std::uint32_t c = first; c < end; ++c) {
-      a.add(plan, c, gated, x, j);
-      b.add(plan, c, gated, x, j + kChunk);
+      const SugenoPlan::RowTerm& term = plan.row_terms[c];
+      a.add(term, plan.coefficients.data(), gated, x, j);
+      b.add(term, plan.coefficients.data(), gated, x, j + kChunk);
     }
     a.store(weighted, weights, fired, j);
     b.store(weighted, weights, fired, j + kChunk);
