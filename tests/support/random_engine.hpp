@@ -34,6 +34,37 @@ inline void random_inputs(const fuzzy::Engine& engine, std::mt19937& random, int
   }
 }
 
+// 1-3 inputs over [-1, 1] (some lock-range), each of 2-5 Ramp, Triangle, Trapezoid, Gaussian terms (and Bell
+// ones when `bell`); returns the term count of each input. Draws in the same order whichever engine asks.
+inline std::vector<int> random_input_variables(std::ostringstream& fll, std::mt19937& random, bool bell) {
+  auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(random); };
+  auto pick = [&](int n) { return std::uniform_int_distribution<int>(0, n - 1)(random); };
+  const int inputs = 1 + pick(3);
+  std::vector<int> term_counts;
+  for (int i = 0; i < inputs; ++i) {
+    fll << "InputVariable: in" << i << "\n  range: -1 1\n  lock-range: " << (pick(2) ? "true" : "false")
+        << "\n";
+    term_counts.push_back(2 + pick(4));
+    for (int t = 0; t < term_counts.back(); ++t) {
+      const double c = uniform(-1.2, 1.2), w = uniform(0.1, 1.0);
+      const int shape = pick(bell ? 5 : 4);
+      if (shape == 0) {
+        fll << "  term: t" << t << " Ramp " << c << " " << (pick(2) ? c + w : c - w) << "\n";
+      } else if (shape == 1) {
+        fll << "  term: t" << t << " Triangle " << c - w << " " << c << " " << c + uniform(0.1, 1) << "\n";
+      } else if (shape == 2) {
+        fll << "  term: t" << t << " Trapezoid " << c - w << " " << c - 0.3 * w << " " << c + 0.2 * w << " "
+            << c + w << "\n";
+      } else if (shape == 3 && bell) {
+        fll << "  term: t" << t << " Bell " << c << " " << w << " 2\n";
+      } else {
+        fll << "  term: t" << t << " Gaussian " << c << " " << w << " " << uniform(0.5, 1.0) << "\n";
+      }
+    }
+  }
+  return term_counts;
+}
+
 // A random engine: 1-3 inputs of Ramp/Triangle/Trapezoid/Gaussian terms (some lock-range), rules that
 // chain one operator over propositions with hedges or `any`, weights, and outputs either additive Mamdani or
 // Takagi-Sugeno constants.
@@ -43,31 +74,8 @@ inline std::string random_flat_engine(std::mt19937& random, bool takagi_sugeno) 
   std::ostringstream fll;
   fll.precision(17);
   fll << "Engine: random\n";
-  const int inputs = 1 + pick(3);
-  std::vector<int> term_counts;
-  for (int i = 0; i < inputs; ++i) {
-    fll << "InputVariable: in" << i << "\n  range: -1 1\n  lock-range: " << (pick(2) ? "true" : "false")
-        << "\n";
-    term_counts.push_back(2 + pick(4));
-    for (int t = 0; t < term_counts.back(); ++t) {
-      const double c = uniform(-1.2, 1.2), w = uniform(0.1, 1.0);
-      switch (pick(4)) {
-        case 0:
-          fll << "  term: t" << t << " Ramp " << c << " " << (pick(2) ? c + w : c - w) << "\n";
-          break;
-        case 1:
-          fll << "  term: t" << t << " Triangle " << c - w << " " << c << " " << c + uniform(0.1, 1) << "\n";
-          break;
-        case 2:
-          fll << "  term: t" << t << " Trapezoid " << c - w << " " << c - 0.3 * w << " " << c + 0.2 * w << " "
-              << c + w << "\n";
-          break;
-        default:
-          fll << "  term: t" << t << " Gaussian " << c << " " << w << " " << uniform(0.5, 1.0) << "\n";
-          break;
-      }
-    }
-  }
+  const std::vector<int> term_counts = random_input_variables(fll, random, false);
+  const int inputs = static_cast<int>(term_counts.size());
   const int outputs = 1 + pick(2);
   for (int o = 0; o < outputs; ++o) {
     fll << "OutputVariable: out" << o << "\n  range: -2 3\n  lock-range: " << (pick(2) ? "true" : "false")
@@ -120,34 +128,8 @@ inline std::string random_takagi_sugeno_engine(std::mt19937& random) {
   std::ostringstream fll;
   fll.precision(17);
   fll << "Engine: random\n";
-  const int inputs = 1 + pick(3);
-  std::vector<int> term_counts;
-  for (int i = 0; i < inputs; ++i) {
-    fll << "InputVariable: in" << i << "\n  range: -1 1\n  lock-range: " << (pick(2) ? "true" : "false")
-        << "\n";
-    term_counts.push_back(2 + pick(4));
-    for (int t = 0; t < term_counts.back(); ++t) {
-      const double c = uniform(-1.2, 1.2), w = uniform(0.1, 1.0);
-      switch (pick(5)) {
-        case 0:
-          fll << "  term: t" << t << " Ramp " << c << " " << (pick(2) ? c + w : c - w) << "\n";
-          break;
-        case 1:
-          fll << "  term: t" << t << " Triangle " << c - w << " " << c << " " << c + uniform(0.1, 1) << "\n";
-          break;
-        case 2:
-          fll << "  term: t" << t << " Trapezoid " << c - w << " " << c - 0.3 * w << " " << c + 0.2 * w << " "
-              << c + w << "\n";
-          break;
-        case 3:
-          fll << "  term: t" << t << " Bell " << c << " " << w << " 2\n";
-          break;
-        default:
-          fll << "  term: t" << t << " Gaussian " << c << " " << w << " " << uniform(0.5, 1.0) << "\n";
-          break;
-      }
-    }
-  }
+  const std::vector<int> term_counts = random_input_variables(fll, random, true);
+  const int inputs = static_cast<int>(term_counts.size());
   const int outputs = 1 + pick(3);
   for (int o = 0; o < outputs; ++o) {
     fll << "OutputVariable: out" << o << "\n  enabled: " << (pick(8) ? "true" : "false")
