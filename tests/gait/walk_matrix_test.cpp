@@ -23,9 +23,9 @@ std::vector<Body> bodies() {
   auto odd = [](double thigh, double shank, double foot) {
     return body::build_segments_from_lengths(thigh, shank, foot).value();
   };
-  return {{"child_1_20", body::from_height(1.20)},      {"adult_1_50", body::from_height(1.50)},
-          {"adult_1_75", body::from_height(1.75)},      {"tall_1_95", body::from_height(1.95)},
-          {"long_thighs", odd(0.50, 0.36, 0.26)},       {"long_shanks", odd(0.36, 0.50, 0.26)}};
+  return {{"child_1_20", body::from_height(1.20)}, {"adult_1_50", body::from_height(1.50)},
+          {"adult_1_75", body::from_height(1.75)}, {"tall_1_95", body::from_height(1.95)},
+          {"long_thighs", odd(0.50, 0.36, 0.26)},  {"long_shanks", odd(0.36, 0.50, 0.26)}};
 }
 
 struct Terrain {
@@ -68,20 +68,16 @@ std::vector<MatrixCase> all_cases() {
   return all;
 }
 
-void judge_case(const MatrixCase& param) {
-  const auto body = bodies()[param.body];
-  const auto terrain = terrains()[param.terrain];
-  WalkCase c{terrain.name, body.lengths, terrain.scene, param.step};
-  c.steps = 14;
-  const auto judged = run_and_judge(c);
+// The physical checks on one walk, after one line of its figures for the report.
+void expect_physics(const std::string& label, const WalkCase& c, const JudgedWalk& judged) {
   const auto& k = judged.checks;
-  // One line per case, for the report: the figures, not just the verdict.
-  std::printf("matrix %s %s step %.2f: drift %.2g mm, penetration %.2f mm, float %.2f mm, slide %.2f mm, "
-              "clearance %.1f mm, median step %.4f of %.4f m, progress %.2f m\n",
-              body.name, terrain.name, param.step, k.max_segment_deviation_m * 1e3, k.max_penetration_m * 1e3,
-              k.max_support_float_m * 1e3, k.max_contact_slide_m * 1e3, k.min_swing_toe_clearance_m * 1e3,
-              judged.gait.median_step_m, judged.requested_step_m, judged.gait.progress_m);
-  EXPECT_FALSE(judged.walk.stalled);
+  std::printf(
+      "%s: drift %.2g mm, penetration %.2f mm, float %.2f mm, slide %.2f mm, clearance %.1f mm, "
+      "median step %.4f of %.4f m, progress %.2f m\n",
+      label.c_str(), k.max_segment_deviation_m * 1e3, k.max_penetration_m * 1e3, k.max_support_float_m * 1e3,
+      k.max_contact_slide_m * 1e3, k.min_swing_toe_clearance_m * 1e3, judged.gait.median_step_m,
+      judged.requested_step_m, judged.gait.progress_m);
+  EXPECT_FALSE(judged.walk.stalled);  // no forced landing
   EXPECT_EQ(judged.walk.steps_taken, c.steps);
   EXPECT_LT(k.max_segment_deviation_m, 0.001);
   EXPECT_LE(k.max_penetration_m, 0.005);
@@ -89,6 +85,29 @@ void judge_case(const MatrixCase& param) {
   EXPECT_LE(k.max_contact_slide_m, 0.005);
   EXPECT_GE(k.min_swing_toe_clearance_m, 0.005);
   EXPECT_GT(judged.gait.progress_m, 0.5 * c.steps * judged.requested_step_m * 0.5);
+}
+
+// A GoogleTest name from a case's words: terrain specs' ':' '.' '-' become '_' '_' 'm'.
+std::string test_name(std::string name) {
+  for (char& ch : name) {
+    if (ch == ':' || ch == '.') ch = '_';
+    if (ch == '-') ch = 'm';
+  }
+  return name;
+}
+
+std::string step_suffix(double step) {
+  return "_step" + std::to_string(static_cast<int>(std::lround(step * 100)));
+}
+
+void judge_case(const MatrixCase& param) {
+  const auto body = bodies()[param.body];
+  const auto terrain = terrains()[param.terrain];
+  WalkCase c{terrain.name, body.lengths, terrain.scene, param.step};
+  c.steps = 14;
+  const auto judged = run_and_judge(c);
+  expect_physics(std::string("matrix ") + body.name + " " + terrain.name + step_suffix(param.step), c,
+                 judged);
   if (terrain.level) {
     EXPECT_NEAR(judged.gait.median_step_m, judged.requested_step_m, 0.05 * judged.requested_step_m);
   }
@@ -96,12 +115,13 @@ void judge_case(const MatrixCase& param) {
 
 std::string case_name(const ::testing::TestParamInfo<MatrixCase>& info) {
   const auto& p = info.param;
-  return std::string(bodies()[p.body].name) + "_" + terrains()[p.terrain].name + "_step" +
-         std::to_string(static_cast<int>(std::lround(p.step * 100)));
+  return std::string(bodies()[p.body].name) + "_" + terrains()[p.terrain].name + step_suffix(p.step);
 }
 
 class WalkMatrix : public ::testing::TestWithParam<MatrixCase> {};
-TEST_P(WalkMatrix, PhysicsHolds) { judge_case(GetParam()); }
+TEST_P(WalkMatrix, PhysicsHolds) {
+  judge_case(GetParam());
+}
 
 INSTANTIATE_TEST_SUITE_P(BodiesStepsTerrains, WalkMatrix, ::testing::ValuesIn(all_cases()), case_name);
 
@@ -130,28 +150,13 @@ TEST_P(WalkBetween, PhysicsHolds) {
   WalkCase c{p.terrain, body::from_height(p.height_m), spec(p.terrain), p.step};
   c.steps = 14;
   const auto judged = run_and_judge(c);
-  const auto& k = judged.checks;
-  std::printf("between %.2f m %s step %.2f: penetration %.2f mm, float %.2f mm, slide %.2f mm, clearance %.1f mm\n",
-              p.height_m, p.terrain, p.step, k.max_penetration_m * 1e3, k.max_support_float_m * 1e3,
-              k.max_contact_slide_m * 1e3, k.min_swing_toe_clearance_m * 1e3);
-  EXPECT_FALSE(judged.walk.stalled);
-  EXPECT_EQ(judged.walk.steps_taken, c.steps);
-  EXPECT_LT(k.max_segment_deviation_m, 0.001);
-  EXPECT_LE(k.max_penetration_m, 0.005);
-  EXPECT_LE(k.max_support_float_m, 0.010);
-  EXPECT_LE(k.max_contact_slide_m, 0.005);
-  EXPECT_GE(k.min_swing_toe_clearance_m, 0.005);
-  EXPECT_GT(judged.gait.progress_m, 0.5 * c.steps * judged.requested_step_m * 0.5);
+  expect_physics("between " + std::to_string(std::lround(p.height_m * 100)) + " cm " + p.terrain + step_suffix(p.step), c,
+                 judged);
 }
 
 std::string between_name(const ::testing::TestParamInfo<BetweenCase>& info) {
-  std::string name = std::to_string(static_cast<int>(std::lround(info.param.height_m * 100))) + "cm_" +
-                     info.param.terrain + "_step" + std::to_string(static_cast<int>(std::lround(info.param.step * 100)));
-  for (char& ch : name) {
-    if (ch == ':' || ch == '.') ch = '_';
-    if (ch == '-') ch = 'm';
-  }
-  return name;
+  return test_name(std::to_string(static_cast<int>(std::lround(info.param.height_m * 100))) + "cm_" +
+                   info.param.terrain + step_suffix(info.param.step));
 }
 
 INSTANTIATE_TEST_SUITE_P(HeightsRisersRuns, WalkBetween, ::testing::ValuesIn(between_cases()), between_name);
@@ -178,11 +183,17 @@ std::vector<LongFootCase> long_foot_cases() {
   };
   const std::vector<Walker> walkers = {
       {"tall_1_85", body::from_height(1.85), {"stairs:-0.17:0.25:5", "stairs:-0.18:0.25:5"}},
-      {"tall_1_95", body::from_height(1.95), {"stairs:-0.15:0.25:5", "stairs:-0.17:0.25:5", "stairs:-0.18:0.25:5"}},
+      {"tall_1_95",
+       body::from_height(1.95),
+       {"stairs:-0.15:0.25:5", "stairs:-0.17:0.25:5", "stairs:-0.18:0.25:5"}},
       {"foot_29_long_shanks", odd(0.42, 0.56, 0.29), {"stairs:-0.18:0.25:5", "stairs:-0.18:0.28:5"}},
-      {"foot_29_long_thighs", odd(0.56, 0.40, 0.29), {"stairs:-0.15:0.28:5", "stairs:-0.16:0.28:5", "stairs:-0.18:0.25:5"}},
-      {"foot_32", odd(0.40, 0.40, 0.32),
-       {"stairs:-0.15:0.25:5", "stairs:-0.16:0.25:5", "stairs:-0.15:0.30:5", "stairs:-0.17:0.28:5", "stairs:-0.18:0.28:5"}},
+      {"foot_29_long_thighs",
+       odd(0.56, 0.40, 0.29),
+       {"stairs:-0.15:0.28:5", "stairs:-0.16:0.28:5", "stairs:-0.18:0.25:5"}},
+      {"foot_32",
+       odd(0.40, 0.40, 0.32),
+       {"stairs:-0.15:0.25:5", "stairs:-0.16:0.25:5", "stairs:-0.15:0.30:5", "stairs:-0.17:0.28:5",
+        "stairs:-0.18:0.28:5"}},
       {"short_shanks", odd(0.36, 0.26, 0.19), {"stairs:-0.17:0.28:5", "stairs:-0.18:0.32:5"}},
   };
   std::vector<LongFootCase> all;
@@ -200,31 +211,15 @@ TEST_P(WalkLongFeetDown, PhysicsHolds) {
   WalkCase c{p.terrain, p.lengths, spec(p.terrain), p.step};
   c.steps = 14;
   const auto judged = run_and_judge(c);
-  const auto& k = judged.checks;
-  std::printf("long feet %s %s step %.2f: penetration %.2f mm, float %.2f mm, slide %.2f mm, clearance %.1f mm\n",
-              p.name, p.terrain, p.step, k.max_penetration_m * 1e3, k.max_support_float_m * 1e3,
-              k.max_contact_slide_m * 1e3, k.min_swing_toe_clearance_m * 1e3);
-  EXPECT_FALSE(judged.walk.stalled);  // no forced landing
-  EXPECT_EQ(judged.walk.steps_taken, c.steps);
-  EXPECT_LT(k.max_segment_deviation_m, 0.001);
-  EXPECT_LE(k.max_penetration_m, 0.005);
-  EXPECT_LE(k.max_support_float_m, 0.010);
-  EXPECT_LE(k.max_contact_slide_m, 0.005);
-  EXPECT_GE(k.min_swing_toe_clearance_m, 0.005);
-  EXPECT_GT(judged.gait.progress_m, 0.5 * c.steps * judged.requested_step_m * 0.5);
+  expect_physics(std::string("long feet ") + p.name + " " + p.terrain + step_suffix(p.step), c, judged);
 }
 
 std::string long_foot_name(const ::testing::TestParamInfo<LongFootCase>& info) {
-  std::string name = std::string(info.param.name) + "_" + info.param.terrain + "_step" +
-                     std::to_string(static_cast<int>(std::lround(info.param.step * 100)));
-  for (char& ch : name) {
-    if (ch == ':' || ch == '.') ch = '_';
-    if (ch == '-') ch = 'm';
-  }
-  return name;
+  return test_name(std::string(info.param.name) + "_" + info.param.terrain + step_suffix(info.param.step));
 }
 
-INSTANTIATE_TEST_SUITE_P(TreadsShortForTheFoot, WalkLongFeetDown, ::testing::ValuesIn(long_foot_cases()), long_foot_name);
+INSTANTIATE_TEST_SUITE_P(TreadsShortForTheFoot, WalkLongFeetDown, ::testing::ValuesIn(long_foot_cases()),
+                         long_foot_name);
 
 }  // namespace
 }  // namespace fuzzygait::gait::testing
