@@ -5,8 +5,5 @@ fuzzygait_add_test(test_fuzzy
 # rows_test.cpp runs every compiled version of the block loops (src/fuzzy/sugeno_rows.hpp).
 target_include_directories(test_fuzzy PRIVATE ${PROJECT_SOURCE_DIR}/src/fuzzy)
 # Its own binary: it replaces the global operator new to count allocations.
-fuzzygait_add_test(test_fuzzy_allocation SOURCES allocation_test.cpp LIBS fuzzygait_fuzzy)
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  # The replaced operator new/delete pair malloc and free; GCC cannot see that they match once inlined.
-  target_compile_options(test_fuzzy_allocation PRIVATE -Wno-mismatched-new-delete)
-endif()
+fuzzygait_add_test(test_fuzzy_allocation SOURCES allocation_test.cpp ../support/allocation_counter.cpp
+  LIBS fuzzygait_fuzzy)

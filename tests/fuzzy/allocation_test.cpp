@@ -1,28 +1,11 @@
-// Evaluation allocates nothing: the global operator new is replaced by a counter for this binary.
+// Evaluation allocates nothing: the global operator new is replaced by a counter for this binary
+// (support/allocation_counter.cpp).
 #include <gtest/gtest.h>
-
-#include <atomic>
-#include <cstdlib>
-#include <new>
 
 #include "fuzzygait/fuzzy/batch.hpp"
 #include "fuzzygait/fuzzy/controller.hpp"
 #include "fuzzygait/fuzzy/fll.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#include "support/allocation_counter.hpp"
 
 namespace fuzzygait::fuzzy {
 namespace {
@@ -39,24 +22,26 @@ TEST_P(NoAllocation, DuringEvaluation) {
     const Dataset grid = grid_dataset(*engine, engine->inputs.size() > 1 ? 12 : 150);
     auto ws = controller->make_workspace();
     std::vector<double> outputs(controller->output_count(), kNaN);
-    const long before = g_allocations.load();
+    const long before = fuzzygait::testing::allocation_count();
     for (const auto& row : grid.rows) controller->evaluate(row, outputs, ws);
-    EXPECT_EQ(g_allocations.load() - before, 0) << path << (exact ? " (exact)" : "");
+    EXPECT_EQ(fuzzygait::testing::allocation_count() - before, 0) << path << (exact ? " (exact)" : "");
     // Many rows at once (the block path for Takagi-Sugeno engines, row by row for others).
     std::vector<double> rows, row_outputs(grid.rows.size() * controller->output_count(), kNaN);
     for (const auto& row : grid.rows) rows.insert(rows.end(), row.begin(), row.end());
     auto batch_ws = controller->make_batch_workspace();
-    const long before_rows = g_allocations.load();
+    const long before_rows = fuzzygait::testing::allocation_count();
     controller->evaluate_rows(rows, row_outputs, batch_ws);
     controller->evaluate_rows(rows, row_outputs, batch_ws);
-    EXPECT_EQ(g_allocations.load() - before_rows, 0) << path << (exact ? " (exact, rows)" : " (rows)");
+    EXPECT_EQ(fuzzygait::testing::allocation_count() - before_rows, 0)
+        << path << (exact ? " (exact, rows)" : " (rows)");
   }
 }
 
 // The walk's controllers, on the additive fast path, many rows at once.
 TEST(NoAllocationRows, WalkControllers) {
   for (const char* stem : {"hip_swing", "knee_lift"}) {
-    auto engine = read_fll_file(std::string(FUZZYGAIT_SOURCE_DIR) + "/data/controllers/default/" + stem + ".fll");
+    auto engine =
+        read_fll_file(std::string(FUZZYGAIT_SOURCE_DIR) + "/data/controllers/default/" + stem + ".fll");
     ASSERT_TRUE(engine.ok()) << to_string(engine.errors());
     auto controller = Controller::build(*engine, BuildOptions{true});
     ASSERT_TRUE(controller.ok() && controller->uses_batch_path()) << stem;
@@ -64,28 +49,31 @@ TEST(NoAllocationRows, WalkControllers) {
     std::vector<double> rows, outputs(grid.rows.size() * controller->output_count(), kNaN);
     for (const auto& row : grid.rows) rows.insert(rows.end(), row.begin(), row.end());
     auto ws = controller->make_batch_workspace();
-    const long before = g_allocations.load();
+    const long before = fuzzygait::testing::allocation_count();
     controller->evaluate_rows(rows, outputs, ws);
-    EXPECT_EQ(g_allocations.load() - before, 0) << stem;
+    EXPECT_EQ(fuzzygait::testing::allocation_count() - before, 0) << stem;
   }
 }
 
 TEST(AllocationCounter, CountsAllocations) {
-  const long before = g_allocations.load();
-  auto* p = new std::vector<double>(100);
+  const long before = fuzzygait::testing::allocation_count();
+  // Through a volatile pointer: the compiler may otherwise elide a new-expression whose result nobody reads.
+  std::vector<double>* volatile p = new std::vector<double>(100);
   delete p;
-  EXPECT_GE(g_allocations.load() - before, 2) << "the counter must see allocations, or the tests above prove nothing";
+  EXPECT_GE(fuzzygait::testing::allocation_count() - before, 2)
+      << "the counter must see allocations, or the tests above prove nothing";
 }
 
 // Sampled Mamdani, Takagi-Sugeno with Function terms, Linear terms, rules on outputs, Tsukamoto, Discrete.
-INSTANTIATE_TEST_SUITE_P(ShippedEngines, NoAllocation,
-                         ::testing::Values("mamdani/SimpleDimmer.fll", "mamdani/octave/investment_portfolio.fll",
-                                           "takagi-sugeno/approximation.fll", "mamdani/SimpleDimmerChained.fll",
-                                           "takagi-sugeno/octave/linear_tip_calculator.fll", "tsukamoto/tsukamoto.fll",
-                                           "mamdani/Laundry.fll", "hybrid/tipper.fll", "mamdani/AllTerms.fll",
-                                           "takagi-sugeno/octave/heart_disease_risk.fll",
-                                           "takagi-sugeno/octave/sugeno_tip_calculator.fll",
-                                           "takagi-sugeno/octave/cubic_approximator.fll", "takagi-sugeno/ObstacleAvoidance.fll"));
+INSTANTIATE_TEST_SUITE_P(
+    ShippedEngines, NoAllocation,
+    ::testing::Values("mamdani/SimpleDimmer.fll", "mamdani/octave/investment_portfolio.fll",
+                      "takagi-sugeno/approximation.fll", "mamdani/SimpleDimmerChained.fll",
+                      "takagi-sugeno/octave/linear_tip_calculator.fll", "tsukamoto/tsukamoto.fll",
+                      "mamdani/Laundry.fll", "hybrid/tipper.fll", "mamdani/AllTerms.fll",
+                      "takagi-sugeno/octave/heart_disease_risk.fll",
+                      "takagi-sugeno/octave/sugeno_tip_calculator.fll",
+                      "takagi-sugeno/octave/cubic_approximator.fll", "takagi-sugeno/ObstacleAvoidance.fll"));
 
 }  // namespace
 }  // namespace fuzzygait::fuzzy
