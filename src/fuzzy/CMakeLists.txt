@@ -10,5 +10,9 @@ set_source_files_properties(sugeno_path.cpp PROPERTIES COMPILE_OPTIONS "-fno-tra
 # AVX-512 and AVX2) only without trapping comparisons and errno-setting square roots; without contraction
 # into FMA, so that every clone rounds as the single-row path does (the same bits); lane copies stay vector moves.
 # Its vector types (GCC vector extensions) never cross a function boundary: -Wno-psabi.
-set_source_files_properties(sugeno_rows.cpp PROPERTIES COMPILE_OPTIONS
-                            "-fno-trapping-math;-fno-math-errno;-ffp-contract=off;-fno-tree-loop-distribute-patterns;-Wno-psabi")
+set(rows_options -fno-trapping-math -fno-math-errno -ffp-contract=off)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC alone turns lane-copy loops into memcpy/memset calls, and warns about the vector types' ABI.
+  list(APPEND rows_options -fno-tree-loop-distribute-patterns -Wno-psabi)
+endif()
+set_source_files_properties(sugeno_rows.cpp PROPERTIES COMPILE_OPTIONS "${rows_options}")
