@@ -4,9 +4,8 @@
 #include <random>
 
 #include "fuzzy_support.hpp"
-#include "support/random_engine.hpp"
-
 #include "fuzzygait/fuzzy/controller.hpp"
+#include "support/random_engine.hpp"
 
 namespace fuzzygait::fuzzy {
 namespace {
@@ -47,18 +46,15 @@ void expect_same_results(const Engine& engine, bool exact, const std::string& wh
 
 TEST(FastPath, SelectedForEveryWalkControllerWithTheSameResults) {
   int count = 0;
-  for (const auto& set : std::filesystem::directory_iterator(std::filesystem::path(FUZZYGAIT_SOURCE_DIR) / "data/controllers")) {
-    for (const auto& file : std::filesystem::directory_iterator(set.path())) {
-      if (file.path().extension() != ".fll") continue;
-      const Engine engine = testing::read_engine_or_fail(file.path());
-      for (const bool exact : {true, false}) {
-        auto controller = Controller::build(engine, BuildOptions{exact});
-        ASSERT_TRUE(controller.ok()) << file.path();
-        EXPECT_TRUE(controller->uses_fast_path()) << file.path();
-        expect_same_results(engine, exact, file.path().string());
-      }
-      ++count;
+  for (const auto& path : testing::walk_controller_files()) {
+    const Engine engine = testing::read_engine_or_fail(path);
+    for (const bool exact : {true, false}) {
+      auto controller = Controller::build(engine, BuildOptions{exact});
+      ASSERT_TRUE(controller.ok()) << path;
+      EXPECT_TRUE(controller->uses_fast_path()) << path;
+      expect_same_results(engine, exact, path.string());
     }
+    ++count;
   }
   EXPECT_GE(count, 9);
 }
@@ -91,10 +87,10 @@ TEST(FastPath, GeneralPathWhereTheEngineNeedsIt) {
   };
   EXPECT_TRUE(uses_fast_path("  rule: if a is lo then z is lo\n  rule: if a is hi then z is hi with 0.5\n"));
   EXPECT_TRUE(uses_fast_path("  rule: if a is very not lo or a is any then z is lo\n"));  // hedges, `any`
-  EXPECT_FALSE(uses_fast_path("  rule: if a is lo then z is very lo\n"));      // consequent hedge
+  EXPECT_FALSE(uses_fast_path("  rule: if a is lo then z is very lo\n"));                 // consequent hedge
   EXPECT_FALSE(uses_fast_path("  rule: if a is lo and a is hi or a is lo then z is lo\n"));  // two operators
   EXPECT_FALSE(uses_fast_path("  activation: Highest 1\n  rule: if a is lo then z is lo\n"));
-  EXPECT_FALSE(uses_fast_path("  rule: if z is lo then z is hi\n"));           // reads an output
+  EXPECT_FALSE(uses_fast_path("  rule: if z is lo then z is hi\n"));  // reads an output
 }
 
 }  // namespace

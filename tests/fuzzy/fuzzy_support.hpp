@@ -33,9 +33,21 @@ inline std::vector<std::filesystem::path> example_files(std::string_view extensi
   return files;
 }
 
+// The FLL files of the controller sets the project ships (data/controllers/<set>/*.fll), sorted.
+inline std::vector<std::filesystem::path> walk_controller_files() {
+  std::vector<std::filesystem::path> files;
+  for (const auto& set :
+       std::filesystem::directory_iterator(std::filesystem::path(FUZZYGAIT_SOURCE_DIR) / "data/controllers"))
+    for (const auto& file : std::filesystem::directory_iterator(set.path()))
+      if (file.path().extension() == ".fll") files.push_back(file.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
 inline std::string example_name(const std::filesystem::path& path) {
   std::string name = std::filesystem::relative(path, fuzzylite_examples()).replace_extension().string();
-  std::replace_if(name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');
+  std::replace_if(
+      name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');
   return name;
 }
 
@@ -51,7 +63,9 @@ inline fuzzy::Dataset read_dataset_or_fail(const std::filesystem::path& path) {
   return dataset.ok() ? dataset.value() : fuzzy::Dataset{};
 }
 
-inline bool fuzzylite_available() { return run_command("command -v fuzzylite").exit_code == 0; }
+inline bool fuzzylite_available() {
+  return run_command("command -v fuzzylite").exit_code == 0;
+}
 
 inline std::filesystem::path scratch_dir() {
   auto dir = std::filesystem::temp_directory_path() / ("fuzzygait_fuzzy_test_" + std::to_string(::getpid()));
@@ -60,20 +74,22 @@ inline std::filesystem::path scratch_dir() {
 }
 
 // fuzzylite's outputs for `fll` on the input columns of `inputs` (12 decimals).
-inline fuzzy::Dataset fuzzylite_outputs(const std::string& fll, const fuzzy::Dataset& inputs, const std::string& tag) {
+inline fuzzy::Dataset fuzzylite_outputs(const std::string& fll, const fuzzy::Dataset& inputs,
+                                        const std::string& tag) {
   const auto dir = scratch_dir();
-  const auto fll_path = dir / (tag + ".fll"), in_path = dir / (tag + ".in.fld"), out_path = dir / (tag + ".out.fld");
+  const auto fll_path = dir / (tag + ".fll"), in_path = dir / (tag + ".in.fld"),
+             out_path = dir / (tag + ".out.fld");
   EXPECT_EQ(io::write_file_atomically(fll_path, fll), "");
   EXPECT_EQ(io::write_file_atomically(in_path, fuzzy::write_fld(inputs, 12)), "");
-  const auto result = run_command("fuzzylite -i " + fll_path.string() + " -of fld -d " + in_path.string() + " -o " +
-                                  out_path.string() + " -decimals 12");
+  const auto result = run_command("fuzzylite -i " + fll_path.string() + " -of fld -d " + in_path.string() +
+                                  " -o " + out_path.string() + " -decimals 12");
   EXPECT_EQ(result.exit_code, 0) << result.err << result.out;
   return read_dataset_or_fail(out_path);
 }
 
 // Same names, same rows; NaN where the other has NaN; else within `tolerance`, relative where |y| > 1.
-inline void expect_same_dataset(const fuzzy::Dataset& expected, const fuzzy::Dataset& actual, double tolerance,
-                                const std::string& what) {
+inline void expect_same_dataset(const fuzzy::Dataset& expected, const fuzzy::Dataset& actual,
+                                double tolerance, const std::string& what) {
   ASSERT_EQ(expected.names, actual.names) << what;
   ASSERT_EQ(expected.rows.size(), actual.rows.size()) << what;
   int reported = 0;

@@ -108,19 +108,15 @@ TEST(Rows, RandomTakagiSugenoEnginesAsRowByRow) {
 // and Takagi-Sugeno-constant engines of the fast path's form.
 TEST(Rows, FastPathEnginesAsRowByRow) {
   int count = 0;
-  for (const auto& set : std::filesystem::directory_iterator(std::filesystem::path(FUZZYGAIT_SOURCE_DIR) /
-                                                             "data/controllers")) {
-    for (const auto& file : std::filesystem::directory_iterator(set.path())) {
-      if (file.path().extension() != ".fll") continue;
-      const Engine engine = testing::read_engine_or_fail(file.path());
-      for (const bool exact : {true, false}) {
-        auto controller = Controller::build(engine, BuildOptions{exact});
-        ASSERT_TRUE(controller.ok()) << file.path();
-        EXPECT_TRUE(controller->uses_batch_path()) << file.path();
-        EXPECT_GT(compare_rows(*controller, engine, 777, file.path().string()), 300) << file.path();
-      }
-      ++count;
+  for (const auto& path : testing::walk_controller_files()) {
+    const Engine engine = testing::read_engine_or_fail(path);
+    for (const bool exact : {true, false}) {
+      auto controller = Controller::build(engine, BuildOptions{exact});
+      ASSERT_TRUE(controller.ok()) << path;
+      EXPECT_TRUE(controller->uses_batch_path()) << path;
+      EXPECT_GT(compare_rows(*controller, engine, 777, path.string()), 300) << path;
     }
+    ++count;
   }
   EXPECT_GE(count, 9);
   std::mt19937 random(4);
@@ -142,9 +138,7 @@ TEST(Rows, FastPathEnginesAsRowByRow) {
 TEST(Rows, EveryInstructionSetAsRowByRow) {
   std::vector<std::filesystem::path> files;
   for (const auto& path : testing::example_files(".fll")) files.push_back(path);
-  for (const auto& set : std::filesystem::directory_iterator(std::filesystem::path(FUZZYGAIT_SOURCE_DIR) / "data/controllers"))
-    for (const auto& file : std::filesystem::directory_iterator(set.path()))
-      if (file.path().extension() == ".fll") files.push_back(file.path());
+  for (const auto& path : testing::walk_controller_files()) files.push_back(path);
   int versions = 0;
   for (const auto isa : {detail::RowsIsa::Avx512, detail::RowsIsa::Avx2, detail::RowsIsa::Baseline}) {
     if (!detail::has_rows_isa(isa)) continue;
@@ -155,7 +149,8 @@ TEST(Rows, EveryInstructionSetAsRowByRow) {
       auto controller = Controller::build(engine, BuildOptions{true});
       ASSERT_TRUE(controller.ok()) << path;
       if (!controller->uses_batch_path()) continue;
-      compared += compare_rows(*controller, engine, 300, path.string() + " isa " + std::to_string(static_cast<int>(isa)));
+      compared += compare_rows(*controller, engine, 300,
+                               path.string() + " isa " + std::to_string(static_cast<int>(isa)));
       ++engines;
     }
     std::mt19937 random(12);
