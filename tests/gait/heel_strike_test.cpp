@@ -4,12 +4,12 @@
 // the one it always was. An early reach: with knee_reach_share below 1 the lift is down before the landing
 // (the knee unfolds earlier, as in the captures); 1 keeps the walk as it was.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "fuzzygait/motion/physical_checks.hpp"
@@ -24,9 +24,11 @@ namespace fs = std::filesystem;
 
 // The default controllers with an extra style.json text.
 Result<ControllerSet> default_with_style(const std::string& name, const std::string& style) {
-  const auto dir = fs::temp_directory_path() / ("fuzzygait_heel_strike_" + std::to_string(::getpid()) + "_" + name);
+  const auto dir =
+      fs::temp_directory_path() / ("fuzzygait_heel_strike_" + std::to_string(::getpid()) + "_" + name);
   fs::create_directories(dir);
-  for (const auto& entry : fs::directory_iterator(fuzzygait::testing::source_dir() / "data/controllers/default")) {
+  for (const auto& entry :
+       fs::directory_iterator(fuzzygait::testing::source_dir() / "data/controllers/default")) {
     fs::copy_file(entry.path(), dir / entry.path().filename(), fs::copy_options::overwrite_existing);
   }
   std::ofstream(dir / "style.json") << style;
@@ -36,8 +38,8 @@ Result<ControllerSet> default_with_style(const std::string& name, const std::str
 }
 
 struct Landing {
-  double knee_at_strike = 0.0;     // median over heel strikes, first frame in contact
-  double least_late_swing = 90.0;  // smallest knee over the second half of every swing
+  double knee_at_strike = 0.0;       // median over heel strikes, first frame in contact
+  double least_late_swing = 90.0;    // smallest knee over the second half of every swing
   double mean_terminal_swing = 0.0;  // mean knee over 70-90 % of every swing
 };
 
@@ -75,6 +77,14 @@ WalkResult walk_with(const ControllerSet& set, const world::Terrain& terrain) {
   return simulate_walk(*gait, {12, 240.0, {}});
 }
 
+// The walk's physical checks from its clip, over the ground it walked.
+motion::PhysicalChecks physics_of(const WalkResult& walk, const world::Terrain& terrain) {
+  auto clip = walk.clip;
+  clip.body = body::from_height(1.75);
+  return motion::check_physics(
+      clip, motion::TerrainPolyline(terrain.vertices_between(walk.min_x - 0.5, walk.max_x + 0.5)));
+}
+
 TEST(HeelStrike, TheKneeStaysFlexedIntoContactWhenTheStyleAsks) {
   auto straight = default_with_style("straight", "{}");
   auto flexed = default_with_style("flexed", "{ \"heel_strike_knee_deg\": 15 }");
@@ -83,17 +93,16 @@ TEST(HeelStrike, TheKneeStaysFlexedIntoContactWhenTheStyleAsks) {
   ASSERT_TRUE(terrain.ok());
   const auto a = walk_with(*straight, *terrain), b = walk_with(*flexed, *terrain);
   const auto la = landings(a.clip), lb = landings(b.clip);
-  std::printf("knee at heel strike: %.1f deg straight, %.1f deg with heel_strike_knee_deg 15 (late swing >= %.1f)\n",
-              la.knee_at_strike, lb.knee_at_strike, lb.least_late_swing);
+  std::printf(
+      "knee at heel strike: %.1f deg straight, %.1f deg with heel_strike_knee_deg 15 (late swing >= %.1f)\n",
+      la.knee_at_strike, lb.knee_at_strike, lb.least_late_swing);
   EXPECT_LT(la.knee_at_strike, 6.0);
   EXPECT_GT(lb.knee_at_strike, 12.0);
   EXPECT_GT(lb.least_late_swing, 14.5);
 
   // Still a clean walk at the same pace.
   EXPECT_EQ(a.steps_taken, b.steps_taken);
-  auto clip = b.clip;
-  clip.body = body::from_height(1.75);
-  const auto checks = motion::check_physics(clip, motion::TerrainPolyline(terrain->vertices_between(b.min_x - 0.5, b.max_x + 0.5)));
+  const auto checks = physics_of(b, *terrain);
   EXPECT_LE(checks.max_contact_slide_m, 0.005);
   EXPECT_LE(checks.max_penetration_m, 0.001);
   EXPECT_LE(checks.max_support_float_m, 0.010);
@@ -108,13 +117,12 @@ TEST(EarlyReach, TheKneeUnfoldsEarlierWhenTheStyleAsks) {
   ASSERT_TRUE(terrain.ok());
   const auto a = walk_with(*late, *terrain), b = walk_with(*early, *terrain);
   const auto la = landings(a.clip), lb = landings(b.clip);
-  std::printf("knee over 70-90 %% of the swing: %.1f deg reaching at the landing, %.1f with knee_reach_share 0.8\n",
-              la.mean_terminal_swing, lb.mean_terminal_swing);
+  std::printf(
+      "knee over 70-90 %% of the swing: %.1f deg reaching at the landing, %.1f with knee_reach_share 0.8\n",
+      la.mean_terminal_swing, lb.mean_terminal_swing);
   EXPECT_LT(lb.mean_terminal_swing, la.mean_terminal_swing - 3.0);
   EXPECT_EQ(a.steps_taken, b.steps_taken);
-  auto clip = b.clip;
-  clip.body = body::from_height(1.75);
-  const auto checks = motion::check_physics(clip, motion::TerrainPolyline(terrain->vertices_between(b.min_x - 0.5, b.max_x + 0.5)));
+  const auto checks = physics_of(b, *terrain);
   EXPECT_LE(checks.max_penetration_m, 0.001);
   EXPECT_LE(checks.max_support_float_m, 0.010);
   // Not asserted: the toes pass lower late in the swing (with the default set's timing, under 5 mm);
