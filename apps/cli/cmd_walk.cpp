@@ -38,6 +38,7 @@ struct WalkOptions {
   double fps = 60.0;
   std::string controllers = "default";
   std::string start_pose = "standing";
+  std::optional<double> start_x;
   std::string out = "out/walk";
 };
 
@@ -123,7 +124,7 @@ void run_walk(const WalkOptions& o, bool terrain_given) {
   if (o.tempo && (*o.tempo < 20.0 || *o.tempo > 250.0)) {
     throw UsageError("--tempo: expected 20 to 250 steps per minute, got " + std::to_string(*o.tempo));
   }
-  const auto start = start_from(o.start_pose);
+  auto start = start_from(o.start_pose);
   gait::WalkSettings settings;
   settings.body = body_from(o);
   settings.step_length_m = o.step.value_or(0.0);
@@ -137,6 +138,11 @@ void run_walk(const WalkOptions& o, bool terrain_given) {
   const auto scene = scene_from(o, terrain_given);
   auto terrain = world::Terrain::build(scene);
   if (!terrain) throw InputError(terrain.errors());
+  if (o.start_x) {  // checked against this terrain's length: where the walk may begin
+    const std::string wrong = gait::check_start_x(*o.start_x, terrain.value());
+    if (!wrong.empty()) throw UsageError("--start-x: " + wrong);
+    start.x_m = *o.start_x;
+  }
   const auto controllers = controllers_from(o.controllers);
   auto gait = gait::Gait::build(settings, terrain.value(), controllers);
   if (!gait) throw UsageError(to_string(gait.errors()));
@@ -192,6 +198,7 @@ void add_walk_commands(CLI::App& app) {
   walk->add_option("--fps", options->fps, "output frames per second (default 60)");
   walk->add_option("--controllers", options->controllers, "controller set: a folder, or default | light | heavy");
   walk->add_option("--start-pose", options->start_pose, "standing | random:SEED");
+  walk->add_option("--start-x", options->start_x, "where along the terrain the feet start, metres (default 0)");
   walk->add_option("--out", options->out, "output folder (default out/walk)");
   walk->callback([options, terrain] { run_walk(*options, terrain->count() > 0); });
 }

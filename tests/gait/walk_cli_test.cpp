@@ -45,6 +45,28 @@ TEST(WalkCli, EveryOptionIsAccepted) {
   std::filesystem::remove_all(dir);
 }
 
+// --start-x moves the walk along the terrain: on level ground the same walk, 2.5 m further on; past the
+// terrain's end, a usage error that says where a walk may start.
+TEST(WalkCli, StartXBeginsTheWalkThere) {
+  const auto dir = out_dir("start_x");
+  const auto here = run_cli("walk --steps 4 --out " + dir.string());
+  ASSERT_EQ(here.exit_code, 0) << here.err;
+  auto from_zero = motion::read_motion_csv(dir / "motion.csv");
+  ASSERT_TRUE(from_zero.ok());
+  const auto there = run_cli("walk --steps 4 --start-x 2.5 --out " + dir.string());
+  ASSERT_EQ(there.exit_code, 0) << there.err;
+  auto from_there = motion::read_motion_csv(dir / "motion.csv");
+  ASSERT_TRUE(from_there.ok());
+  ASSERT_FALSE(from_zero->frames.empty());
+  ASSERT_FALSE(from_there->frames.empty());
+  EXPECT_NEAR(from_there->frames.front().root.x - from_zero->frames.front().root.x, 2.5, 1e-9);
+  EXPECT_NEAR(from_there->frames.back().root.x - from_zero->frames.back().root.x, 2.5, 1e-6);
+  const auto beyond = run_cli("walk --steps 2 --terrain stairs:0.16:0.3:3 --start-x 50 --out " + dir.string());
+  EXPECT_EQ(beyond.exit_code, 2);
+  EXPECT_NE(beyond.err.find("--start-x: start x: expected"), std::string::npos) << beyond.err;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(WalkCli, NonsenseArgumentsExitTwoWithAMessage) {
   const auto dir = out_dir("bad").string();
   struct Bad {
@@ -55,7 +77,7 @@ TEST(WalkCli, NonsenseArgumentsExitTwoWithAMessage) {
                           Bad{"--height 9", "height"}, Bad{"--fps 0", "--fps"}, Bad{"--steps 0", "--steps"},
                           Bad{"--tempo -5", "--tempo"}, Bad{"--terrain slope:abc", "slope:abc"},
                           Bad{"--terrain stairs:0.17:0.28", "stairs"}, Bad{"--scene /no/such.json", "/no/such.json"},
-                          Bad{"--controllers /no/such/set", "/no/such/set"}, Bad{"--start-pose random:x", "random:x"},
+                          Bad{"--controllers /no/such/set", "/no/such/set"}, Bad{"--start-pose random:x", "random:x"}, Bad{"--start-x -1", "--start-x"}, Bad{"--start-x nan", "--start-x"},
                           Bad{"--thigh 0.4", "--shank"}, Bad{"--steps 100000 --fps 1000", "lower --steps or --fps"}, Bad{"--height 1.7 --thigh 0.4 --shank 0.4 --foot 0.25", "either"}}) {
     const auto r = run_cli(std::string("walk ") + bad.args + " --out " + dir);
     EXPECT_EQ(r.exit_code, 2) << bad.args << ": " << r.err;
