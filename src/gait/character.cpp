@@ -223,7 +223,7 @@ void Gait::land(CharacterState& s) const noexcept {
   }
 }
 
-void Gait::integrate(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept {
+void Gait::integrate(CharacterState& s, ControllerSet::Workspace& ws, double dt, SwingFoot* swung) const noexcept {
   s.time_s += dt;
   s.step_time_s += dt;
   const double lean = s.trunk_target - s.trunk_pitch;
@@ -237,19 +237,20 @@ void Gait::integrate(CharacterState& s, ControllerSet::Workspace& ws, double dt)
     solve_trail(s);
     if (s.step_time_s >= s.toe_off_time_s) toe_off(s);
   } else {
-    advance_swing(s, ws, dt);
+    const SwingFoot foot = advance_swing(s, ws, dt);
+    if (swung != nullptr) *swung = foot;
   }
 }
 
 // A touch counts as the landing only near the footstep; elsewhere (a toe against a nosing) the clearance
 // reflex lifts the foot on.
-bool Gait::near_footstep(const CharacterState& s) const noexcept {
-  const auto p = body::leg_points(body_, s.hip, s.trunk_pitch, s.legs[1 - s.lead].angles);
+bool Gait::near_footstep(const CharacterState& s, const SwingFoot& foot) const noexcept {
+  const body::LegPoints& p = foot.points;
   const double landing_x = s.target.landing == LandingPoint::kHeel ? p.heel.x : p.ball.x;
   if (s.step_time_s >= step_period_) return true;
   // Touching ground at another level (the edge above a stair, a nosing) is not the landing.
   int point = 0;
-  landing_depth(s, &point);
+  landing_depth(foot, &point);
   const Vec2 touch = point == 0 ? p.heel : point == 1 ? p.ball : p.toe;
   const bool on_level = std::abs(terrain_->height_at(touch.x) - footstep_ground(s, touch.x)) < kStepEdgeM;
   const double early = s.target.landing == LandingPoint::kBall ? 0.15 : 0.5;  // of a foot length
@@ -271,11 +272,13 @@ void Gait::step(CharacterState& s, ControllerSet::Workspace& ws) const noexcept 
     return;
   }
   const CharacterState before = s;
-  integrate(s, ws, dt_);
-  const double depth = landing_depth(s, nullptr);
-  if (depth > 0.0 && near_footstep(s)) {
+  // The swing leg swings through this step (it swung before it): `foot` is where the step placed it.
+  SwingFoot foot;
+  integrate(s, ws, dt_, &foot);
+  const double depth = landing_depth(foot, nullptr);
+  if (depth > 0.0 && near_footstep(s, foot)) {
     // Resolve the contact inside the step: redo it for the share of dt that brings the foot to the surface.
-    const double height_before = -landing_depth(before, nullptr);
+    const double height_before = -landing_depth(swing_foot(before), nullptr);
     const double share = height_before > 0.0 ? std::clamp(height_before / (height_before + depth), 0.0, 1.0) : 0.0;
     s = before;
     integrate(s, ws, dt_ * share);

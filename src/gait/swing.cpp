@@ -127,7 +127,7 @@ void Gait::begin_swing(CharacterState& s) const noexcept {
   for (int dof = 0; dof < 4; ++dof) begin_swing_stage(s, dof, 0);
 }
 
-void Gait::place_swing_leg(CharacterState& s) const noexcept {
+Gait::SwingFoot Gait::place_swing_leg(CharacterState& s) const noexcept {
   auto& leg = s.legs[1 - s.lead];
   const double progress = s.swing_value[kSwingProgress];
   Vec2 ankle = swing_path(s, progress);
@@ -145,11 +145,20 @@ void Gait::place_swing_leg(CharacterState& s) const noexcept {
   auto angles = body::solve_leg_ik(body_, s.hip, s.trunk_pitch, ankle, 0.0, leg.angles.ball).angles;
   angles.ankle = s.swing_value[kSwingAnkle];
   leg.angles = body::clamp_to_limits(angles, limits_);
+  return swing_foot(s);
+}
+
+Gait::SwingFoot Gait::swing_foot(const CharacterState& s) const noexcept {
+  SwingFoot foot;
+  foot.points = body::leg_points(body_, s.hip, s.trunk_pitch, s.legs[1 - s.lead].angles);
+  const body::LegPoints& p = foot.points;
+  foot.ground = {terrain_->height_at(p.heel.x), terrain_->height_at(p.ball.x), terrain_->height_at(p.toe.x)};
+  return foot;
 }
 
 constexpr double kArrivedProgress = 0.97;
 
-void Gait::advance_swing(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept {
+Gait::SwingFoot Gait::advance_swing(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept {
   for (int dof = 1; dof < 4; ++dof) {
     auto& m = s.swing[static_cast<std::size_t>(dof)];
     if (m.stage == 0 && s.step_time_s >= m.key_time) begin_swing_stage(s, dof, 1);
@@ -162,21 +171,22 @@ void Gait::advance_swing(CharacterState& s, ControllerSet::Workspace& ws, double
   // forefoot landing (stairs): there the foot may still be passing a nosing.
   const bool arrived = s.target.landing == LandingPoint::kHeel && s.swing_value[kSwingProgress] > kArrivedProgress;
   if (s.step_time_s > step_period_ || arrived) reach_for_ground(s, dt);
-  place_swing_leg(s);
-  guard_clearance(s, dt);
-  keep_out_of_ground(s);
+  SwingFoot foot = place_swing_leg(s);
+  guard_clearance(s, dt, foot);
+  keep_out_of_ground(s, foot);
+  return foot;
 }
 
 // In the first half of the swing no foot point may be in the ground (there it is never a landing): a toe
 // still bent from push off would dig in as the foot lifts. Raise the swing path by the depth, a few passes
 // since the foot turns with the shank as the ankle rises.
-void Gait::keep_out_of_ground(CharacterState& s) const noexcept {
+void Gait::keep_out_of_ground(CharacterState& s, SwingFoot& foot) const noexcept {
   if (s.swing_value[kSwingProgress] >= 0.5) return;
   for (int pass = 0; pass < 16; ++pass) {
-    const double depth = landing_depth(s, nullptr);
+    const double depth = landing_depth(foot, nullptr);
     if (depth <= 0.0) return;
     s.swing_value[kSwingLift] += 1.5 * depth + 1e-8;
-    place_swing_leg(s);
+    foot = place_swing_leg(s);
   }
 }
 
@@ -191,10 +201,13 @@ double Gait::footstep_ground(const CharacterState& s, double x) const noexcept {
 // Lowest clearance of the swing foot's heel, ball, toe and ankle over the ground under them; a riser just
 // ahead (ground rising steeper than any walkable slope) counts as ground already, and so, with lookbehind,
 // does an edge just behind (the toes leaving a tread over its nosing swing back over it as the knee folds).
-double Gait::swing_clearance(const body::LegPoints& p, double lookahead, double lookbehind) const noexcept {
+double Gait::swing_clearance(const SwingFoot& foot, double lookahead, double lookbehind) const noexcept {
+  const body::LegPoints& p = foot.points;
+  const std::array<Vec2, 4> points{p.heel, p.ball, p.toe, p.ankle};
   double lowest = std::numeric_limits<double>::infinity();
-  for (Vec2 q : {p.heel, p.ball, p.toe, p.ankle}) {
-    const double under = terrain_->height_at(q.x);
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const Vec2 q = points[k];
+    const double under = k < foot.ground.size() ? foot.ground[k] : terrain_->height_at(q.x);
     const double ahead = terrain_->height_at(q.x + lookahead);
     double ground = ahead - under > 0.5 * lookahead ? ahead : under;
     if (lookbehind > 0.0) {
@@ -208,14 +221,15 @@ double Gait::swing_clearance(const body::LegPoints& p, double lookahead, double 
 
 // The clearance reflex: while the foot is on its way, keep its lowest point toe_clearance above the
 // ground by lifting it more, tapering off near the footstep so that it can land.
-void Gait::guard_clearance(CharacterState& s, double dt) const noexcept {
+void Gait::guard_clearance(CharacterState& s, double dt, SwingFoot& foot) const noexcept {
   const double progress = s.swing_value[kSwingProgress];
   // Near the footstep the reflex lets go so the foot can land, but never over ground higher than the
   // footstep (an edge or nosing the foot must still pass).
-  const auto points = body::leg_points(body_, s.hip, s.trunk_pitch, s.legs[1 - s.lead].angles);
+  const body::LegPoints& points = foot.points;
+  const std::array<Vec2, 3> feet{points.heel, points.ball, points.toe};
   bool over_higher_ground = false;
-  for (Vec2 q : {points.heel, points.ball, points.toe}) {
-    over_higher_ground = over_higher_ground || terrain_->height_at(q.x) > footstep_ground(s, q.x) + kStepEdgeM;
+  for (std::size_t k = 0; k < feet.size(); ++k) {
+    over_higher_ground = over_higher_ground || foot.ground[k] > footstep_ground(s, feet[k].x) + kStepEdgeM;
   }
   const double taper = over_higher_ground ? 1.0 : std::clamp((0.92 - progress) / 0.12, 0.0, 1.0);
   const double wanted = toe_clearance_ * taper;
@@ -223,11 +237,11 @@ void Gait::guard_clearance(CharacterState& s, double dt) const noexcept {
   constexpr double kLookahead = 0.05;
   // Early in the swing the foot may drift back over the edge it left (stairs down).
   const double lookbehind = progress < 0.3 ? kLookahead : 0.0;
-  const double clearance = swing_clearance(points, kLookahead, lookbehind);
+  const double clearance = swing_clearance(foot, kLookahead, lookbehind);
   if (clearance >= wanted) return;
   constexpr double kLiftRate = 1.5;  // m/s at the full deficit
   s.swing_value[kSwingLift] += kLiftRate * dt * std::min(1.0, (wanted - clearance) / wanted);
-  place_swing_leg(s);
+  foot = place_swing_leg(s);
 }
 
 // Late for the landing (the tempo's time is up): keep reaching down until the foot finds the ground.
@@ -246,12 +260,12 @@ void Gait::reach_for_ground(CharacterState& s, double dt) const noexcept {
 
 // How deep the swing foot's lowest point (heel, ball or toe) is below the surface; `point` gets
 // 0 heel, 1 ball, 2 toe.
-double Gait::landing_depth(const CharacterState& s, int* point) const noexcept {
-  const auto p = body::leg_points(body_, s.hip, s.trunk_pitch, s.legs[1 - s.lead].angles);
+double Gait::landing_depth(const SwingFoot& foot, int* point) const noexcept {
+  const body::LegPoints& p = foot.points;
   const std::array<Vec2, 3> q{p.heel, p.ball, p.toe};
   double deepest = -std::numeric_limits<double>::infinity();
   for (int i = 0; i < 3; ++i) {
-    const double depth = terrain_->height_at(q[static_cast<std::size_t>(i)].x) - q[static_cast<std::size_t>(i)].y;
+    const double depth = foot.ground[static_cast<std::size_t>(i)] - q[static_cast<std::size_t>(i)].y;
     if (depth > deepest) {
       deepest = depth;
       if (point != nullptr) *point = i;

@@ -141,11 +141,20 @@ class Gait {
   const ControllerSet& controllers() const { return *controllers_; }
 
  private:
+  // The swing foot as last placed within one step: its points and the ground under its heel, ball and
+  // toe. The clearance reflex, the ground check and the landing test of one step all read the same
+  // placement, so it is computed once per placement (in the step's local context, not in the state).
+  struct SwingFoot {
+    body::LegPoints points;
+    std::array<double, 3> ground{};  // terrain height under heel, ball, toe
+  };
+
   Gait() = default;
-  // character.cpp: the step's events.
-  void integrate(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept;
+  // character.cpp: the step's events. `swung` (when given) receives the swing foot as placed, when the
+  // step swings the swing leg.
+  void integrate(CharacterState& s, ControllerSet::Workspace& ws, double dt, SwingFoot* swung = nullptr) const noexcept;
   void land(CharacterState& s) const noexcept;
-  bool near_footstep(const CharacterState& s) const noexcept;
+  bool near_footstep(const CharacterState& s, const SwingFoot& foot) const noexcept;
   void toe_off(CharacterState& s) const noexcept;
   void plan_step(CharacterState& s) const noexcept;
   // step_down.cpp
@@ -160,16 +169,17 @@ class Gait {
   // swing.cpp
   void begin_swing_stage(CharacterState& s, int dof, int stage) const noexcept;
   void begin_swing(CharacterState& s) const noexcept;
-  void advance_swing(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept;
-  void guard_clearance(CharacterState& s, double dt) const noexcept;
-  void keep_out_of_ground(CharacterState& s) const noexcept;
+  SwingFoot advance_swing(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept;
+  void guard_clearance(CharacterState& s, double dt, SwingFoot& foot) const noexcept;
+  void keep_out_of_ground(CharacterState& s, SwingFoot& foot) const noexcept;
   void reach_for_ground(CharacterState& s, double dt) const noexcept;
-  void place_swing_leg(CharacterState& s) const noexcept;
+  SwingFoot place_swing_leg(CharacterState& s) const noexcept;
+  SwingFoot swing_foot(const CharacterState& s) const noexcept;
   double footstep_ground(const CharacterState& s, double x) const noexcept;
   double lift_for_clearance(const CharacterState& s) const noexcept;
   Vec2 swing_path(const CharacterState& s, double progress) const noexcept;
-  double swing_clearance(const body::LegPoints& swing_points, double lookahead, double lookbehind) const noexcept;
-  double landing_depth(const CharacterState& s, int* point) const noexcept;
+  double swing_clearance(const SwingFoot& foot, double lookahead, double lookbehind) const noexcept;
+  double landing_depth(const SwingFoot& foot, int* point) const noexcept;
   // moves
   Move make_move(ControllerId id, double from, double to, double now, double key_time, double split) const noexcept;
   double advance_move(const Move& m, double angle, ControllerSet::Workspace& ws, double dt) const noexcept;
