@@ -23,8 +23,13 @@ constexpr double kHeelRiserMarginM = 0.003;
 // short behind the ball for the heel (stairs down, a long foot on a short run): then the foot stays on its
 // ball with the heel held up just ahead of the riser behind, as walkers keep it through stance.
 double Gait::resting_pitch(Vec2 ball, double surface) const noexcept {
+  return resting_pitch_on(terrain_->feature_index_at(ball.x), ball, surface);
+}
+
+// resting_pitch with the piece under the ball already found (the stance and trailing legs look up the
+// ground under their pivot once per step).
+double Gait::resting_pitch_on(std::size_t i, Vec2 ball, double surface) const noexcept {
   const auto features = terrain_->features();
-  const std::size_t i = terrain_->feature_index_at(ball.x);
   if (i == 0 || features[i - 1].y_end <= features[i].y_begin + 1e-9) return surface;
   const double heel_to_ball = body_.heel_back_m + body_.ball_forward_m;
   const double room = ball.x - features[i].x_begin - kHeelRiserMarginM;
@@ -95,7 +100,8 @@ void Gait::advance_stance(CharacterState& s, ControllerSet::Workspace& ws, doubl
                                 limits_.max.ankle);
   leg.angles.knee = std::clamp(advance_move(s.stance[kStanceKnee], leg.angles.knee, ws, dt), limits_.min.knee,
                                limits_.max.knee);
-  const double surface = surface_under(*terrain_, leg.pivot);
+  std::size_t under = terrain_->feature_index_at(leg.pivot.x);
+  const double surface = terrain_->features()[under].angle_rad;  // surface_under(leg.pivot)
   if (leg.pivot_kind == Pivot::kHeel && pitch <= surface) {
     // Foot flat: the ball takes the weight where the rigid foot puts it, and bears it from now on.
     const Vec2 ankle = body::ankle_from_heel(body_, leg.pivot, surface);
@@ -105,12 +111,13 @@ void Gait::advance_stance(CharacterState& s, ControllerSet::Workspace& ws, doubl
     leg.pivot = sole_origin + d * body_.ball_forward_m;
     leg.pivot_kind = Pivot::kBall;
     leg.sole_pitch = surface;
+    under = terrain_->feature_index_at(leg.pivot.x);
   } else if (leg.pivot_kind == Pivot::kBall && s.stance_stage < 2 && pitch > surface) {
     leg.sole_pitch = surface;  // rolling down onto the ball from a toes-down landing stops flat
   } else {
     leg.sole_pitch = pitch;
   }
-  if (leg.pivot_kind == Pivot::kBall) leg.sole_pitch = std::min(leg.sole_pitch, resting_pitch(leg.pivot, surface));
+  if (leg.pivot_kind == Pivot::kBall) leg.sole_pitch = std::min(leg.sole_pitch, resting_pitch_on(under, leg.pivot, surface));
   if (leg.pivot_kind == Pivot::kBall && leg.sole_pitch > pitch_before) {
     // The heel comes down about the ball only as far as the ground behind allows (a riser's edge on the
     // way down stairs): the foot then stays on its ball.
@@ -137,7 +144,8 @@ void Gait::place_pelvis(CharacterState& s) const noexcept {
 
 void Gait::solve_trail(CharacterState& s) const noexcept {
   auto& leg = s.legs[1 - s.lead];
-  const double surface = surface_under(*terrain_, leg.pivot);
+  const std::size_t under = terrain_->feature_index_at(leg.pivot.x);
+  const double surface = terrain_->features()[under].angle_rad;  // surface_under(leg.pivot)
   // The leg reaches with the knee flexed as pre-swing wants it (straight when the style leaves it be).
   const double straight = body_.thigh_m + body_.shank_m;
   const double reach = s.trail_knee_aim > 0.0
@@ -147,30 +155,36 @@ void Gait::solve_trail(CharacterState& s) const noexcept {
   auto ankle_at = [&](double pitch) { return body::ankle_from_ball(body_, leg.pivot, pitch); };
   // Squared distances: no square root on the common path.
   const double reach_sq = reach * reach * 0.9998;
-  auto out_of_reach = [&](double pitch) {
-    const Vec2 d = ankle_at(pitch) - s.hip;
+  auto out_of_reach = [&](Vec2 ankle) {
+    const Vec2 d = ankle - s.hip;
     return d.x * d.x + d.y * d.y > reach_sq;
   };
-  double pitch = std::min(leg.sole_pitch, resting_pitch(leg.pivot, surface));
-  if (out_of_reach(pitch)) {
+  // The ankle at the pitch being tried goes with it: the reach test and the IK read the same one.
+  double pitch = std::min(leg.sole_pitch, resting_pitch_on(under, leg.pivot, surface));
+  Vec2 ankle = ankle_at(pitch);
+  if (out_of_reach(ankle)) {
     // Out of reach: the heel rises until the leg reaches, or the foot must leave the ground.
     const double lowest = surface - degrees_to_radians(style_.max_heel_rise_deg);
-    const Vec2 at_lowest = ankle_at(lowest) - s.hip;
+    const Vec2 ankle_lowest = ankle_at(lowest);
+    const Vec2 at_lowest = ankle_lowest - s.hip;
     if (dot(at_lowest, at_lowest) > straight * straight * 0.9998) {
       s.toe_off_time_s = std::min(s.toe_off_time_s, s.step_time_s);
-    } else if (out_of_reach(lowest)) {
+    } else if (out_of_reach(ankle_lowest)) {
       pitch = lowest;  // the heel as high as it goes, the knee as flexed as the leg then allows
+      ankle = ankle_lowest;
     } else {
       // Reachable at lowest, not at pitch: the boundary in closed form (the ankle turns on a circle about
       // the ball); NaN only by rounding at the ends.
       const double reaching = body::ball_pitch_for_reach(body_, leg.pivot, s.hip, reach_sq, lowest, pitch);
       pitch = std::isnan(reaching) ? lowest : reaching;
+      ankle = ankle_at(pitch);
     }
   }
-  auto solve = [&](double p) {
-    return body::solve_leg_ik(body_, s.hip, s.trunk_pitch, ankle_at(p), p, std::max(0.0, surface - p)).angles;
+  auto solve_with = [&](double p, Vec2 a) {
+    return body::solve_leg_ik(body_, s.hip, s.trunk_pitch, a, p, std::max(0.0, surface - p)).angles;
   };
-  auto angles = solve(pitch);
+  auto solve = [&](double p) { return solve_with(p, ankle_at(p)); };
+  auto angles = solve_with(pitch, ankle);
   if (angles.ankle > limits_.max.ankle) {
     // Cramped (the hip low over a foot on the tread above, going down stairs): the heel rises until the
     // ankle is back within its dorsiflexion limit, or the foot must leave the ground.

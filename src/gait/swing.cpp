@@ -52,7 +52,8 @@ double Gait::lift_for_clearance(const CharacterState& s) const noexcept {
       const double ankle_angle = p < 0.6 ? s.swing_value[kSwingAnkle] * (1.0 - p / 0.6)
                                          : s.plan.lead.ankle * (p - 0.6) / 0.4;
       const double pitch = body::shank_angle(s.trunk_pitch, ik.angles) + ankle_angle;
-      const Vec2 d{std::cos(pitch), std::sin(pitch)}, n{-std::sin(pitch), std::cos(pitch)};
+      const double cos_pitch = std::cos(pitch), sin_pitch = std::sin(pitch);  // each taken once
+      const Vec2 d{cos_pitch, sin_pitch}, n{-sin_pitch, cos_pitch};
       const Vec2 sole = n * (-body_.ankle_height_m);
       const std::array<Vec2, 3> points{sole - d * body_.heel_back_m, sole + d * body_.ball_forward_m,
                                        sole + d * (body_.ball_forward_m + body_.toe_m)};

@@ -88,39 +88,6 @@ Result<Terrain> Terrain::build(const SceneDescription& scene) {
   return Terrain(std::move(features));
 }
 
-std::size_t Terrain::feature_index_at(double x) const {
-  // The number of starts not above x (as std::upper_bound counts them, NaN included): for the few
-  // features of most scenes a branch-free count, which the walk's many queries per step favour over a
-  // search with unpredictable jumps.
-  constexpr std::size_t kCountUpTo = 16;
-  std::size_t not_above;
-  if (starts_.size() <= kCountUpTo) {
-    not_above = 0;
-    for (const double start : starts_) not_above += static_cast<std::size_t>(!(x < start));
-  } else {
-    not_above = static_cast<std::size_t>(std::upper_bound(starts_.begin(), starts_.end(), x) - starts_.begin());
-  }
-  std::size_t i = not_above == 0 ? 0 : not_above - 1;
-  // On a riser the higher tread counts: the step's edge supports a foot, the air beside it does not.
-  if (i > 0 && x == starts_[i] && features_[i - 1].y_end > features_[i].y_begin) --i;
-  return i;
-}
-
-const Feature& Terrain::feature_at(double x) const {
-  return features_[feature_index_at(x)];
-}
-
-double Terrain::height_at(double x) const {
-  const Feature& f = feature_at(x);
-  if (f.type != FeatureType::kSlope) return f.y_begin;
-  // std::lerp is exact at both ends, so vertices written to terrain.csv are heights the queries return.
-  return std::lerp(f.y_begin, f.y_end, (x - f.x_begin) / (f.x_end - f.x_begin));
-}
-
-double Terrain::surface_angle_at(double x) const {
-  return feature_at(x).angle_rad;
-}
-
 double Terrain::signed_distance(Vec2 p) const {
   const double vertical = height_at(p.x) - p.y;
   // The vertical distance bounds the nearest one, so only vertices within it horizontally can be nearer.

@@ -165,6 +165,7 @@ class Gait {
   void place_pelvis(CharacterState& s) const noexcept;
   void solve_trail(CharacterState& s) const noexcept;
   double resting_pitch(Vec2 ball, double surface) const noexcept;
+  double resting_pitch_on(std::size_t feature, Vec2 ball, double surface) const noexcept;
   double ankle_for_hip_x(Vec2 ankle, double surface, double knee, double hip_x, double trunk) const noexcept;
   // swing.cpp
   void begin_swing_stage(CharacterState& s, int dof, int stage) const noexcept;

@@ -3,6 +3,8 @@
 // Queries are exact, allocation-free (except vertices_between, which makes a polyline for terrain.csv)
 // and O(log n) in the number of features. Immutable after build: any number of characters and threads
 // may query one Terrain at once.
+#include <algorithm>
+#include <cmath>
 #include <span>
 #include <vector>
 
@@ -38,14 +40,37 @@ class Terrain {
   // naming the segment: "segments[2].run: expected a tread depth > 0 m, got 0".
   static Result<Terrain> build(const SceneDescription& scene);
 
+  // The point queries below are inline: a character's step asks a dozen of them, and on the few
+  // features of most scenes the call would cost more than the lookup.
   // Height of the ground under x. At a riser's x: the higher tread.
-  double height_at(double x) const;
+  double height_at(double x) const {
+    const Feature& f = feature_at(x);
+    if (f.type != FeatureType::kSlope) return f.y_begin;
+    // std::lerp is exact at both ends, so vertices written to terrain.csv are heights the queries return.
+    return std::lerp(f.y_begin, f.y_end, (x - f.x_begin) / (f.x_end - f.x_begin));
+  }
   // Inclination of the ground under x, radians, + uphill: 0 on treads and flats.
-  double surface_angle_at(double x) const;
+  double surface_angle_at(double x) const { return feature_at(x).angle_rad; }
   // The piece of ground under x (at a riser's x: the higher tread).
-  const Feature& feature_at(double x) const;
+  const Feature& feature_at(double x) const { return features_[feature_index_at(x)]; }
   // Index of feature_at(x) in features().
-  std::size_t feature_index_at(double x) const;
+  std::size_t feature_index_at(double x) const {
+    // The number of starts not above x (as std::upper_bound counts them, NaN included): for the few
+    // features of most scenes a branch-free count, which the walk's many queries per step favour over a
+    // search with unpredictable jumps.
+    constexpr std::size_t kCountUpTo = 16;
+    std::size_t not_above;
+    if (starts_.size() <= kCountUpTo) {
+      not_above = 0;
+      for (const double start : starts_) not_above += static_cast<std::size_t>(!(x < start));
+    } else {
+      not_above = static_cast<std::size_t>(std::upper_bound(starts_.begin(), starts_.end(), x) - starts_.begin());
+    }
+    std::size_t i = not_above == 0 ? 0 : not_above - 1;
+    // On a riser the higher tread counts: the step's edge supports a foot, the air beside it does not.
+    if (i > 0 && x == starts_[i] && features_[i - 1].y_end > features_[i].y_begin) --i;
+    return i;
+  }
 
   // Vertical depth of p below the surface: h(p.x) - p.y, > 0 when the point is in the ground. A point just
   // behind a riser's top and below the upper tread is inside.
