@@ -10,6 +10,7 @@
 //   toe = ball + toe_m * (cos(phi + ball_extension), sin(phi + ball_extension)).
 // Standing straight with the foot flat (all angles 0), the hip is leg_length_m() above the sole.
 // Everything here is radians, allocation-free and exception-free: it runs twice per character per frame.
+#include <array>
 #include <cmath>
 
 #include "fuzzygait/body/segments.hpp"
@@ -32,11 +33,17 @@ struct LegPoints {
   Vec2 hip, knee, ankle, heel, ball, toe;
 };
 
-// The unit direction at angle t from the downward vertical, forward positive.
-inline Vec2 direction_at(double t_rad) {
-  const SinCos v = sincos(t_rad);
+// The unit direction at an angle from the downward vertical, forward positive, from its sine and cosine.
+inline Vec2 direction_of(SinCos v) {
   return {v.sin, -v.cos};
 }
+// The unit direction at angle t from the downward vertical, forward positive.
+inline Vec2 direction_at(double t_rad) {
+  return direction_of(sincos(t_rad));
+}
+// sincos(a) and sincos(b), bit for bit, computed together (two-wide SIMD where the compiler has vector
+// extensions): a leg's joints turn in pairs, and one pair costs little more than one angle.
+std::array<SinCos, 2> sincos_pair(double a, double b) noexcept;
 // Inverse of direction_at for any non-zero vector: the angle in (-pi, pi].
 inline double angle_of_direction(Vec2 v) {
   return std::atan2(v.x, -v.y);
