@@ -3,9 +3,35 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 namespace fuzzygait::gait {
+namespace {
+
+// Asks for the next character's state (and, when poses are written, its pose slots) while this one
+// steps: one step touches its state all over, and across a crowd too large for the cache every state
+// would otherwise arrive line by line as the step reaches it. A hint only: nothing it does changes a bit.
+constexpr std::size_t kCacheLine = 64;
+void prefetch(const void* begin, std::size_t bytes, bool for_writing) noexcept {
+#if defined(__GNUC__)
+  // Every line the bytes touch, from the one holding the first.
+  const char* p = static_cast<const char*>(begin);
+  const char* end = p + bytes;
+  p -= reinterpret_cast<std::uintptr_t>(p) % kCacheLine;
+  for (; p < end; p += kCacheLine) {
+    if (for_writing) {
+      __builtin_prefetch(p, 1);
+    } else {
+      __builtin_prefetch(p, 0);
+    }
+  }
+#else
+  (void)begin, (void)bytes, (void)for_writing;
+#endif
+}
+
+}  // namespace
 
 Result<Crowd> Crowd::build(CrowdDescription description) {
   Diagnostics problems;
@@ -75,6 +101,7 @@ void Crowd::ensure_scratch(unsigned parts) {
 void Crowd::step_range(std::size_t begin, std::size_t end, Scratch& scratch) noexcept {
   const double until = target_time_;
   for (std::size_t i = begin; i < end; ++i) {
+    if (i + 1 < end) prefetch_character(i + 1);
     const std::uint32_t g = gait_of_[i];
     const Gait& gait = gaits_[g];
     auto& workspace = scratch.workspaces[workspace_of_gait_[g]];
@@ -82,6 +109,13 @@ void Crowd::step_range(std::size_t begin, std::size_t end, Scratch& scratch) noe
     while (state.time_s < until) gait.step(state, workspace);
     if (poses_) write_pose(i);
   }
+}
+
+void Crowd::prefetch_character(std::size_t i) const noexcept {
+  prefetch(&states_[i], sizeof(CharacterState), false);
+  if (!poses_) return;
+  prefetch(&angles_[i * kCrowdAngles], kCrowdAngles * sizeof(double), true);
+  prefetch(&positions_[i * kCrowdPoints * 2], kCrowdPoints * 2 * sizeof(double), true);
 }
 
 void Crowd::write_poses(std::size_t begin, std::size_t end) noexcept {

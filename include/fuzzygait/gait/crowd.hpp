@@ -115,6 +115,7 @@ class Crowd {
   void step_range(std::size_t begin, std::size_t end, Scratch& scratch) noexcept;
   void write_poses(std::size_t begin, std::size_t end) noexcept;
   void write_pose(std::size_t character) noexcept;
+  void prefetch_character(std::size_t character) const noexcept;
   static void run_part(void* context, unsigned part, unsigned parts) noexcept;
 
   std::vector<Gait> gaits_;
