@@ -137,9 +137,8 @@ void Gait::place_pelvis(CharacterState& s) const noexcept {
                                                     : body::ankle_from_ball(body_, leg.pivot, leg.sole_pitch);
   const double t_shank = leg.sole_pitch - leg.angles.ankle;
   const double t_thigh = t_shank + leg.angles.knee;
-  const auto [shank, thigh] = body::sincos_pair(t_shank, t_thigh);
-  const Vec2 knee = ankle - body::direction_of(shank) * body_.shank_m;
-  s.hip = knee - body::direction_of(thigh) * body_.thigh_m;
+  const Vec2 knee = ankle - body::direction_at(t_shank) * body_.shank_m;
+  s.hip = knee - body::direction_at(t_thigh) * body_.thigh_m;
   leg.angles.hip = t_thigh + s.trunk_pitch;
 }
 
