@@ -223,7 +223,8 @@ void Gait::land(CharacterState& s) const noexcept {
   }
 }
 
-void Gait::integrate(CharacterState& s, ControllerSet::Workspace& ws, double dt, SwingFoot* swung) const noexcept {
+void Gait::integrate(CharacterState& s, ControllerSet::Workspace& ws, double dt,
+                     SwingFoot* swung) const noexcept {
   s.time_s += dt;
   s.step_time_s += dt;
   const double lean = s.trunk_target - s.trunk_pitch;

@@ -117,7 +117,9 @@ void Gait::advance_stance(CharacterState& s, ControllerSet::Workspace& ws, doubl
   } else {
     leg.sole_pitch = pitch;
   }
-  if (leg.pivot_kind == Pivot::kBall) leg.sole_pitch = std::min(leg.sole_pitch, resting_pitch_on(under, leg.pivot, surface));
+  if (leg.pivot_kind == Pivot::kBall) {
+    leg.sole_pitch = std::min(leg.sole_pitch, resting_pitch_on(under, leg.pivot, surface));
+  }
   if (leg.pivot_kind == Pivot::kBall && leg.sole_pitch > pitch_before) {
     // The heel comes down about the ball only as far as the ground behind allows (a riser's edge on the
     // way down stairs): the foot then stays on its ball.

@@ -15,6 +15,10 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr int kPathSamples = 24;
+// How far ahead of (and behind) its points the clearance reflex looks at the ground under the swing foot.
+constexpr double kSwingLookM = 0.05;
+// How far either side of a foot point lift_for_clearance takes the ground as the point's.
+constexpr double kPathLookM = 0.03;
 
 // How much of its peak the lift still has at path progress p (the reach down is spread over the second half).
 double lift_share(double p) { return p <= 0.5 ? 1.0 : std::max(0.0, (1.0 - p) / 0.5); }
@@ -58,12 +62,15 @@ double Gait::lift_for_clearance(const CharacterState& s) const noexcept {
       const std::array<Vec2, 3> points{sole - d * body_.heel_back_m, sole + d * body_.ball_forward_m,
                                        sole + d * (body_.ball_forward_m + body_.toe_m)};
       const Vec2 base = swing_path(s, p);
+      const std::array<double, 3> xs{base.x + points[0].x, base.x + points[1].x, base.x + points[2].x};
+      const GroundSpan span = ground_span(std::min({xs[0], xs[1], xs[2]}) - kPathLookM,
+                                          std::max({xs[0], xs[1], xs[2]}) + kPathLookM);
       double need = -1e9;
-      for (const Vec2 q : points) {
-        const double x = base.x + q.x;
+      for (std::size_t k = 0; k < points.size(); ++k) {
+        const double x = xs[k];
         const double ground =
-            std::max({terrain_->height_at(x), terrain_->height_at(x + 0.03), terrain_->height_at(x - 0.03)});
-        need = std::max(need, ground + toe_clearance_ - (base.y + q.y));
+            std::max({ground_in(span, x), ground_in(span, x + kPathLookM), ground_in(span, x - kPathLookM)});
+        need = std::max(need, ground + toe_clearance_ - (base.y + points[k].y));
       }
       needed = std::max(needed, need / std::max(lift_share(p), 0.15));
     }
@@ -153,8 +160,22 @@ Gait::SwingFoot Gait::swing_foot(const CharacterState& s) const noexcept {
   SwingFoot foot;
   foot.points = body::leg_points(body_, s.hip, s.trunk_pitch, s.legs[1 - s.lead].angles);
   const body::LegPoints& p = foot.points;
-  foot.ground = {terrain_->height_at(p.heel.x), terrain_->height_at(p.ball.x), terrain_->height_at(p.toe.x)};
+  foot.around = ground_span(std::min({p.heel.x, p.ball.x, p.toe.x, p.ankle.x}) - kSwingLookM,
+                            std::max({p.heel.x, p.ball.x, p.toe.x, p.ankle.x}) + kSwingLookM);
+  foot.ground = {ground_in(foot.around, p.heel.x), ground_in(foot.around, p.ball.x),
+                 ground_in(foot.around, p.toe.x)};
   return foot;
+}
+
+Gait::GroundSpan Gait::ground_span(double lo, double hi) const noexcept {
+  GroundSpan span{nullptr, lo, hi};
+  const std::size_t first = terrain_->feature_index_at(lo);
+  if (first == terrain_->feature_index_at(hi)) span.piece = &terrain_->features()[first];
+  return span;
+}
+
+double Gait::ground_off_span(double x) const noexcept {
+  return terrain_->height_at(x);
 }
 
 constexpr double kArrivedProgress = 0.97;
@@ -208,11 +229,11 @@ double Gait::swing_clearance(const SwingFoot& foot, double lookahead, double loo
   double lowest = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < points.size(); ++k) {
     const Vec2 q = points[k];
-    const double under = k < foot.ground.size() ? foot.ground[k] : terrain_->height_at(q.x);
-    const double ahead = terrain_->height_at(q.x + lookahead);
+    const double under = k < foot.ground.size() ? foot.ground[k] : ground_in(foot.around, q.x);
+    const double ahead = ground_in(foot.around, q.x + lookahead);
     double ground = ahead - under > 0.5 * lookahead ? ahead : under;
     if (lookbehind > 0.0) {
-      const double behind = terrain_->height_at(q.x - lookbehind);
+      const double behind = ground_in(foot.around, q.x - lookbehind);
       if (behind - under > 0.5 * lookbehind) ground = std::max(ground, behind);
     }
     lowest = std::min(lowest, q.y - ground);
@@ -235,10 +256,9 @@ void Gait::guard_clearance(CharacterState& s, double dt, SwingFoot& foot) const 
   const double taper = over_higher_ground ? 1.0 : std::clamp((0.92 - progress) / 0.12, 0.0, 1.0);
   const double wanted = toe_clearance_ * taper;
   if (wanted <= 0.0) return;
-  constexpr double kLookahead = 0.05;
   // Early in the swing the foot may drift back over the edge it left (stairs down).
-  const double lookbehind = progress < 0.3 ? kLookahead : 0.0;
-  const double clearance = swing_clearance(foot, kLookahead, lookbehind);
+  const double lookbehind = progress < 0.3 ? kSwingLookM : 0.0;
+  const double clearance = swing_clearance(foot, kSwingLookM, lookbehind);
   if (clearance >= wanted) return;
   constexpr double kLiftRate = 1.5;  // m/s at the full deficit
   s.swing_value[kSwingLift] += kLiftRate * dt * std::min(1.0, (wanted - clearance) / wanted);

@@ -144,15 +144,23 @@ class Gait {
   // The swing foot as last placed within one step: its points and the ground under its heel, ball and
   // toe. The clearance reflex, the ground check and the landing test of one step all read the same
   // placement, so it is computed once per placement (in the step's local context, not in the state).
+  // The ground over a short span of x from two lookups: where one piece of ground holds the whole span
+  // (Terrain::feature_index_at never decreases with x), every height in it is that piece's line's.
+  struct GroundSpan {
+    const world::Feature* piece = nullptr;  // null: the span crosses pieces, and each x is looked up
+    double lo = 0.0, hi = 0.0;
+  };
   struct SwingFoot {
     body::LegPoints points;
     std::array<double, 3> ground{};  // terrain height under heel, ball, toe
+    GroundSpan around;               // heel, ball, toe and ankle, give or take kSwingLookM
   };
 
   Gait() = default;
   // character.cpp: the step's events. `swung` (when given) receives the swing foot as placed, when the
   // step swings the swing leg.
-  void integrate(CharacterState& s, ControllerSet::Workspace& ws, double dt, SwingFoot* swung = nullptr) const noexcept;
+  void integrate(CharacterState& s, ControllerSet::Workspace& ws, double dt,
+                 SwingFoot* swung = nullptr) const noexcept;
   void land(CharacterState& s) const noexcept;
   bool near_footstep(const CharacterState& s, const SwingFoot& foot) const noexcept;
   void toe_off(CharacterState& s) const noexcept;
@@ -176,6 +184,14 @@ class Gait {
   void reach_for_ground(CharacterState& s, double dt) const noexcept;
   SwingFoot place_swing_leg(CharacterState& s) const noexcept;
   SwingFoot swing_foot(const CharacterState& s) const noexcept;
+  GroundSpan ground_span(double lo, double hi) const noexcept;
+  // height_at(x), from the span's piece when x lies in the span (a NaN never does): inline, since the
+  // swing asks it a dozen times a step, and the lookup elsewhere out of line.
+  double ground_in(const GroundSpan& span, double x) const noexcept {
+    const bool inside = span.piece != nullptr && x >= span.lo && x <= span.hi;
+    return inside ? world::Terrain::height_on(*span.piece, x) : ground_off_span(x);
+  }
+  double ground_off_span(double x) const noexcept;
   double footstep_ground(const CharacterState& s, double x) const noexcept;
   double lift_for_clearance(const CharacterState& s) const noexcept;
   Vec2 swing_path(const CharacterState& s, double progress) const noexcept;

@@ -43,8 +43,9 @@ class Terrain {
   // The point queries below are inline: a character's step asks a dozen of them, and on the few
   // features of most scenes the call would cost more than the lookup.
   // Height of the ground under x. At a riser's x: the higher tread.
-  double height_at(double x) const {
-    const Feature& f = feature_at(x);
+  double height_at(double x) const { return height_on(feature_at(x), x); }
+  // The height at x of the line through piece f: height_at(x) when f is feature_at(x).
+  static double height_on(const Feature& f, double x) {
     if (f.type != FeatureType::kSlope) return f.y_begin;
     // std::lerp is exact at both ends, so vertices written to terrain.csv are heights the queries return.
     return std::lerp(f.y_begin, f.y_end, (x - f.x_begin) / (f.x_end - f.x_begin));
@@ -53,7 +54,8 @@ class Terrain {
   double surface_angle_at(double x) const { return feature_at(x).angle_rad; }
   // The piece of ground under x (at a riser's x: the higher tread).
   const Feature& feature_at(double x) const { return features_[feature_index_at(x)]; }
-  // Index of feature_at(x) in features().
+  // Index of feature_at(x) in features(); never decreases as x grows (NaN aside), so equal indices at
+  // both ends of a span hold for every x between.
   std::size_t feature_index_at(double x) const {
     // The number of starts not above x (as std::upper_bound counts them, NaN included): for the few
     // features of most scenes a branch-free count, which the walk's many queries per step favour over a
