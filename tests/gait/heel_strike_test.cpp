@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -23,14 +24,18 @@ namespace {
 namespace fs = std::filesystem;
 
 // The default controllers with an extra style.json text.
-Result<ControllerSet> default_with_style(const std::string& name, const std::string& style) {
+// The default set with `extra` keys ("\"key\": value, ...") added to its style.json.
+Result<ControllerSet> default_with_style(const std::string& name, const std::string& extra) {
   const auto dir =
       fs::temp_directory_path() / ("fuzzygait_heel_strike_" + std::to_string(::getpid()) + "_" + name);
   fs::create_directories(dir);
-  for (const auto& entry :
-       fs::directory_iterator(fuzzygait::testing::source_dir() / "data/controllers/default")) {
+  const auto from = fuzzygait::testing::source_dir() / "data/controllers/default";
+  for (const auto& entry : fs::directory_iterator(from)) {
     fs::copy_file(entry.path(), dir / entry.path().filename(), fs::copy_options::overwrite_existing);
   }
+  std::ifstream in(from / "style.json");
+  std::string style((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (!extra.empty()) style = style.substr(0, style.rfind('}')) + ", " + extra + " }\n";
   std::ofstream(dir / "style.json") << style;
   auto set = ControllerSet::load(dir);
   fs::remove_all(dir);
@@ -86,8 +91,8 @@ motion::PhysicalChecks physics_of(const WalkResult& walk, const world::Terrain& 
 }
 
 TEST(HeelStrike, TheKneeStaysFlexedIntoContactWhenTheStyleAsks) {
-  auto straight = default_with_style("straight", "{}");
-  auto flexed = default_with_style("flexed", "{ \"heel_strike_knee_deg\": 15 }");
+  auto straight = default_with_style("straight", "");
+  auto flexed = default_with_style("flexed", "\"heel_strike_knee_deg\": 15");
   ASSERT_TRUE(straight.ok() && flexed.ok());
   auto terrain = world::Terrain::build(spec("flat"));
   ASSERT_TRUE(terrain.ok());
@@ -110,8 +115,8 @@ TEST(HeelStrike, TheKneeStaysFlexedIntoContactWhenTheStyleAsks) {
 }
 
 TEST(EarlyReach, TheKneeUnfoldsEarlierWhenTheStyleAsks) {
-  auto late = default_with_style("late", "{}");
-  auto early = default_with_style("early", "{ \"knee_reach_share\": 0.8 }");
+  auto late = default_with_style("late", "");
+  auto early = default_with_style("early", "\"knee_reach_share\": 0.8");
   ASSERT_TRUE(late.ok() && early.ok());
   auto terrain = world::Terrain::build(spec("flat"));
   ASSERT_TRUE(terrain.ok());
@@ -130,7 +135,7 @@ TEST(EarlyReach, TheKneeUnfoldsEarlierWhenTheStyleAsks) {
 }
 
 TEST(HeelStrike, ZeroIsTheWalkAsItWas) {
-  auto zero = default_with_style("zero", "{ \"heel_strike_knee_deg\": 0, \"knee_reach_share\": 1 }");
+  auto zero = default_with_style("zero", "\"heel_strike_knee_deg\": 0, \"knee_reach_share\": 1");
   ASSERT_TRUE(zero.ok());
   auto terrain = world::Terrain::build(spec("flat"));
   ASSERT_TRUE(terrain.ok());

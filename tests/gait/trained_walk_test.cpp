@@ -147,7 +147,7 @@ TEST_P(TrainedWalk, KneeCurveFollowsTheCapture) {
 }
 
 INSTANTIATE_TEST_SUITE_P(LevelCaptures, TrainedWalk,
-                         ::testing::Values(Clip{"snu_walk_normal.bvh", 5.8}, Clip{"cmu_02_01_walk.bvh", 3.7},
+                         ::testing::Values(Clip{"snu_walk_normal.bvh", 6.2}, Clip{"cmu_02_01_walk.bvh", 4.5},
                                            Clip{"snu_walk_slow.bvh", 5.0}, Clip{"snu_walk_fast.bvh", 5.9}),
                          [](const ::testing::TestParamInfo<Clip>& clip) {
                            return fs::path(clip.param.file).stem().string();

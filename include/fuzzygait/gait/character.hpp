@@ -89,6 +89,8 @@ struct CharacterState {
   Footstep target;             // the swinging foot's footstep
   ContactPose plan;            // the pose at its landing
   std::array<double, 4> stance_keys{};  // ankle, knee at the end of loading; ankle, knee at heel rise
+  // The pelvis's even pace over this stance: hip x = pace_x + pace_speed * (step_time_s - pace_since).
+  double pace_x = 0.0, pace_speed = 0.0, pace_since = 0.0;
   std::array<Move, 3> stance;  // StanceDof
   std::array<Move, 4> swing;   // SwingDof
   std::array<double, 3> swing_value{};  // progress (0..1), lift (m), ankle (rad)
@@ -175,6 +177,7 @@ class Gait {
   double resting_pitch(Vec2 ball, double surface) const noexcept;
   double resting_pitch_on(std::size_t feature, Vec2 ball, double surface) const noexcept;
   double ankle_for_hip_x(Vec2 ankle, double surface, double knee, double hip_x, double trunk) const noexcept;
+  double paced_ankle(const CharacterState& s) const noexcept;
   // swing.cpp
   void begin_swing_stage(CharacterState& s, int dof, int stage) const noexcept;
   void begin_swing(CharacterState& s) const noexcept;
