@@ -255,13 +255,23 @@ void Gait::guard_clearance(CharacterState& s, double dt, SwingFoot& foot) const 
   }
   const double taper = over_higher_ground ? 1.0 : std::clamp((0.92 - progress) / 0.12, 0.0, 1.0);
   const double wanted = toe_clearance_ * taper;
-  if (wanted <= 0.0) return;
+  // A heel landing lets go of the heel only: the toes, still pointing down while the knee unfolds, keep
+  // half the clearance until the heel is down (uphill, they would otherwise brush the slope ahead).
+  // Not once the foot is reaching for the ground (late, or arrived): then the heel must come down.
+  const bool reaching = s.step_time_s > step_period_ || progress > kArrivedProgress;
+  const double forefoot_wanted =
+      s.target.landing == LandingPoint::kHeel && !reaching ? toe_clearance_ * std::max(taper, 0.5) : wanted;
+  if (forefoot_wanted <= 0.0) return;
   // Early in the swing the foot may drift back over the edge it left (stairs down).
   const double lookbehind = progress < 0.3 ? kSwingLookM : 0.0;
   const double clearance = swing_clearance(foot, kSwingLookM, lookbehind);
-  if (clearance >= wanted) return;
+  // Over the ground right under them (foot.ground: heel, ball, toe): a riser ahead is the heel's to clear.
+  const double forefoot = std::min(foot.points.ball.y - foot.ground[1], foot.points.toe.y - foot.ground[2]);
+  const double deficit = std::max(wanted > 0.0 ? (wanted - clearance) / wanted : 0.0,
+                                  (forefoot_wanted - forefoot) / forefoot_wanted);
+  if (deficit <= 0.0) return;
   constexpr double kLiftRate = 1.5;  // m/s at the full deficit
-  s.swing_value[kSwingLift] += kLiftRate * dt * std::min(1.0, (wanted - clearance) / wanted);
+  s.swing_value[kSwingLift] += kLiftRate * dt * std::min(1.0, deficit);
   foot = place_swing_leg(s);
 }
 
