@@ -152,8 +152,9 @@ void Gait::plan_step(CharacterState& s) const noexcept {
   const double t_rise = std::max(style_.heel_rise_share * T, t_flat + 0.05 * T);
   const double x0 = s.hip.x, x3 = s.plan.hip.x;
   const double share1 = (t_flat - now) / (T - now), share2 = (t_rise - now) / (T - now);
-  s.pace_x = x0, s.pace_since = now;
-  s.pace_speed = T - now > 1e-9 ? (x3 - x0) / (T - now) : 0.0;
+  s.pace = make_move(ControllerId::kAnkleStance, x0, x3, now, T, kNaN);
+  s.pace_x = x0;
+  s.pace_speed = (x3 - x0) / std::max(T - now, 2.0 * dt_);
   const Vec2 ankle_flat = body::ankle_from_ball(body_, ball, rest);
   const double knee_now = lead.angles.knee;
   // Going up, the stance knee straightens early so the pelvis rises before the swing foot must pass the

@@ -131,11 +131,13 @@ void Gait::advance_stance(CharacterState& s, ControllerSet::Workspace& ws, doubl
   }
   // Toes stay flat on the ground while the heel is up.
   leg.angles.ball = leg.pivot_kind == Pivot::kBall ? std::max(0.0, surface - leg.sole_pitch) : leg.angles.ball;
+  s.pace_x = s.step_time_s > s.pace.key_time ? s.pace_x + s.pace_speed * dt : advance_move(s.pace, s.pace_x, ws, dt);
   leg.angles.ankle = paced_ankle(s);
 }
 
-// The stance ankle that keeps the pelvis on its even pace (CharacterState::pace_x): the foot's roll and the
-// knee's key poses are timed by their controllers, and the ankle takes up the difference, so the pelvis does
+// The stance ankle that keeps the pelvis on its pace (CharacterState::pace, even under the default sets'
+// steady ankle controller): the foot's roll and the knee's key poses are timed by their controllers, and
+// the ankle takes up the difference, so the pelvis does
 // not surge while the foot rolls flat and stall when the next stage starts. With the knee flexed by k,
 // hip x = ankle x - (shank + thigh cos k) sin t - thigh sin k cos t for the shank angle t: one sine, solved
 // in closed form. Out of reach (or past the ankle's limits) the ankle keeps what its move gave.
@@ -143,7 +145,7 @@ double Gait::paced_ankle(const CharacterState& s) const noexcept {
   const auto& leg = s.legs[s.lead];
   const Vec2 ankle = leg.pivot_kind == Pivot::kHeel ? body::ankle_from_heel(body_, leg.pivot, leg.sole_pitch)
                                                     : body::ankle_from_ball(body_, leg.pivot, leg.sole_pitch);
-  const double hip_x = s.pace_x + s.pace_speed * (s.step_time_s - s.pace_since);
+  const double hip_x = s.pace_x;
   const double a = body_.shank_m + body_.thigh_m * std::cos(leg.angles.knee);
   const double b = body_.thigh_m * std::sin(leg.angles.knee);
   const double sine = (ankle.x - hip_x) / std::hypot(a, b);

@@ -5,8 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
+
+#include "support/paths.hpp"
 
 #include "walk_support.hpp"
 
@@ -67,6 +72,73 @@ INSTANTIATE_TEST_SUITE_P(Walks, PelvisPace,
                                            PaceCase{"slope:-15", "default", 1.75, 0.6},
                                            PaceCase{"stairs:0.17:0.28:8", "default", 1.75, 0.9},
                                            PaceCase{"stairs:0.15:0.3:8", "default", 1.4, 0.9}));
+
+
+// The pace is the stance ankle's controller's to time: an animator who makes it start slow and end fast
+// (ankle_stance.fll) gets a pelvis that eases out of each heel strike and hurries into the next.
+// Mean forward speed over the first and the last third of each step (heel strike to heel strike).
+struct Thirds {
+  double early = 0.0, late = 0.0;
+};
+
+Thirds thirds_of(const motion::Clip& clip) {
+  std::vector<std::size_t> strikes;
+  for (std::size_t f = 1; f < clip.frames.size(); ++f)
+    for (std::size_t side = 0; side < 2; ++side)
+      if (clip.frames[f].legs[side].contact && !clip.frames[f - 1].legs[side].contact && clip.frames[f].time_s > 1.5)
+        strikes.push_back(f);
+  Thirds t;
+  int steps = 0;
+  for (std::size_t k = 1; k < strikes.size(); ++k) {
+    const std::size_t a = strikes[k - 1], b = strikes[k], third = (b - a) / 3;
+    auto speed = [&](std::size_t from, std::size_t to) {
+      return (clip.frames[to].root.x - clip.frames[from].root.x) / (clip.frames[to].time_s - clip.frames[from].time_s);
+    };
+    t.early += speed(a, a + third), t.late += speed(b - third, b), ++steps;
+  }
+  if (steps > 0) t.early /= steps, t.late /= steps;
+  return t;
+}
+
+TEST(PelvisPace, TheStanceAnkleControllerTimesIt) {
+  namespace fs = std::filesystem;
+  const auto dir = fs::temp_directory_path() / ("fuzzygait_pelvis_pace_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const auto from = fuzzygait::testing::source_dir() / "data/controllers/default";
+  for (const auto& entry : fs::directory_iterator(from)) fs::copy_file(entry.path(), dir / entry.path().filename());
+  std::ifstream in(from / "ankle_stance.fll");
+  std::string fll((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto replace = [&](const std::string& a, const std::string& b) {
+    const auto at = fll.find(a);
+    ASSERT_NE(at, std::string::npos) << a;
+    fll.replace(at, a.size(), b);
+  };
+  replace("  term: steady Triangle 0.700 1.000 1.300\n",
+          "  term: slow Triangle 0.200 0.500 0.800\n  term: steady Triangle 0.700 1.000 1.300\n"
+          "  term: fast Triangle 1.200 1.500 1.800\n");
+  replace("rule: if alpha is start then velocity is steady", "rule: if alpha is start then velocity is slow");
+  replace("rule: if alpha is end then velocity is steady", "rule: if alpha is end then velocity is fast");
+  std::ofstream(dir / "ankle_stance.fll") << fll;
+  auto edited = ControllerSet::load(dir);
+  fs::remove_all(dir);
+  ASSERT_TRUE(edited.ok()) << to_string(edited.errors());
+
+  auto terrain = world::Terrain::build(world::parse_terrain_spec("flat").value());
+  ASSERT_TRUE(terrain.ok());
+  WalkSettings settings;
+  settings.body = body::from_height(1.75);
+  auto walk = [&](const ControllerSet& set) {
+    return simulate_walk(Gait::build(settings, *terrain, set).value(), {12, 60.0, {}});
+  };
+  const auto plain = walk(builtin_set("default")), eased = walk(*edited);
+  ASSERT_EQ(plain.steps_taken, 12);
+  ASSERT_EQ(eased.steps_taken, 12);
+  const Thirds a = thirds_of(plain.clip), b = thirds_of(eased.clip);
+  std::printf("hip forward speed, first / last third of a step: %.3f / %.3f m/s steady, %.3f / %.3f slow-fast\n",
+              a.early, a.late, b.early, b.late);
+  EXPECT_NEAR(a.early / a.late, 1.0, 0.1);
+  EXPECT_LT(b.early / b.late, 0.8);
+}
 
 }  // namespace
 }  // namespace fuzzygait::gait::testing

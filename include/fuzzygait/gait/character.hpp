@@ -89,8 +89,11 @@ struct CharacterState {
   Footstep target;             // the swinging foot's footstep
   ContactPose plan;            // the pose at its landing
   std::array<double, 4> stance_keys{};  // ankle, knee at the end of loading; ankle, knee at heel rise
-  // The pelvis's even pace over this stance: hip x = pace_x + pace_speed * (step_time_s - pace_since).
-  double pace_x = 0.0, pace_speed = 0.0, pace_since = 0.0;
+  // The pelvis's pace over this stance: hip x from where the stance began to where the landing needs it, a
+  // move under the stance ankle's controller (its timing; the stance ankle then realizes it, paced_ankle);
+  // on at the mean speed once the step runs past its time.
+  Move pace;
+  double pace_x = 0.0, pace_speed = 0.0;
   std::array<Move, 3> stance;  // StanceDof
   std::array<Move, 4> swing;   // SwingDof
   std::array<double, 3> swing_value{};  // progress (0..1), lift (m), ankle (rad)
