@@ -146,11 +146,13 @@ double Gait::paced_ankle(const CharacterState& s) const noexcept {
   const Vec2 ankle = leg.pivot_kind == Pivot::kHeel ? body::ankle_from_heel(body_, leg.pivot, leg.sole_pitch)
                                                     : body::ankle_from_ball(body_, leg.pivot, leg.sole_pitch);
   const double hip_x = s.pace_x;
-  const double a = body_.shank_m + body_.thigh_m * std::cos(leg.angles.knee);
-  const double b = body_.thigh_m * std::sin(leg.angles.knee);
-  const double sine = (ankle.x - hip_x) / std::hypot(a, b);
+  const SinCos knee = sincos(leg.angles.knee);
+  const double a = body_.shank_m + body_.thigh_m * knee.cos, b = body_.thigh_m * knee.sin;
+  const double sine = (ankle.x - hip_x) / std::sqrt(a * a + b * b);
   if (!(std::abs(sine) <= 1.0)) return leg.angles.ankle;
-  const double t_shank = std::asin(sine) - std::atan2(b, a);
+  // t = asin(sine) - atan2(b, a), from its sine and cosine (the angle sum written out): one atan2.
+  const double cosine = std::sqrt(1.0 - sine * sine);
+  const double t_shank = std::atan2(sine * a - cosine * b, cosine * a + sine * b);
   return std::clamp(leg.sole_pitch - t_shank, limits_.min.ankle, limits_.max.ankle);
 }
 
