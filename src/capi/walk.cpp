@@ -127,7 +127,7 @@ fg_character* fg_character_create(const fg_controller_set* set, const fg_terrain
 fg_status fg_character_advance(fg_character* character, double seconds) {
   if (!character || !(seconds > 0.0 && seconds <= fuzzygait::capi::kMaxAdvanceS)) return FG_INVALID_ARGUMENT;
   character->until_s += seconds;
-  while (character->state.time_s < character->until_s)
+  while (character->state.time_s < character->until_s - fuzzygait::gait::kFrameTimeToleranceS)  // as Crowd
     character->gait.step(character->state, character->workspace);
   return FG_OK;
 }

@@ -165,7 +165,7 @@ void Gait::plan_step(CharacterState& s) const noexcept {
   const double knee2 = std::max(degrees_to_radians(style_.knee_midstance_deg), knee_now + (s.plan.trail.knee - knee_now) * knee_share2);
   s.stance_keys = {ankle_for_hip_x(ankle_flat, rest, knee1, x0 + (x3 - x0) * share1, s.trunk_target), knee1,
                    ankle_for_hip_x(ankle_flat, rest, knee2, x0 + (x3 - x0) * share2, s.trunk_target), knee2};
-  begin_stance_stage(s, 0);
+  begin_stance_stage(s, 0, now);
 
   auto& trail = s.legs[1 - s.lead];
   s.toe_off_time_s = std::max(style_.double_support_share * T, now);
@@ -238,11 +238,66 @@ void Gait::integrate(CharacterState& s, ControllerSet::Workspace& ws, double dt,
   if (trail.phase == LegPhase::kPreSwing) {
     trail.sole_pitch = advance_move(s.trail_rise, trail.sole_pitch, ws, dt);
     s.trail_knee_aim = advance_move(s.trail_knee, s.trail_knee_aim, ws, dt);
-    solve_trail(s);
-    if (s.step_time_s >= s.toe_off_time_s) toe_off(s);
+    solve_trail(s);  // toe off, when due, is the caller's (advance_double_support): it may split the step
   } else {
     const SwingFoot foot = advance_swing(s, ws, dt);
     if (swung != nullptr) *swung = foot;
+  }
+}
+
+// How far the trailing leg is past what lets its ball stay down, by the two limits solve_trail toes off
+// at: the leg's reach with the heel at its highest (squared, as a share of the straight leg's), and the
+// ankle's dorsiflexion limit there (radians). Negative while the foot can stay down; 0 at the limit.
+double Gait::trail_overreach(const CharacterState& s) const noexcept {
+  const auto& leg = s.legs[1 - s.lead];
+  const double surface = terrain_->surface_angle_at(leg.pivot.x);
+  const double lowest = surface - degrees_to_radians(style_.max_heel_rise_deg);
+  const Vec2 ankle = body::ankle_from_ball(body_, leg.pivot, lowest);
+  const Vec2 d = ankle - s.hip;
+  const double straight_sq = (body_.thigh_m + body_.shank_m) * (body_.thigh_m + body_.shank_m);
+  const double reach = (dot(d, d) - straight_sq * 0.9998) / straight_sq;
+  const double cramp =
+      body::solve_leg_ik(body_, s.hip, s.trunk_pitch, ankle, lowest, std::max(0.0, surface - lowest)).angles.ankle -
+      limits_.max.ankle;
+  return std::max(reach, cramp);
+}
+
+// A step of double support, toe off included, resolved inside the step as a landing is: the step is redone
+// for the share of dt that reaches the toe off, the foot leaves, and the rest of the step swings, so the
+// clock stays on the grid of whole steps. Caught only at the step's end, toe off would come up to a step
+// late (17 ms at 1/60 s: the knee curve then lags Winter's) and, when the leg's reach forces it
+// (solve_trail lowers toe_off_time_s), with the leg stretched past its reach. The planned toe off falls
+// at its time; the forced one where the overreach, interpolated over the step, crosses zero.
+void Gait::advance_double_support(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept {
+  const double planned = s.toe_off_time_s;
+  const CharacterState before = s;
+  integrate(s, ws, dt);
+  if (!(s.step_time_s >= s.toe_off_time_s)) return;
+  double share = 1.0;
+  if (s.toe_off_time_s >= planned) {
+    share = (planned - before.step_time_s) / dt;
+  } else {
+    const double e0 = trail_overreach(before), e1 = trail_overreach(s);
+    // Already past the limit when the step began (a landing that leaves the trailing leg out of reach),
+    // or no crossing to interpolate: toe off where the step ends.
+    if (e0 < 0.0 && e1 > e0) share = -e0 / (e1 - e0);
+  }
+  if (!(share > 0.0 && share < 1.0)) {
+    toe_off(s);
+    return;
+  }
+  s = before;
+  integrate(s, ws, dt * share);
+  toe_off(s);
+  integrate(s, ws, dt * (1.0 - share));
+}
+
+// A step, or the rest of one after an event, of whichever phase the trailing leg is in.
+void Gait::advance(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept {
+  if (s.legs[1 - s.lead].phase == LegPhase::kPreSwing) {
+    advance_double_support(s, ws, dt);
+  } else {
+    integrate(s, ws, dt);
   }
 }
 
@@ -272,7 +327,7 @@ void Gait::step(CharacterState& s, ControllerSet::Workspace& ws) const noexcept 
   const bool may_land = swing.phase == LegPhase::kSwing &&
                         s.step_time_s >= s.toe_off_time_s + 0.5 * (step_period_ - s.toe_off_time_s);
   if (!may_land) {
-    integrate(s, ws, dt_);
+    advance(s, ws, dt_);
     return;
   }
   const CharacterState before = s;
@@ -287,6 +342,9 @@ void Gait::step(CharacterState& s, ControllerSet::Workspace& ws) const noexcept 
     s = before;
     integrate(s, ws, dt_ * share);
     land(s);
+    // The rest of the step, in the new step's double support: the clock stays on the grid of whole steps
+    // (dropped, every landing would put the walk up to a step behind its frames).
+    if (share < 1.0) advance(s, ws, dt_ * (1.0 - share));
   } else if (s.step_time_s >= step_period_ && depth > -kLandingSnap) {
     land(s);
   } else if (s.step_time_s > 1.5 * step_period_) {

@@ -106,7 +106,7 @@ void Crowd::step_range(std::size_t begin, std::size_t end, Scratch& scratch) noe
     const Gait& gait = gaits_[g];
     auto& workspace = scratch.workspaces[workspace_of_gait_[g]];
     CharacterState& state = states_[i];
-    while (state.time_s < until) gait.step(state, workspace);
+    while (state.time_s < until - kFrameTimeToleranceS) gait.step(state, workspace);  // as simulate_walk
     if (poses_) write_pose(i);
   }
 }

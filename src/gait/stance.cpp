@@ -59,9 +59,8 @@ double Gait::ankle_for_hip_x(Vec2 ankle, double surface, double knee, double hip
   return std::clamp(ankle_angle, limits_.min.ankle, limits_.max.ankle);
 }
 
-void Gait::begin_stance_stage(CharacterState& s, int stage) const noexcept {
+void Gait::begin_stance_stage(CharacterState& s, int stage, double now) const noexcept {
   auto& leg = s.legs[s.lead];
-  const double now = s.step_time_s;
   const double T = step_period_;
   const double surface = surface_under(*terrain_, leg.pivot);
   s.stance_stage = static_cast<std::uint8_t>(stage);
@@ -91,7 +90,9 @@ void Gait::advance_stance(CharacterState& s, ControllerSet::Workspace& ws, doubl
   if (s.stance_stage < 2 && s.step_time_s >= s.stance[kStanceKnee].key_time) {
     const bool flat = leg.pivot_kind == Pivot::kBall && leg.sole_pitch == s.stance[kSolePitch].to;
     if (s.stance_stage == 1 || flat || s.step_time_s >= s.stance[kStanceKnee].key_time + 0.1 * step_period_) {
-      begin_stance_stage(s, s.stance_stage + 1);
+      // The stage begins where the state is, at the start of this step (its moves then take the whole
+      // step): begun at the step's end, every stage would start one step late, a lag that grows with dt.
+      begin_stance_stage(s, s.stance_stage + 1, s.step_time_s - dt);
     }
   }
   const double pitch_before = leg.sole_pitch;

@@ -79,9 +79,8 @@ double Gait::lift_for_clearance(const CharacterState& s) const noexcept {
   return lift;
 }
 
-void Gait::begin_swing_stage(CharacterState& s, int dof, int stage) const noexcept {
+void Gait::begin_swing_stage(CharacterState& s, int dof, int stage, double now) const noexcept {
   const double T = step_period_;
-  const double now = s.step_time_s;
   const double t0 = s.toe_off_time_s;
   const double swing_time = std::max(T - t0, 0.2 * T);
   const double t_lift = t0 + style_.knee_peak_share * swing_time;
@@ -132,7 +131,7 @@ void Gait::begin_swing(CharacterState& s) const noexcept {
   }
   const double style_lift = 0.03 * body_.leg_length_m() * knee_lift_;
   s.swing_lift_peak = std::max(style_lift, lift_for_clearance(s));
-  for (int dof = 0; dof < 4; ++dof) begin_swing_stage(s, dof, 0);
+  for (int dof = 0; dof < 4; ++dof) begin_swing_stage(s, dof, 0, s.step_time_s);
 }
 
 Gait::SwingFoot Gait::place_swing_leg(CharacterState& s) const noexcept {
@@ -183,7 +182,8 @@ constexpr double kArrivedProgress = 0.97;
 Gait::SwingFoot Gait::advance_swing(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept {
   for (int dof = 1; dof < 4; ++dof) {
     auto& m = s.swing[static_cast<std::size_t>(dof)];
-    if (m.stage == 0 && s.step_time_s >= m.key_time) begin_swing_stage(s, dof, 1);
+    // As in stance: the stage begins at the start of this step, where the state is.
+    if (m.stage == 0 && s.step_time_s >= m.key_time) begin_swing_stage(s, dof, 1, s.step_time_s - dt);
   }
   for (std::size_t k = 0; k < 3; ++k) s.swing_value[k] = advance_move(s.swing[k], s.swing_value[k], ws, dt);
   auto& ball = s.legs[1 - s.lead].angles.ball;

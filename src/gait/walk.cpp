@@ -44,7 +44,7 @@ WalkResult simulate_walk(const Gait& gait, const WalkRun& run, const std::functi
       result.steps_taken = static_cast<int>(state.steps);
       if (on_step) on_step(result.steps_taken, run.steps);
     }
-    while (state.time_s >= static_cast<double>(next_frame) * frame_period) {
+    while (state.time_s >= static_cast<double>(next_frame) * frame_period - kFrameTimeToleranceS) {
       emit(next_frame++);
       finished = result.steps_taken >= run.steps;
     }

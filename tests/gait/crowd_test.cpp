@@ -212,9 +212,10 @@ TEST(Crowd, PoseArraysMatchTheFrames) {
     const std::uint8_t contact = crowd->contacts()[i];
     EXPECT_EQ((contact & kLeftContact) != 0, f.legs[0].contact);
     EXPECT_EQ((contact & kRightContact) != 0, f.legs[1].contact);
-    // A character's clock has reached the frame's, by less than one of its internal steps.
+    // A character's clock has reached the frame's (to the rounding simulate_walk allows too), by less than
+    // one of its internal steps.
     const double t = crowd->states()[i].time_s;
-    EXPECT_GE(t, crowd->time_s());
+    EXPECT_GE(t, crowd->time_s() - kFrameTimeToleranceS);
     EXPECT_LT(t, crowd->time_s() + crowd->gait_of(i).time_step_s());
   }
 }

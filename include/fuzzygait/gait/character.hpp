@@ -29,6 +29,11 @@ inline constexpr double kStepEdgeM = 0.04;
 // A forefoot landing down onto a short tread points its toes this much further down than the pitch at
 // which its heel would touch the riser behind (Gait::resting_pitch).
 inline constexpr double kHeelClearRad = 0.05;
+// A frame at time t is due once a character's clock is this near t: the clock sums internal steps (and the
+// shares of a step an event splits it into), so it reaches k / fps a rounding short; without the margin
+// that frame waits for the next step and two frames show one state (at a step as long as the frame).
+// simulate_walk and Crowd both use it, so a crowd member stays bit for bit the single character.
+inline constexpr double kFrameTimeToleranceS = 1e-9;
 
 // What an animator sets for one walk. Zero means "the controller set's style default".
 struct WalkSettings {
@@ -169,11 +174,14 @@ class Gait {
   void land(CharacterState& s) const noexcept;
   bool near_footstep(const CharacterState& s, const SwingFoot& foot) const noexcept;
   void toe_off(CharacterState& s) const noexcept;
+  void advance(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept;
+  void advance_double_support(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept;
+  double trail_overreach(const CharacterState& s) const noexcept;
   void plan_step(CharacterState& s) const noexcept;
   // step_down.cpp
   void plan_shorter_step_down(CharacterState& s, const ContactPoseRequest& request, double heel_x, Vec2 ball) const noexcept;
   // stance.cpp
-  void begin_stance_stage(CharacterState& s, int stage) const noexcept;
+  void begin_stance_stage(CharacterState& s, int stage, double now) const noexcept;
   void advance_stance(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept;
   void place_pelvis(CharacterState& s) const noexcept;
   void solve_trail(CharacterState& s) const noexcept;
@@ -182,7 +190,7 @@ class Gait {
   double ankle_for_hip_x(Vec2 ankle, double surface, double knee, double hip_x, double trunk) const noexcept;
   double paced_ankle(const CharacterState& s) const noexcept;
   // swing.cpp
-  void begin_swing_stage(CharacterState& s, int dof, int stage) const noexcept;
+  void begin_swing_stage(CharacterState& s, int dof, int stage, double now) const noexcept;
   void begin_swing(CharacterState& s) const noexcept;
   SwingFoot advance_swing(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept;
   void guard_clearance(CharacterState& s, double dt, SwingFoot& foot) const noexcept;
