@@ -39,6 +39,7 @@ struct WalkOptions {
   std::string controllers = "default";
   std::string start_pose = "standing";
   std::optional<double> start_x;
+  std::optional<double> time_step;
   std::string out = "out/walk";
 };
 
@@ -124,8 +125,13 @@ void run_walk(const WalkOptions& o, bool terrain_given) {
   if (o.tempo && (*o.tempo < 20.0 || *o.tempo > 250.0)) {
     throw UsageError("--tempo: expected 20 to 250 steps per minute, got " + std::to_string(*o.tempo));
   }
+  // The C API's range: finer is only slower; coarser than a 30 Hz step misses the walk's events.
+  if (o.time_step && !(std::isfinite(*o.time_step) && *o.time_step >= 1.0 / 10000.0 && *o.time_step <= 1.0 / 30.0)) {
+    throw UsageError("--time-step: expected 1/10000 to 1/30 s (0.0001 to 0.0333), got " + std::to_string(*o.time_step));
+  }
   auto start = start_from(o.start_pose);
   gait::WalkSettings settings;
+  if (o.time_step) settings.time_step_s = *o.time_step;
   settings.body = body_from(o);
   settings.step_length_m = o.step.value_or(0.0);
   settings.tempo_steps_per_min = o.tempo.value_or(0.0);
@@ -199,6 +205,7 @@ void add_walk_commands(CLI::App& app) {
   walk->add_option("--controllers", options->controllers, "controller set: a folder, or default | light | heavy");
   walk->add_option("--start-pose", options->start_pose, "standing | random:SEED");
   walk->add_option("--start-x", options->start_x, "where along the terrain the feet start, metres (default 0)");
+  walk->add_option("--time-step", options->time_step, "internal fixed step, seconds (default 1/480; 1/10000 to 1/30)");
   walk->add_option("--out", options->out, "output folder (default out/walk)");
   walk->callback([options, terrain] { run_walk(*options, terrain->count() > 0); });
 }

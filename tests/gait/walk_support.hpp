@@ -31,6 +31,7 @@ struct WalkCase {
   int steps = 12;
   StartPose start;
   std::string controllers = "default";
+  double time_step_s = 0.0;  // 0: WalkSettings' default internal step
 };
 
 struct JudgedWalk {
@@ -61,6 +62,7 @@ inline JudgedWalk run_and_judge(const WalkCase& c) {
   settings.body = c.body;
   settings.step_length_m = c.step_leg_lengths * c.body.leg_length_m();
   settings.tempo_steps_per_min = c.tempo;
+  if (c.time_step_s > 0.0) settings.time_step_s = c.time_step_s;
   auto gait = Gait::build(settings, terrain.value(), controllers);
   EXPECT_TRUE(gait.ok()) << to_string(gait.errors());
   judged.requested_step_m = gait->step_length_m();
