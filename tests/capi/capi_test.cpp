@@ -167,7 +167,7 @@ TEST(CApi, ACharacterWalksAsTheLibrarysGait) {
   for (int frame = 0; frame < 180; ++frame) {
     ASSERT_EQ(fg_character_advance(c, 1.0 / 60.0), FG_OK);
     until += 1.0 / 60.0;
-    while (s.time_s < until) g->step(s, ws);
+    while (s.time_s < until - gait::kFrameTimeToleranceS) g->step(s, ws);  // as fg_character_advance, Crowd, simulate_walk
   }
   fg_pose pose;
   ASSERT_EQ(fg_character_pose(c, &pose), FG_OK);
