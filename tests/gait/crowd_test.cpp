@@ -65,7 +65,8 @@ struct World {
       EXPECT_TRUE(terrain.ok()) << spec;
       terrains.push_back(std::make_unique<world::Terrain>(std::move(terrain).value()));
     }
-    // The last two step at their own internal rates: a crowd frame is a time, not a number of steps.
+    // The last four step at their own internal rates: a crowd frame is a time, not a number of steps; at
+    // 1/60 s one step per frame, where a clock a rounding short of the frame's time must still count.
     const struct {
       double height_m, step_m, tempo;
       int set, terrain;
@@ -73,7 +74,8 @@ struct World {
     } walks[] = {{1.75, 0.0, 0.0, 0, 0, 1.0 / 480.0},   {1.2, 0.45, 130.0, 1, 0, 1.0 / 480.0},
                  {2.0, 0.85, 95.0, 2, 0, 1.0 / 480.0},  {1.75, 0.0, 0.0, 0, 1, 1.0 / 480.0},
                  {1.6, 0.6, 110.0, 1, 2, 1.0 / 480.0},  {1.9, 0.0, 105.0, 2, 0, 1.0 / 200.0},
-                 {1.45, 0.0, 120.0, 0, 1, 1.0 / 1000.0}};
+                 {1.45, 0.0, 120.0, 0, 1, 1.0 / 1000.0}, {1.75, 0.0, 0.0, 0, 0, 1.0 / 60.0},
+                 {1.6, 0.6, 110.0, 1, 2, 1.0 / 120.0}};
     for (const auto& w : walks) {
       WalkSettings settings;
       settings.body = body::from_height(w.height_m);
@@ -239,7 +241,7 @@ TEST(Crowd, PosesOffStepsTheSameStates) {
 TEST(Crowd, RejectsABadDescriptionWithEveryProblem) {
   const auto& world = shared_world();
   auto d = world.crowd(3);
-  d.members[1].gait = 9;
+  d.members[1].gait = 11;
   d.frame_time_s = 0.0;
   auto crowd = Crowd::build(std::move(d));
   ASSERT_FALSE(crowd.ok());
@@ -247,7 +249,7 @@ TEST(Crowd, RejectsABadDescriptionWithEveryProblem) {
   EXPECT_NE(crowd.errors()[0].message.find("frame time: expected a positive number of seconds"),
             std::string::npos);
   EXPECT_EQ(crowd.errors()[1].message,
-            "members[1].gait: expected an index below 7 (the number of gaits), got 9");
+            "members[1].gait: expected an index below 9 (the number of gaits), got 11");
 }
 
 TEST(Crowd, AnEmptyCrowdSteps) {
