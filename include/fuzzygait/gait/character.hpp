@@ -6,7 +6,9 @@
 // fixed in the world while it bears the weight, and the pelvis is placed from it up the stance leg. The
 // trailing leg in double support is solved from the pelvis to its planted ball. The swinging leg hangs from
 // the hip, its angles integrated from controller speeds at a fixed step, clamped to the joint limits, and
-// it lands when its lowest foot point reaches the surface, resolved inside the step.
+// it lands when its lowest foot point reaches the surface. Events fall inside the fixed step, not at its
+// end: a stage begins at the step's start, toe off and the landing split the step and integrate its rest,
+// so a coarse step (1/60 s) times the walk as a fine one does.
 #include <array>
 #include <cstdint>
 #include <string>
