@@ -15,6 +15,7 @@
 #include "support/paths.hpp"
 #include "support/run_cli.hpp"
 #include "walk_support.hpp"
+#include "winter_support.hpp"
 
 namespace fuzzygait::gait::testing {
 namespace {
@@ -55,29 +56,12 @@ TEST_P(TimeStep, DefaultAdultKeepsWinterAndPhysics) {
   expect_physics(label, c, judged);
   expect_no_repeated_frames(label, judged.walk.clip);
 
-  auto reference = motion::read_reference_curves(fuzzygait::testing::shared_dir() / "reference/winter2009_stride.csv");
-  ASSERT_TRUE(reference.ok());
-  const auto events = motion::events_from_contacts(judged.clip);
-  const auto left = motion::strides_of(events.legs[0], 0), right = motion::strides_of(events.legs[1], 1);
-  const auto curves = motion::average(motion::mean_joint_curves(judged.clip, 0, left),
-                                      motion::mean_joint_curves(judged.clip, 1, right));
-  const auto w = motion::compare_joint_curves(curves, reference.value());
+  const auto w = winter_of(judged);
   std::printf("%s: Winter hip %.2f/%.3f knee %.2f/%.3f ankle %.2f/%.3f; stance %.1f/%.1f %%, swing knee peak %.1f/%.1f\n",
               label.c_str(), w.hip.rmse_deg, w.hip.r, w.knee.rmse_deg, w.knee.r, w.ankle.rmse_deg, w.ankle.r,
               100.0 * judged.gait.stance_fraction[0], 100.0 * judged.gait.stance_fraction[1],
               judged.gait.swing_knee_peak_deg[0], judged.gait.swing_knee_peak_deg[1]);
-  EXPECT_LE(w.hip.rmse_deg, 8.0) << label;
-  EXPECT_GE(w.hip.r, 0.9) << label;
-  EXPECT_LE(w.knee.rmse_deg, 10.0) << label;
-  EXPECT_GE(w.knee.r, 0.9) << label;
-  EXPECT_LE(w.ankle.rmse_deg, 8.0) << label;
-  EXPECT_GE(w.ankle.r, 0.6) << label;
-  for (int side = 0; side < 2; ++side) {
-    EXPECT_GE(judged.gait.stance_fraction[side], 0.55) << label;
-    EXPECT_LE(judged.gait.stance_fraction[side], 0.68) << label;
-    EXPECT_GE(judged.gait.swing_knee_peak_deg[side], 50.0) << label;
-    EXPECT_LE(judged.gait.swing_knee_peak_deg[side], 80.0) << label;
-  }
+  expect_winter_limits(label, judged, w);
 }
 
 std::string step_name(const ::testing::TestParamInfo<int>& param) { return "1_" + std::to_string(param.param) + "_s"; }

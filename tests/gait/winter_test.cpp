@@ -8,6 +8,7 @@
 #include "fuzzygait/motion/reference_curves.hpp"
 #include "support/paths.hpp"
 #include "walk_support.hpp"
+#include "winter_support.hpp"
 
 namespace fuzzygait::gait::testing {
 namespace {
@@ -18,27 +19,9 @@ WalkCase adult(const world::SceneDescription& scene = spec("flat")) {
 
 TEST(Winter, DefaultAdultWalkMatchesTheReferenceStride) {
   const auto judged = run_and_judge(adult());
-  // Both legs' cycle-normalized mean curves (strides after the first) against the shared table itself.
-  auto reference = motion::read_reference_curves(fuzzygait::testing::shared_dir() / "reference/winter2009_stride.csv");
-  ASSERT_TRUE(reference.ok());
-  const auto events = motion::events_from_contacts(judged.clip);
-  const auto left = motion::strides_of(events.legs[0], 0), right = motion::strides_of(events.legs[1], 1);
-  const auto curves = motion::average(motion::mean_joint_curves(judged.clip, 0, left),
-                                      motion::mean_joint_curves(judged.clip, 1, right));
-  const auto w = motion::compare_joint_curves(curves, reference.value());
+  const auto w = winter_of(judged);
   RecordProperty("hip_rmse_deg", std::to_string(w.hip.rmse_deg));
-  EXPECT_LE(w.hip.rmse_deg, 8.0);
-  EXPECT_GE(w.hip.r, 0.9);
-  EXPECT_LE(w.knee.rmse_deg, 10.0);
-  EXPECT_GE(w.knee.r, 0.9);
-  EXPECT_LE(w.ankle.rmse_deg, 8.0);
-  EXPECT_GE(w.ankle.r, 0.6);
-  for (int side = 0; side < 2; ++side) {
-    EXPECT_GE(judged.gait.stance_fraction[side], 0.55);
-    EXPECT_LE(judged.gait.stance_fraction[side], 0.68);
-    EXPECT_GE(judged.gait.swing_knee_peak_deg[side], 50.0);
-    EXPECT_LE(judged.gait.swing_knee_peak_deg[side], 80.0);
-  }
+  expect_winter_limits("default adult", judged, w);
 }
 
 TEST(GaitFacts, StanceShareFallsAsTheWalkGetsFaster) {
