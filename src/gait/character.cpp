@@ -232,8 +232,7 @@ void Gait::integrate(CharacterState& s, ControllerSet::Workspace& ws, double dt,
   s.step_time_s += dt;
   const double lean = s.trunk_target - s.trunk_pitch;
   s.trunk_pitch += std::clamp(lean, -kTrunkRate * dt, kTrunkRate * dt);
-  advance_stance(s, ws, dt);
-  place_pelvis(s);
+  place_pelvis(s, advance_stance(s, ws, dt));
   auto& trail = s.legs[1 - s.lead];
   if (trail.phase == LegPhase::kPreSwing) {
     trail.sole_pitch = advance_move(s.trail_rise, trail.sole_pitch, ws, dt);

@@ -85,7 +85,7 @@ void Gait::begin_stance_stage(CharacterState& s, int stage, double now) const no
   for (auto& m : s.stance) m.stage = static_cast<std::uint8_t>(stage);
 }
 
-void Gait::advance_stance(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept {
+Vec2 Gait::advance_stance(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept {
   auto& leg = s.legs[s.lead];
   if (s.stance_stage < 2 && s.step_time_s >= s.stance[kStanceKnee].key_time) {
     const bool flat = leg.pivot_kind == Pivot::kBall && leg.sole_pitch == s.stance[kSolePitch].to;
@@ -133,7 +133,9 @@ void Gait::advance_stance(CharacterState& s, ControllerSet::Workspace& ws, doubl
   // Toes stay flat on the ground while the heel is up.
   leg.angles.ball = leg.pivot_kind == Pivot::kBall ? std::max(0.0, surface - leg.sole_pitch) : leg.angles.ball;
   s.pace_x = s.step_time_s > s.pace.key_time ? s.pace_x + s.pace_speed * dt : advance_move(s.pace, s.pace_x, ws, dt);
-  leg.angles.ankle = paced_ankle(s);
+  const Vec2 ankle = stance_ankle(leg);
+  leg.angles.ankle = paced_ankle(s, ankle);
+  return ankle;
 }
 
 // The stance ankle that keeps the pelvis on its pace (CharacterState::pace, even under the default sets'
@@ -142,10 +144,8 @@ void Gait::advance_stance(CharacterState& s, ControllerSet::Workspace& ws, doubl
 // not surge while the foot rolls flat and stall when the next stage starts. With the knee flexed by k,
 // hip x = ankle x - (shank + thigh cos k) sin t - thigh sin k cos t for the shank angle t: one sine, solved
 // in closed form. Out of reach (or past the ankle's limits) the ankle keeps what its move gave.
-double Gait::paced_ankle(const CharacterState& s) const noexcept {
+double Gait::paced_ankle(const CharacterState& s, Vec2 ankle) const noexcept {
   const auto& leg = s.legs[s.lead];
-  const Vec2 ankle = leg.pivot_kind == Pivot::kHeel ? body::ankle_from_heel(body_, leg.pivot, leg.sole_pitch)
-                                                    : body::ankle_from_ball(body_, leg.pivot, leg.sole_pitch);
   const double hip_x = s.pace_x;
   const SinCos knee = sincos(leg.angles.knee);
   const double a = body_.shank_m + body_.thigh_m * knee.cos, b = body_.thigh_m * knee.sin;
@@ -157,10 +157,17 @@ double Gait::paced_ankle(const CharacterState& s) const noexcept {
   return std::clamp(leg.sole_pitch - t_shank, limits_.min.ankle, limits_.max.ankle);
 }
 
-void Gait::place_pelvis(CharacterState& s) const noexcept {
+// The supporting leg's ankle joint, from its pivot and sole pitch (the foot rigid about heel or ball).
+Vec2 Gait::stance_ankle(const LegState& leg) const noexcept {
+  return leg.pivot_kind == Pivot::kHeel ? body::ankle_from_heel(body_, leg.pivot, leg.sole_pitch)
+                                        : body::ankle_from_ball(body_, leg.pivot, leg.sole_pitch);
+}
+
+void Gait::place_pelvis(CharacterState& s) const noexcept { place_pelvis(s, stance_ankle(s.legs[s.lead])); }
+
+// `ankle`: the stance ankle's point (stance_ankle), as the step already computed it.
+void Gait::place_pelvis(CharacterState& s, Vec2 ankle) const noexcept {
   auto& leg = s.legs[s.lead];
-  const Vec2 ankle = leg.pivot_kind == Pivot::kHeel ? body::ankle_from_heel(body_, leg.pivot, leg.sole_pitch)
-                                                    : body::ankle_from_ball(body_, leg.pivot, leg.sole_pitch);
   const double t_shank = leg.sole_pitch - leg.angles.ankle;
   const double t_thigh = t_shank + leg.angles.knee;
   const Vec2 knee = ankle - body::direction_at(t_shank) * body_.shank_m;

@@ -23,23 +23,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The default controllers with an extra style.json text.
 // The default set with `extra` keys ("\"key\": value, ...") added to its style.json.
 Result<ControllerSet> default_with_style(const std::string& name, const std::string& extra) {
-  const auto dir =
-      fs::temp_directory_path() / ("fuzzygait_heel_strike_" + std::to_string(::getpid()) + "_" + name);
-  fs::create_directories(dir);
-  const auto from = fuzzygait::testing::source_dir() / "data/controllers/default";
-  for (const auto& entry : fs::directory_iterator(from)) {
-    fs::copy_file(entry.path(), dir / entry.path().filename(), fs::copy_options::overwrite_existing);
-  }
-  std::ifstream in(from / "style.json");
-  std::string style((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (!extra.empty()) style = style.substr(0, style.rfind('}')) + ", " + extra + " }\n";
-  std::ofstream(dir / "style.json") << style;
-  auto set = ControllerSet::load(dir);
-  fs::remove_all(dir);
-  return set;
+  return default_set_edited("heel_strike_" + name, "style.json", [&](std::string style) {
+    return extra.empty() ? style : style.substr(0, style.rfind('}')) + ", " + extra + " }\n";
+  });
 }
 
 struct Landing {

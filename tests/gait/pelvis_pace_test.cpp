@@ -101,26 +101,19 @@ Thirds thirds_of(const motion::Clip& clip) {
 }
 
 TEST(PelvisPace, TheStanceAnkleControllerTimesIt) {
-  namespace fs = std::filesystem;
-  const auto dir = fs::temp_directory_path() / ("fuzzygait_pelvis_pace_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const auto from = fuzzygait::testing::source_dir() / "data/controllers/default";
-  for (const auto& entry : fs::directory_iterator(from)) fs::copy_file(entry.path(), dir / entry.path().filename());
-  std::ifstream in(from / "ankle_stance.fll");
-  std::string fll((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  auto replace = [&](const std::string& a, const std::string& b) {
-    const auto at = fll.find(a);
-    ASSERT_NE(at, std::string::npos) << a;
-    fll.replace(at, a.size(), b);
-  };
-  replace("  term: steady Triangle 0.700 1.000 1.300\n",
-          "  term: slow Triangle 0.200 0.500 0.800\n  term: steady Triangle 0.700 1.000 1.300\n"
-          "  term: fast Triangle 1.200 1.500 1.800\n");
-  replace("rule: if alpha is start then velocity is steady", "rule: if alpha is start then velocity is slow");
-  replace("rule: if alpha is end then velocity is steady", "rule: if alpha is end then velocity is fast");
-  std::ofstream(dir / "ankle_stance.fll") << fll;
-  auto edited = ControllerSet::load(dir);
-  fs::remove_all(dir);
+  auto edited = default_set_edited("pelvis_pace", "ankle_stance.fll", [](std::string fll) {
+    auto replace = [&](const std::string& a, const std::string& b) {
+      const auto at = fll.find(a);
+      EXPECT_NE(at, std::string::npos) << a;
+      if (at != std::string::npos) fll.replace(at, a.size(), b);
+    };
+    replace("  term: steady Triangle 0.700 1.000 1.300\n",
+            "  term: slow Triangle 0.200 0.500 0.800\n  term: steady Triangle 0.700 1.000 1.300\n"
+            "  term: fast Triangle 1.200 1.500 1.800\n");
+    replace("rule: if alpha is start then velocity is steady", "rule: if alpha is start then velocity is slow");
+    replace("rule: if alpha is end then velocity is steady", "rule: if alpha is end then velocity is fast");
+    return fll;
+  });
   ASSERT_TRUE(edited.ok()) << to_string(edited.errors());
 
   auto terrain = world::Terrain::build(world::parse_terrain_spec("flat").value());

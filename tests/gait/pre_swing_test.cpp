@@ -37,16 +37,10 @@ double knee_at_toe_off(const motion::Clip& clip) {
 // The default controllers with a captured walk's stance knees (snu_walk_normal: 11 deg at contact, 26
 // loading, 16.6 mid stance, 21 trailing), and the pre-swing flexion on or off.
 Result<ControllerSet> set_with_style(const std::string& name, const std::string& extra) {
-  const auto dir = fs::temp_directory_path() / ("fuzzygait_pre_swing_" + std::to_string(::getpid()) + "_" + name);
-  fs::create_directories(dir);
-  for (const auto& entry : fs::directory_iterator(fuzzygait::testing::source_dir() / "data/controllers/default")) {
-    fs::copy_file(entry.path(), dir / entry.path().filename(), fs::copy_options::overwrite_existing);
-  }
-  std::ofstream(dir / "style.json") << "{ \"lead_knee_contact_deg\": 11, \"knee_loading_deg\": 26, "
-                                       "\"knee_midstance_deg\": 16.6, \"trail_knee_contact_deg\": 21" + extra + " }\n";
-  auto set = ControllerSet::load(dir);
-  fs::remove_all(dir);
-  return set;
+  return default_set_edited("pre_swing_" + name, "style.json", [&](const std::string&) {
+    return "{ \"lead_knee_contact_deg\": 11, \"knee_loading_deg\": 26, \"knee_midstance_deg\": 16.6, "
+           "\"trail_knee_contact_deg\": 21" + extra + " }\n";
+  });
 }
 
 TEST(PreSwing, TheTrailingKneeFlexesTowardToeOffWhenTheStyleAsks) {

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
 #include <string>
 #include <unistd.h>
 
@@ -17,6 +20,7 @@
 #include "fuzzygait/motion/terrain_csv.hpp"
 #include "fuzzygait/world/scene_json.hpp"
 #include "fuzzygait/world/terrain_spec.hpp"
+#include "support/paths.hpp"
 
 namespace fuzzygait::gait::testing {
 
@@ -92,6 +96,24 @@ inline world::SceneDescription spec(const std::string& text) {
   auto scene = world::parse_terrain_spec(text);
   EXPECT_TRUE(scene.ok()) << text;
   return scene.ok() ? scene.value() : world::SceneDescription{};
+}
+
+// The shipped default set with one file's text edited (`edit` gets the shipped text, returns the new one),
+// loaded from a temporary copy: an animator's edit, tried by a test.
+inline Result<ControllerSet> default_set_edited(const std::string& tag, const std::string& file,
+                                                const std::function<std::string(std::string)>& edit) {
+  namespace fs = std::filesystem;
+  const auto dir = fs::temp_directory_path() / ("fuzzygait_set_" + std::to_string(::getpid()) + "_" + tag);
+  fs::create_directories(dir);
+  const auto from = fuzzygait::testing::source_dir() / "data/controllers/default";
+  for (const auto& entry : fs::directory_iterator(from)) {
+    fs::copy_file(entry.path(), dir / entry.path().filename(), fs::copy_options::overwrite_existing);
+  }
+  std::ifstream in(from / file);
+  std::ofstream(dir / file) << edit(std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()));
+  auto set = ControllerSet::load(dir);
+  fs::remove_all(dir);
+  return set;
 }
 
 }  // namespace fuzzygait::gait::testing

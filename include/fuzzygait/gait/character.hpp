@@ -184,13 +184,16 @@ class Gait {
   void plan_shorter_step_down(CharacterState& s, const ContactPoseRequest& request, double heel_x, Vec2 ball) const noexcept;
   // stance.cpp
   void begin_stance_stage(CharacterState& s, int stage, double now) const noexcept;
-  void advance_stance(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept;
+  // Returns the stance ankle's point after the step (stance_ankle), for place_pelvis.
+  Vec2 advance_stance(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept;
+  Vec2 stance_ankle(const LegState& leg) const noexcept;
   void place_pelvis(CharacterState& s) const noexcept;
+  void place_pelvis(CharacterState& s, Vec2 ankle) const noexcept;
   void solve_trail(CharacterState& s) const noexcept;
   double resting_pitch(Vec2 ball, double surface) const noexcept;
   double resting_pitch_on(std::size_t feature, Vec2 ball, double surface) const noexcept;
   double ankle_for_hip_x(Vec2 ankle, double surface, double knee, double hip_x, double trunk) const noexcept;
-  double paced_ankle(const CharacterState& s) const noexcept;
+  double paced_ankle(const CharacterState& s, Vec2 ankle) const noexcept;
   // swing.cpp
   void begin_swing_stage(CharacterState& s, int dof, int stage, double now) const noexcept;
   void begin_swing(CharacterState& s) const noexcept;
