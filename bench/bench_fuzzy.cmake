@@ -5,7 +5,7 @@ if(PkgConfig_FOUND)
   pkg_check_modules(FUZZYLITE IMPORTED_TARGET fuzzylite)
 endif()
 if(TARGET PkgConfig::FUZZYLITE)
-  add_executable(bench_fuzzy ${CMAKE_CURRENT_LIST_DIR}/bench_fuzzy.cpp)
+  add_executable(bench_fuzzy ${CMAKE_CURRENT_LIST_DIR}/bench_fuzzy.cpp ${CMAKE_CURRENT_LIST_DIR}/bench_fuzzy_handwritten.cpp)
   target_link_libraries(bench_fuzzy PRIVATE fuzzygait_fuzzy PkgConfig::FUZZYLITE benchmark::benchmark)
   target_compile_definitions(bench_fuzzy PRIVATE FUZZYLITE_EXAMPLES="/usr/share/doc/fuzzylite/examples"
                                                  FUZZYGAIT_CONTROLLERS="${PROJECT_SOURCE_DIR}/data/controllers/default")

@@ -14,15 +14,21 @@
 //                           "per_row=12.3ns" is 12.3 ns per evaluation), or as 1 / items_per_second.
 //                           Each row keeps its own previous outputs (the values it got one iteration
 //                           before), as one character each in a crowd would.
+//   handwritten/<stem>      C++ written by hand for that one file (bench_fuzzy_handwritten.hpp): the cost of
+//                           the file's own arithmetic with no engine, registered for three Takagi-Sugeno
+//                           files once it agrees with fuzzygait_exact on every row
 #include <benchmark/benchmark.h>
 #include <fl/Headers.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "bench_fuzzy_handwritten.hpp"
 #include "fuzzygait/fuzzy/controller.hpp"
 #include "fuzzygait/fuzzy/fll.hpp"
 
@@ -159,6 +165,37 @@ void run_fuzzygait_batch(benchmark::State& state, const Subject* subject) {
   state.counters["per_row"] = benchmark::Counter(rows, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
+void run_handwritten(benchmark::State& state, const Subject* subject, fuzzygait::bench::handwritten::Function f) {
+  std::vector<double> outputs(subject->engine.outputs.size(), kNaN);
+  std::size_t next = 0;
+  double sink = 0.0;
+  for (auto _ : state) {
+    f(subject->inputs[next++ % kInputSets], outputs);
+    sink += outputs[0];
+  }
+  benchmark::DoNotOptimize(sink);
+}
+
+// The hand-written function gives the exact controller's outputs on every row, in the benchmark's order
+// (each with the previous row's outputs, as both see them while timed), to 1e-9 relative.
+bool agrees(const Subject& subject, const Controller& exact, fuzzygait::bench::handwritten::Function f) {
+  auto ws = exact.make_workspace();
+  std::vector<double> expected(exact.output_count(), kNaN), got(exact.output_count(), kNaN);
+  for (const auto& row : subject.inputs) {
+    exact.evaluate(row, expected, ws);
+    f(row, got);
+    for (std::size_t o = 0; o < got.size(); ++o) {
+      const bool both_nan = std::isnan(expected[o]) && std::isnan(got[o]);
+      if (!both_nan && !(std::abs(expected[o] - got[o]) <= 1e-9 * std::max(1.0, std::abs(expected[o])))) {
+        std::fprintf(stderr, "handwritten/%s: output %zu is %.17g, fuzzygait_exact gives %.17g\n", subject.stem.c_str(), o,
+                     got[o], expected[o]);
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
 std::vector<std::unique_ptr<Subject>>& subjects() {
   static std::vector<std::unique_ptr<Subject>> all;
   return all;
@@ -174,6 +211,9 @@ void register_subject(std::unique_ptr<Subject> subject, const std::string& suffi
   if (exact && exact->exact()) benchmark::RegisterBenchmark(("fuzzygait_exact/" + name).c_str(), run_fuzzygait, s, true);
   if (exact && exact->uses_batch_path())
     benchmark::RegisterBenchmark(("fuzzygait_batch/" + name).c_str(), run_fuzzygait_batch, s);
+  const auto handwritten = fuzzygait::bench::handwritten::for_stem(s->stem.c_str());
+  if (handwritten && suffix.empty() && exact && exact->exact() && agrees(*s, *exact, handwritten))
+    benchmark::RegisterBenchmark(("handwritten/" + name).c_str(), run_handwritten, s, handwritten);
   subjects().push_back(std::move(subject));
 }
 
