@@ -127,7 +127,9 @@ Diagnostics ViewerModel::simulate(const gait::ControllerSet& set, const world::T
   emit();
   while (state.steps < static_cast<std::uint32_t>(choice_.steps) && state.time_s < time_limit) {
     gait->step(state, workspace);
-    while (state.time_s >= static_cast<double>(clip.frames.size()) * frame_period) emit();
+    // The same frame times as simulate_walk (to its tolerance): the viewer shows the frames the command
+    // line writes, not frames one internal step late where the steps' sum rounds below a frame's time.
+    while (state.time_s >= static_cast<double>(clip.frames.size()) * frame_period - gait::kFrameTimeToleranceS) emit();
   }
   double x0 = clip.frames.front().root.x, x1 = x0;
   for (const auto& frame : clip.frames)

@@ -7,7 +7,10 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "fuzzygait/body/anthropometry.hpp"
 #include "fuzzygait/fuzzy/fll.hpp"
+#include "fuzzygait/gait/walk.hpp"
+#include "fuzzygait/world/scene.hpp"
 #include "viewer_model.hpp"
 
 namespace fuzzygait::viewer {
@@ -51,6 +54,41 @@ double max_angle_difference(const motion::Clip& a, const motion::Clip& b) {
                         std::abs(p.ankle_deg - q.ankle_deg)});
     }
   return worst;
+}
+
+// The viewer shows the frames the command line writes: the walk sampled by gait::simulate_walk with the same
+// body, settings and terrain, frame for frame and bit for bit.
+TEST(ViewerModel, ShowsTheFramesTheCommandLineWrites) {
+  const auto model = default_model();
+  auto controllers = read_controller_descriptions("default");
+  ASSERT_TRUE(controllers.ok());
+  auto set = gait::ControllerSet::build(controllers->engines, controllers->style, controllers->label);
+  ASSERT_TRUE(set.ok());
+  world::SceneDescription scene;  // the viewer's flat ground
+  scene.segments = {world::flat_segment(2.0), world::flat_segment(1000.0)};
+  auto terrain = world::Terrain::build(scene);
+  ASSERT_TRUE(terrain.ok());
+  gait::WalkSettings settings;
+  settings.body = body::build_segments_from_height(WalkChoice{}.height_m).value();
+  auto gait = gait::Gait::build(settings, *terrain, *set);
+  ASSERT_TRUE(gait.ok());
+  gait::WalkRun run;
+  run.steps = 6;
+  const auto expected = gait::simulate_walk(*gait, run).clip;
+  const auto& shown = model.clip();
+  ASSERT_GT(shown.frames.size(), 60u);
+  ASSERT_LE(shown.frames.size(), expected.frames.size());
+  for (std::size_t i = 0; i < shown.frames.size(); ++i) {
+    SCOPED_TRACE("frame " + std::to_string(i));
+    ASSERT_EQ(shown.frames[i].time_s, expected.frames[i].time_s);
+    ASSERT_EQ(shown.frames[i].root.x, expected.frames[i].root.x);
+    for (int side : {motion::kLeft, motion::kRight}) {
+      const auto &p = shown.frames[i].legs[side], &q = expected.frames[i].legs[side];
+      ASSERT_EQ(p.hip_deg, q.hip_deg);
+      ASSERT_EQ(p.knee_deg, q.knee_deg);
+      ASSERT_EQ(p.ankle_deg, q.ankle_deg);
+    }
+  }
 }
 
 TEST(ViewerModel, TuningAMembershipFunctionChangesTheWalk) {
