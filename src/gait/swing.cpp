@@ -38,45 +38,62 @@ Vec2 Gait::swing_path(const CharacterState& s, double p) const noexcept {
   return {s.swing_from.x + d.x * p, s.swing_from.y + d.y * t * t};  // eased: no jolt at the edge
 }
 
+// What the clearance of one sample on the swing's way reads that does not depend on the lift: computed
+// once per swing, not once per pass.
+struct Gait::PathSample {
+  Vec2 base;           // swing_path at p: the ankle before the lift
+  Vec2 hip;            // the hip expected then
+  double ankle_angle;  // on its way from toe off to neutral and on to contact
+  double share;        // lift_share(p)
+};
+
 // The lift needed above the straight path so that heel, ball and toe stay toe_clearance over the ground,
-// for a foot pitched between its lift-off and landing pitch.
+// for a foot pitched between its lift-off and landing pitch. Two passes: the second looks again with the
+// first's lift (the foot then pitches with the shank), unless the first needed none, when it would find
+// exactly the same.
 double Gait::lift_for_clearance(const CharacterState& s) const noexcept {
+  std::array<PathSample, kPathSamples> samples;
+  std::size_t count = 0;
+  for (int i = 1; i < kPathSamples; ++i) {
+    const double p = static_cast<double>(i) / kPathSamples;
+    if (p > 0.97) break;
+    const double ankle_angle = p < 0.6 ? s.swing_value[kSwingAnkle] * (1.0 - p / 0.6)
+                                       : s.plan.lead.ankle * (p - 0.6) / 0.4;
+    samples[count++] = {swing_path(s, p), lerp(s.hip, s.plan.hip, p), ankle_angle, lift_share(p)};
+  }
   double lift = 0.0;
   for (int pass = 0; pass < 2; ++pass) {
     double needed = 0.0;
-    for (int i = 1; i < kPathSamples; ++i) {
-      const double p = static_cast<double>(i) / kPathSamples;
-      if (p > 0.97) break;
-      // Where the foot will be, and how it will be pitched: the shank from the hip expected then, the
-      // ankle on its way from toe off to neutral and on to contact.
-      Vec2 ankle = swing_path(s, p);
-      ankle.y += lift * lift_share(p);
-      const Vec2 hip = lerp(s.hip, s.plan.hip, p);
-      const auto ik = body::solve_leg_ik(body_, hip, s.trunk_pitch, ankle, 0.0, 0.0);
-      const double ankle_angle = p < 0.6 ? s.swing_value[kSwingAnkle] * (1.0 - p / 0.6)
-                                         : s.plan.lead.ankle * (p - 0.6) / 0.4;
-      const double pitch = body::shank_angle(s.trunk_pitch, ik.angles) + ankle_angle;
-      const double cos_pitch = std::cos(pitch), sin_pitch = std::sin(pitch);  // each taken once
-      const Vec2 d{cos_pitch, sin_pitch}, n{-sin_pitch, cos_pitch};
-      const Vec2 sole = n * (-body_.ankle_height_m);
-      const std::array<Vec2, 3> points{sole - d * body_.heel_back_m, sole + d * body_.ball_forward_m,
-                                       sole + d * (body_.ball_forward_m + body_.toe_m)};
-      const Vec2 base = swing_path(s, p);
-      const std::array<double, 3> xs{base.x + points[0].x, base.x + points[1].x, base.x + points[2].x};
-      const GroundSpan span = ground_span(std::min({xs[0], xs[1], xs[2]}) - kPathLookM,
-                                          std::max({xs[0], xs[1], xs[2]}) + kPathLookM);
-      double need = -1e9;
-      for (std::size_t k = 0; k < points.size(); ++k) {
-        const double x = xs[k];
-        const double ground =
-            std::max({ground_in(span, x), ground_in(span, x + kPathLookM), ground_in(span, x - kPathLookM)});
-        need = std::max(need, ground + toe_clearance_ - (base.y + points[k].y));
-      }
-      needed = std::max(needed, need / std::max(lift_share(p), 0.15));
-    }
+    for (std::size_t i = 0; i < count; ++i) needed = std::max(needed, lift_needed_at(s, samples[i], lift));
     lift = std::max(lift, needed);
+    if (lift == 0.0) break;
   }
   return lift;
+}
+
+// The lift one sample needs (at its share of the peak), with the foot placed by IK under `lift`.
+double Gait::lift_needed_at(const CharacterState& s, const PathSample& sample, double lift) const noexcept {
+  Vec2 ankle = sample.base;
+  ankle.y += lift * sample.share;
+  const auto ik = body::solve_leg_ik(body_, sample.hip, s.trunk_pitch, ankle, 0.0, 0.0);
+  const double pitch = body::shank_angle(s.trunk_pitch, ik.angles) + sample.ankle_angle;
+  const double cos_pitch = std::cos(pitch), sin_pitch = std::sin(pitch);  // each taken once
+  const Vec2 d{cos_pitch, sin_pitch}, n{-sin_pitch, cos_pitch};
+  const Vec2 sole = n * (-body_.ankle_height_m);
+  const std::array<Vec2, 3> points{sole - d * body_.heel_back_m, sole + d * body_.ball_forward_m,
+                                   sole + d * (body_.ball_forward_m + body_.toe_m)};
+  const Vec2 base = sample.base;
+  const std::array<double, 3> xs{base.x + points[0].x, base.x + points[1].x, base.x + points[2].x};
+  const GroundSpan span = ground_span(std::min({xs[0], xs[1], xs[2]}) - kPathLookM,
+                                      std::max({xs[0], xs[1], xs[2]}) + kPathLookM);
+  double need = -1e9;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const double x = xs[k];
+    const double ground =
+        std::max({ground_in(span, x), ground_in(span, x + kPathLookM), ground_in(span, x - kPathLookM)});
+    need = std::max(need, ground + toe_clearance_ - (base.y + points[k].y));
+  }
+  return need / std::max(sample.share, 0.15);
 }
 
 void Gait::begin_swing_stage(CharacterState& s, int dof, int stage, double now) const noexcept {

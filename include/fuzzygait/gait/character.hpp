@@ -212,7 +212,9 @@ class Gait {
   }
   double ground_off_span(double x) const noexcept;
   double footstep_ground(const CharacterState& s, double x) const noexcept;
+  struct PathSample;
   double lift_for_clearance(const CharacterState& s) const noexcept;
+  double lift_needed_at(const CharacterState& s, const PathSample& sample, double lift) const noexcept;
   Vec2 swing_path(const CharacterState& s, double progress) const noexcept;
   double swing_clearance(const SwingFoot& foot, double lookahead, double lookbehind) const noexcept;
   double landing_depth(const SwingFoot& foot, int* point) const noexcept;
