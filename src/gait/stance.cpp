@@ -3,6 +3,7 @@
 // The trailing leg in double support is solved from the pelvis to its planted ball.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "fuzzygait/gait/character.hpp"
 
@@ -37,8 +38,40 @@ double Gait::resting_pitch_on(std::size_t i, Vec2 ball, double surface) const no
   return surface - std::acos(std::clamp(room / heel_to_ball, 0.0, 1.0));
 }
 
+namespace {
+
+// Where ankle_for_hip_x's bisection will end up, and how far from there its comparison is certain.
+struct ShankRoot {
+  double t = std::numeric_limits<double>::quiet_NaN();  // NaN: not known, every comparison is made
+  double margin = 0.0;
+};
+
+// The shank angle in [lo, hi] that puts the hip at hip_x, in closed form: with A = shank + thigh cos k and
+// B = thigh sin k, hip x = ankle x - (A sin t + B cos t), so t = asin((ankle x - hip x) / R) - atan2(B, A).
+// For a knee in [0, 143 deg] both segments lean less than 75 deg from the vertical over [lo, hi], so hip x
+// falls there at least 0.26 (thigh + shank) per radian: a shank angle farther than the margin from the
+// root is on its side whatever the rounding, which is of the order of 1e-15 (1 + |x|) here; the margin
+// takes 1e-9 (1 + |x|). Else (no root there, an unusual knee) NaN: the bisection compares as it always did.
+ShankRoot shank_root(const body::SegmentLengths& body, double ankle_x, double knee, double hip_x, double lo,
+                     double hi) {
+  ShankRoot root;
+  if (!(knee >= 0.0 && knee <= 2.5 && body.thigh_m > 0.0 && body.shank_m > 0.0)) return root;
+  const double a = body.shank_m + body.thigh_m * std::cos(knee), b = body.thigh_m * std::sin(knee);
+  const double sine = (ankle_x - hip_x) / std::sqrt(a * a + b * b);
+  if (!(std::abs(sine) < 1.0)) return root;
+  const double t = std::asin(sine) - std::atan2(b, a);
+  if (!(t >= lo && t <= hi)) return root;
+  root.t = t;
+  root.margin = 1e-9 * (1.0 + std::abs(ankle_x) + std::abs(hip_x));
+  return root;
+}
+
+}  // namespace
+
 // The stance ankle angle (foot flat at `surface`, ankle joint at `ankle`) that puts the hip at hip_x with
 // the knee flexed by `knee`: the shank angle solved by bisection (hip x falls as the shank tilts back).
+// Its steps compare hip x at the midpoint only where that is not already certain (shank_root): the same
+// midpoints, the same answer, a third of the sines.
 double Gait::ankle_for_hip_x(Vec2 ankle, double surface, double knee, double hip_x, double trunk) const noexcept {
   (void)trunk;
   auto hip_x_at = [&](double t_shank) {
@@ -46,9 +79,11 @@ double Gait::ankle_for_hip_x(Vec2 ankle, double surface, double knee, double hip
   };
   // t_shank from the vertical, forward positive: the knee ahead of the ankle has a negative angle.
   double lo = degrees_to_radians(-75.0), hi = degrees_to_radians(75.0) - knee;
+  const ShankRoot root = shank_root(body_, ankle.x, knee, hip_x, lo, hi);
   for (int i = 0; i < 40; ++i) {
     const double mid = 0.5 * (lo + hi);
-    if (hip_x_at(mid) > hip_x) {
+    const bool short_of_root = mid < root.t - root.margin, past_root = mid > root.t + root.margin;
+    if (short_of_root || (!past_root && hip_x_at(mid) > hip_x)) {
       lo = mid;
     } else {
       hi = mid;
