@@ -226,8 +226,8 @@ void Gait::land(CharacterState& s) const noexcept {
   }
 }
 
-void Gait::integrate(CharacterState& s, ControllerSet::Workspace& ws, double dt,
-                     SwingFoot* swung) const noexcept {
+void Gait::integrate(CharacterState& s, ControllerSet::Workspace& ws, double dt, SwingFoot* swung,
+                     StepPoints* points) const noexcept {
   s.time_s += dt;
   s.step_time_s += dt;
   const double lean = s.trunk_target - s.trunk_pitch;
@@ -238,9 +238,12 @@ void Gait::integrate(CharacterState& s, ControllerSet::Workspace& ws, double dt,
     trail.sole_pitch = advance_move(s.trail_rise, trail.sole_pitch, ws, dt);
     s.trail_knee_aim = advance_move(s.trail_knee, s.trail_knee_aim, ws, dt);
     solve_trail(s);  // toe off, when due, is the caller's (advance_double_support): it may split the step
+    if (points != nullptr) points->swing_placed = false;
   } else {
+    // The swing is the last thing the step changes of the swing leg, the hip and the trunk.
     const SwingFoot foot = advance_swing(s, ws, dt);
     if (swung != nullptr) *swung = foot;
+    if (points != nullptr) *points = {foot.points, true};
   }
 }
 
@@ -267,10 +270,11 @@ double Gait::trail_overreach(const CharacterState& s) const noexcept {
 // late (17 ms at 1/60 s: the knee curve then lags Winter's) and, when the leg's reach forces it
 // (solve_trail lowers toe_off_time_s), with the leg stretched past its reach. The planned toe off falls
 // at its time; the forced one where the overreach, interpolated over the step, crosses zero.
-void Gait::advance_double_support(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept {
+void Gait::advance_double_support(CharacterState& s, ControllerSet::Workspace& ws, double dt,
+                                  StepPoints* points) const noexcept {
   const double planned = s.toe_off_time_s;
   const CharacterState before = s;
-  integrate(s, ws, dt);
+  integrate(s, ws, dt, nullptr, points);
   if (!(s.step_time_s >= s.toe_off_time_s)) return;
   double share = 1.0;
   if (s.toe_off_time_s >= planned) {
@@ -286,17 +290,17 @@ void Gait::advance_double_support(CharacterState& s, ControllerSet::Workspace& w
     return;
   }
   s = before;
-  integrate(s, ws, dt * share);
+  integrate(s, ws, dt * share, nullptr, points);
   toe_off(s);
-  integrate(s, ws, dt * (1.0 - share));
+  integrate(s, ws, dt * (1.0 - share), nullptr, points);
 }
 
 // A step, or the rest of one after an event, of whichever phase the trailing leg is in.
-void Gait::advance(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept {
+void Gait::advance(CharacterState& s, ControllerSet::Workspace& ws, double dt, StepPoints* points) const noexcept {
   if (s.legs[1 - s.lead].phase == LegPhase::kPreSwing) {
-    advance_double_support(s, ws, dt);
+    advance_double_support(s, ws, dt, points);
   } else {
-    integrate(s, ws, dt);
+    integrate(s, ws, dt, nullptr, points);
   }
 }
 
@@ -320,19 +324,27 @@ bool Gait::near_footstep(const CharacterState& s, const SwingFoot& foot) const n
   return on_level && over_level(p.ball.x) && over_level(p.ball.x - 0.1 * body_.foot_length_m());
 }
 
-void Gait::step(CharacterState& s, ControllerSet::Workspace& ws) const noexcept {
+void Gait::step(CharacterState& s, ControllerSet::Workspace& ws) const noexcept { step(s, ws, nullptr); }
+
+void Gait::step(CharacterState& s, ControllerSet::Workspace& ws, StepPoints& points) const noexcept {
+  step(s, ws, &points);
+}
+
+// Every path through the step ends with an integrate, which says whether it left the swing foot placed,
+// or with a landing, after which it is not.
+void Gait::step(CharacterState& s, ControllerSet::Workspace& ws, StepPoints* points) const noexcept {
   s.landed = 0;
   const auto& swing = s.legs[1 - s.lead];
   const bool may_land = swing.phase == LegPhase::kSwing &&
                         s.step_time_s >= s.toe_off_time_s + 0.5 * (step_period_ - s.toe_off_time_s);
   if (!may_land) {
-    advance(s, ws, dt_);
+    advance(s, ws, dt_, points);
     return;
   }
   const CharacterState before = s;
   // The swing leg swings through this step (it swung before it): `foot` is where the step placed it.
   SwingFoot foot;
-  integrate(s, ws, dt_, &foot);
+  integrate(s, ws, dt_, &foot, points);
   const double depth = landing_depth(foot, nullptr);
   if (depth > 0.0 && near_footstep(s, foot)) {
     // Resolve the contact inside the step: redo it for the share of dt that brings the foot to the surface.
@@ -341,14 +353,17 @@ void Gait::step(CharacterState& s, ControllerSet::Workspace& ws) const noexcept 
     s = before;
     integrate(s, ws, dt_ * share);
     land(s);
+    if (points != nullptr) points->swing_placed = false;
     // The rest of the step, in the new step's double support: the clock stays on the grid of whole steps
     // (dropped, every landing would put the walk up to a step behind its frames).
-    if (share < 1.0) advance(s, ws, dt_ * (1.0 - share));
+    if (share < 1.0) advance(s, ws, dt_ * (1.0 - share), points);
   } else if (s.step_time_s >= step_period_ && depth > -kLandingSnap) {
     land(s);
+    if (points != nullptr) points->swing_placed = false;
   } else if (s.step_time_s > 1.5 * step_period_) {
     s.stalled = 1;  // the foot never reached the ground: put it down where it is
     land(s);
+    if (points != nullptr) points->swing_placed = false;
   }
 }
 
@@ -429,14 +444,17 @@ CharacterState Gait::start(const StartPose& pose) const {
   return s;
 }
 
-motion::Frame Gait::frame(const CharacterState& s) const noexcept {
+motion::Frame Gait::frame(const CharacterState& s) const noexcept { return frame(s, StepPoints{}); }
+
+motion::Frame Gait::frame(const CharacterState& s, const StepPoints& points) const noexcept {
   motion::Frame f;
   f.time_s = s.time_s;
   f.root = s.hip;
   f.trunk_pitch_deg = radians_to_degrees(s.trunk_pitch);
   for (std::size_t side = 0; side < 2; ++side) {
     const auto& leg = s.legs[side];
-    const auto p = body::leg_points(body_, s.hip, s.trunk_pitch, leg.angles);
+    const bool placed = points.swing_placed && side == 1u - s.lead;
+    const auto p = placed ? points.swing : body::leg_points(body_, s.hip, s.trunk_pitch, leg.angles);
     auto& out = f.legs[side];
     out.hip_deg = radians_to_degrees(leg.angles.hip);
     out.knee_deg = radians_to_degrees(leg.angles.knee);

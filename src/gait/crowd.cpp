@@ -106,8 +106,9 @@ void Crowd::step_range(std::size_t begin, std::size_t end, Scratch& scratch) noe
     const Gait& gait = gaits_[g];
     auto& workspace = scratch.workspaces[workspace_of_gait_[g]];
     CharacterState& state = states_[i];
-    while (state.time_s < until - kFrameTimeToleranceS) gait.step(state, workspace);  // as simulate_walk
-    if (poses_) write_pose(i);
+    StepPoints points;  // none yet: a frame may take no step (a time step longer than the frame)
+    while (state.time_s < until - kFrameTimeToleranceS) gait.step(state, workspace, points);  // as simulate_walk
+    if (poses_) write_pose(i, points);
   }
 }
 
@@ -119,11 +120,12 @@ void Crowd::prefetch_character(std::size_t i) const noexcept {
 }
 
 void Crowd::write_poses(std::size_t begin, std::size_t end) noexcept {
-  for (std::size_t i = begin; i < end; ++i) write_pose(i);
+  for (std::size_t i = begin; i < end; ++i) write_pose(i, StepPoints{});
 }
 
-void Crowd::write_pose(std::size_t i) noexcept {
-  const motion::Frame f = frame(i);
+// `stepped`: what the character's last step left for its pose (Gait::frame).
+void Crowd::write_pose(std::size_t i, const StepPoints& stepped) noexcept {
+  const motion::Frame f = gait_of(i).frame(states_[i], stepped);
   double* angles = &angles_[i * kCrowdAngles];
   double* points = &positions_[i * kCrowdPoints * 2];
   *angles++ = f.trunk_pitch_deg;

@@ -133,6 +133,14 @@ double start_x_limit_m(const world::Terrain& terrain) noexcept;
 // Empty when x is a start the terrain allows, else what is wrong with it ("start x: expected ...").
 std::string check_start_x(double x_m, const world::Terrain& terrain);
 
+// What a step computed of the pose it leaves, for frame() right after it (Crowd writes every pose so): the
+// swing leg's points where the step last placed it, which are the leg_points frame() computes from the
+// state, bit for bit. Only for the state that step left: another step, or none, makes it stale.
+struct StepPoints {
+  body::LegPoints swing;
+  bool swing_placed = false;  // false: the step ended otherwise (a landing, double support)
+};
+
 class Gait {
  public:
   // The terrain and controller set must outlive the Gait; both are shared, never copied.
@@ -142,8 +150,12 @@ class Gait {
   CharacterState start(const StartPose& pose) const;
   // One internal step of time_step_s: all controllers, kinematics and contacts. No allocation.
   void step(CharacterState& state, ControllerSet::Workspace& workspace) const noexcept;
+  // The same step, leaving in `points` what frame(state, points) may reuse (no allocation).
+  void step(CharacterState& state, ControllerSet::Workspace& workspace, StepPoints& points) const noexcept;
   // The pose as motion.csv describes it (degrees, world positions, contacts).
   motion::Frame frame(const CharacterState& state) const noexcept;
+  // The same pose, with the points the step that left `state` already computed (StepPoints).
+  motion::Frame frame(const CharacterState& state, const StepPoints& points) const noexcept;
 
   const body::SegmentLengths& body() const { return body_; }
   double step_period_s() const { return step_period_; }
@@ -170,14 +182,16 @@ class Gait {
 
   Gait() = default;
   // character.cpp: the step's events. `swung` (when given) receives the swing foot as placed, when the
-  // step swings the swing leg.
-  void integrate(CharacterState& s, ControllerSet::Workspace& ws, double dt,
-                 SwingFoot* swung = nullptr) const noexcept;
+  // step swings the swing leg; `points` (when given) its points, or that it did not swing.
+  void step(CharacterState& s, ControllerSet::Workspace& ws, StepPoints* points) const noexcept;
+  void integrate(CharacterState& s, ControllerSet::Workspace& ws, double dt, SwingFoot* swung = nullptr,
+                 StepPoints* points = nullptr) const noexcept;
   void land(CharacterState& s) const noexcept;
   bool near_footstep(const CharacterState& s, const SwingFoot& foot) const noexcept;
   void toe_off(CharacterState& s) const noexcept;
-  void advance(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept;
-  void advance_double_support(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept;
+  void advance(CharacterState& s, ControllerSet::Workspace& ws, double dt, StepPoints* points) const noexcept;
+  void advance_double_support(CharacterState& s, ControllerSet::Workspace& ws, double dt,
+                              StepPoints* points) const noexcept;
   double trail_overreach(const CharacterState& s) const noexcept;
   void plan_step(CharacterState& s) const noexcept;
   // step_down.cpp

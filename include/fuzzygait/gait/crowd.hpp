@@ -114,7 +114,7 @@ class Crowd {
   void ensure_scratch(unsigned parts);
   void step_range(std::size_t begin, std::size_t end, Scratch& scratch) noexcept;
   void write_poses(std::size_t begin, std::size_t end) noexcept;
-  void write_pose(std::size_t character) noexcept;
+  void write_pose(std::size_t character, const StepPoints& stepped) noexcept;
   void prefetch_character(std::size_t character) const noexcept;
   static void run_part(void* context, unsigned part, unsigned parts) noexcept;
 
