@@ -50,8 +50,10 @@ struct ShankRoot {
 // B = thigh sin k, hip x = ankle x - (A sin t + B cos t), so t = asin((ankle x - hip x) / R) - atan2(B, A).
 // For a knee in [0, 143 deg] both segments lean less than 75 deg from the vertical over [lo, hi], so hip x
 // falls there at least 0.26 (thigh + shank) per radian: a shank angle farther than the margin from the
-// root is on its side whatever the rounding, which is of the order of 1e-15 (1 + |x|) here; the margin
-// takes 1e-9 (1 + |x|). Else (no root there, an unusual knee) NaN: the bisection compares as it always did.
+// root is on its side whatever the rounding. Rounding (of hip x at the midpoint, a few ulps of |x| + 1 m,
+// and of this root) moves the crossing by less than 1e-12 (1 + |x|) radians for legs of 1 cm or more;
+// the margin takes 1e-9 (1 + |x|). Else (no root there, an unusual knee) NaN: the bisection compares as it
+// always did.
 ShankRoot shank_root(const body::SegmentLengths& body, double ankle_x, double knee, double hip_x, double lo,
                      double hi) {
   ShankRoot root;
