@@ -446,15 +446,24 @@ CharacterState Gait::start(const StartPose& pose) const {
 
 motion::Frame Gait::frame(const CharacterState& s) const noexcept { return frame(s, StepPoints{}); }
 
+std::array<body::LegPoints, 2> Gait::leg_points(const CharacterState& s, const StepPoints& points) const noexcept {
+  std::array<body::LegPoints, 2> legs;
+  for (std::size_t side = 0; side < 2; ++side) {
+    const bool placed = points.swing_placed && side == 1u - s.lead;
+    legs[side] = placed ? points.swing : body::leg_points(body_, s.hip, s.trunk_pitch, s.legs[side].angles);
+  }
+  return legs;
+}
+
 motion::Frame Gait::frame(const CharacterState& s, const StepPoints& points) const noexcept {
   motion::Frame f;
   f.time_s = s.time_s;
   f.root = s.hip;
   f.trunk_pitch_deg = radians_to_degrees(s.trunk_pitch);
+  const auto legs = leg_points(s, points);
   for (std::size_t side = 0; side < 2; ++side) {
     const auto& leg = s.legs[side];
-    const bool placed = points.swing_placed && side == 1u - s.lead;
-    const auto p = placed ? points.swing : body::leg_points(body_, s.hip, s.trunk_pitch, leg.angles);
+    const auto& p = legs[side];
     auto& out = f.legs[side];
     out.hip_deg = radians_to_degrees(leg.angles.hip);
     out.knee_deg = radians_to_degrees(leg.angles.knee);

@@ -123,23 +123,29 @@ void Crowd::write_poses(std::size_t begin, std::size_t end) noexcept {
   for (std::size_t i = begin; i < end; ++i) write_pose(i, StepPoints{});
 }
 
-// `stepped`: what the character's last step left for its pose (Gait::frame).
+// `stepped`: what the character's last step left for its pose. The values of Gait::frame (the same
+// conversions of the same state), written straight into the arrays: a Frame between them costs its
+// zeroing and a copy for every character.
 void Crowd::write_pose(std::size_t i, const StepPoints& stepped) noexcept {
-  const motion::Frame f = gait_of(i).frame(states_[i], stepped);
+  const CharacterState& s = states_[i];
+  const auto legs = gait_of(i).leg_points(s, stepped);
   double* angles = &angles_[i * kCrowdAngles];
   double* points = &positions_[i * kCrowdPoints * 2];
-  *angles++ = f.trunk_pitch_deg;
-  *points++ = f.root.x;
-  *points++ = f.root.y;
+  *angles++ = radians_to_degrees(s.trunk_pitch);
+  *points++ = s.hip.x;
+  *points++ = s.hip.y;
   std::uint8_t contact = 0;
   for (std::size_t side = 0; side < 2; ++side) {
-    const auto& leg = f.legs[side];
-    for (double a : {leg.hip_deg, leg.knee_deg, leg.ankle_deg, leg.ball_deg}) *angles++ = a;
-    for (Vec2 p : {leg.hip, leg.knee, leg.ankle, leg.heel, leg.ball, leg.toe}) {
-      *points++ = p.x;
-      *points++ = p.y;
+    const auto& leg = s.legs[side];
+    for (double a : {leg.angles.hip, leg.angles.knee, leg.angles.ankle, leg.angles.ball}) {
+      *angles++ = radians_to_degrees(a);
     }
-    if (leg.contact)
+    const auto& p = legs[side];
+    for (Vec2 q : {p.hip, p.knee, p.ankle, p.heel, p.ball, p.toe}) {
+      *points++ = q.x;
+      *points++ = q.y;
+    }
+    if (leg.phase != LegPhase::kSwing)
       contact = static_cast<std::uint8_t>(contact | (side == 0 ? kLeftContact : kRightContact));
   }
   contacts_[i] = contact;

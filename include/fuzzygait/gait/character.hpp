@@ -156,6 +156,8 @@ class Gait {
   motion::Frame frame(const CharacterState& state) const noexcept;
   // The same pose, with the points the step that left `state` already computed (StepPoints).
   motion::Frame frame(const CharacterState& state, const StepPoints& points) const noexcept;
+  // Both legs' points (left, right) of that pose, as frame() gives them.
+  std::array<body::LegPoints, 2> leg_points(const CharacterState& state, const StepPoints& points) const noexcept;
 
   const body::SegmentLengths& body() const { return body_; }
   double step_period_s() const { return step_period_; }
