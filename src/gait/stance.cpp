@@ -207,10 +207,8 @@ void Gait::place_pelvis(CharacterState& s, Vec2 ankle) const noexcept {
   auto& leg = s.legs[s.lead];
   const double t_shank = leg.sole_pitch - leg.angles.ankle;
   const double t_thigh = t_shank + leg.angles.knee;
-  // Both directions from one paired sincos: each lane is sincos's, so these are direction_at's bits.
-  const auto [shank, thigh] = body::sincos_pair(t_shank, t_thigh);
-  const Vec2 knee = ankle - body::direction_of(shank) * body_.shank_m;
-  s.hip = knee - body::direction_of(thigh) * body_.thigh_m;
+  const Vec2 knee = ankle - body::direction_at(t_shank) * body_.shank_m;
+  s.hip = knee - body::direction_at(t_thigh) * body_.thigh_m;
   leg.angles.hip = t_thigh + s.trunk_pitch;
 }
 
