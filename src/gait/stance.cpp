@@ -18,6 +18,10 @@ double surface_under(const world::Terrain& terrain, Vec2 pivot) { return terrain
 // puts a point at the riser's x on its upper side.
 constexpr double kHeelRiserMarginM = 0.003;
 
+// The fastest a stance heel rises to keep the pelvis's pace (heel_up_for_pace): about the heel's rise at push
+// off in a brisk walk (Winter: the foot pitches ~25 deg in ~0.1 s).
+constexpr double kHeelRiseRadPerS = 4.0;
+
 }  // namespace
 
 // The flattest sole pitch a foot standing on its ball can take: the surface's, unless the tread is too
@@ -170,9 +174,44 @@ Vec2 Gait::advance_stance(CharacterState& s, ControllerSet::Workspace& ws, doubl
   // Toes stay flat on the ground while the heel is up.
   leg.angles.ball = leg.pivot_kind == Pivot::kBall ? std::max(0.0, surface - leg.sole_pitch) : leg.angles.ball;
   s.pace_x = s.step_time_s > s.pace.key_time ? s.pace_x + s.pace_speed * dt : advance_move(s.pace, s.pace_x, ws, dt);
-  const Vec2 ankle = stance_ankle(leg);
+  Vec2 ankle = stance_ankle(leg);
   leg.angles.ankle = paced_ankle(s, ankle);
+  if (leg.pivot_kind == Pivot::kBall && leg.angles.ankle >= limits_.max.ankle && hip_x_at_pitch(s, leg.sole_pitch) < s.pace_x) {
+    // The ankle is at its dorsiflexion limit short of the pace (stairs down: the knee folds to lower the body
+    // faster than the shank can tilt over the foot): the heel rises about the ball until the pelvis keeps
+    // its pace, instead of the pelvis moving back.
+    // At most kHeelRiseRadPerS, so that a pace far out of reach raises the heel smoothly, not in one step.
+    leg.sole_pitch = std::max(heel_up_for_pace(s, surface), leg.sole_pitch - kHeelRiseRadPerS * dt);
+    leg.angles.ball = std::max(0.0, surface - leg.sole_pitch);
+    ankle = stance_ankle(leg);
+  }
   return ankle;
+}
+
+// The hip's x with the stance foot on its ball at sole pitch `pitch`, the ankle at its dorsiflexion limit and
+// the knee where it is.
+double Gait::hip_x_at_pitch(const CharacterState& s, double pitch) const noexcept {
+  const auto& leg = s.legs[s.lead];
+  const Vec2 ankle = body::ankle_from_ball(body_, leg.pivot, pitch);
+  const double t_shank = pitch - limits_.max.ankle;
+  return ankle.x - body_.shank_m * std::sin(t_shank) - body_.thigh_m * std::sin(t_shank + leg.angles.knee);
+}
+
+// The sole pitch, between the current one and the style's highest heel rise, that puts the hip at the pace
+// (hip_x_at_pitch grows as the heel rises: the shank tilts forward over the ball), by bisection.
+double Gait::heel_up_for_pace(const CharacterState& s, double surface) const noexcept {
+  double flat = s.legs[s.lead].sole_pitch;  // the hip behind the pace
+  double raised = surface - degrees_to_radians(style_.max_heel_rise_deg);
+  if (!(raised < flat) || hip_x_at_pitch(s, raised) <= s.pace_x) return std::min(raised, flat);
+  for (int i = 0; i < 30; ++i) {
+    const double mid = 0.5 * (flat + raised);
+    if (hip_x_at_pitch(s, mid) < s.pace_x) {
+      flat = mid;
+    } else {
+      raised = mid;
+    }
+  }
+  return raised;
 }
 
 // The stance ankle that keeps the pelvis on its pace (CharacterState::pace, even under the default sets'

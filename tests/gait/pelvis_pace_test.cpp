@@ -43,6 +43,7 @@ struct PaceCase {
   const char* controllers;
   double height_m;
   double spread;  // the forward speed stays within mean * (1 -+ spread)
+  double slowest_share = -1.0;  // >= 0: the slowest at least this share of the mean (instead of 1 - spread)
 };
 
 class PelvisPace : public ::testing::TestWithParam<PaceCase> {};
@@ -57,7 +58,8 @@ TEST_P(PelvisPace, NoSurgeNoStall) {
   std::printf("%s, %s, %.2f m: hip forward speed %.3f m/s mean, %.3f .. %.3f\n", p.terrain, p.controllers, p.height_m,
               pace.mean, pace.slowest, pace.fastest);
   EXPECT_GT(pace.mean, 0.3);
-  EXPECT_GE(pace.slowest, pace.mean * (1.0 - p.spread));
+  EXPECT_GT(pace.slowest, 0.0);  // never backward
+  EXPECT_GE(pace.slowest, pace.mean * (p.slowest_share >= 0.0 ? p.slowest_share : 1.0 - p.spread));
   EXPECT_LE(pace.fastest, pace.mean * (1.0 + p.spread));
 }
 
@@ -71,7 +73,16 @@ INSTANTIATE_TEST_SUITE_P(Walks, PelvisPace,
                                            PaceCase{"slope:15", "default", 1.75, 0.3},
                                            PaceCase{"slope:-15", "default", 1.75, 0.6},
                                            PaceCase{"stairs:0.17:0.28:8", "default", 1.75, 0.9},
-                                           PaceCase{"stairs:0.15:0.3:8", "default", 1.4, 0.9}));
+                                           PaceCase{"stairs:0.15:0.3:8", "default", 1.4, 0.9},
+                                           // Down, the stance ankle reaches its dorsiflexion limit while the knee
+                                           // folds: the heel rises to keep the pace (it went back at -0.53 m/s).
+                                           // Slow on the stairs against the level run-up's pace: the fastest
+                                           // is that pace, about twice the mean.
+                                           PaceCase{"stairs:-0.17:0.28:8", "default", 1.75, 1.2, 0.5},
+                                           PaceCase{"stairs:-0.15:0.3:8", "default", 1.4, 1.2, 0.5},
+                                           PaceCase{"stairs:-0.18:0.25:8", "default", 1.95, 1.2, 0.5},
+                                           PaceCase{"stairs:-0.17:0.28:8", "heavy", 1.75, 1.2, 0.5},
+                                           PaceCase{"stairs:-0.17:0.28:8", "light", 1.75, 1.2, 0.5}));
 
 
 // The pace is the stance ankle's controller's to time: an animator who makes it start slow and end fast

@@ -210,6 +210,8 @@ class Gait {
   double resting_pitch_on(std::size_t feature, Vec2 ball, double surface) const noexcept;
   double ankle_for_hip_x(Vec2 ankle, double surface, double knee, double hip_x, double trunk) const noexcept;
   double paced_ankle(const CharacterState& s, Vec2 ankle) const noexcept;
+  double hip_x_at_pitch(const CharacterState& s, double pitch) const noexcept;
+  double heel_up_for_pace(const CharacterState& s, double surface) const noexcept;
   // swing.cpp
   void begin_swing_stage(CharacterState& s, int dof, int stage, double now) const noexcept;
   void begin_swing(CharacterState& s) const noexcept;
