@@ -237,6 +237,12 @@ void Gait::integrate(CharacterState& s, ControllerSet::Workspace& ws, double dt,
   if (trail.phase == LegPhase::kPreSwing) {
     trail.sole_pitch = advance_move(s.trail_rise, trail.sole_pitch, ws, dt);
     s.trail_knee_aim = advance_move(s.trail_knee, s.trail_knee_aim, ws, dt);
+    // Where the pelvis, not the aim, has flexed the knee further (it sinks onto a slope down), the aim
+    // holds that flexion: the heel then rises to keep it, and the knee folds on into the swing instead of
+    // unfolding back to the aim while the foot is still down.
+    if (s.trail_knee_aim > 0.0) {
+      s.trail_knee_aim = std::max(s.trail_knee_aim, trail_aim_holding(trail.angles.knee));
+    }
     solve_trail(s);  // toe off, when due, is the caller's (advance_double_support): it may split the step
   } else {
     const SwingFoot foot = advance_swing(s, ws, dt);
@@ -245,8 +251,9 @@ void Gait::integrate(CharacterState& s, ControllerSet::Workspace& ws, double dt,
 }
 
 // How far the trailing leg is past what lets its ball stay down, by the two limits solve_trail toes off
-// at: the leg's reach with the heel at its highest (squared, as a share of the straight leg's), and the
-// ankle's dorsiflexion limit there (radians). Negative while the foot can stay down; 0 at the limit.
+// at: the leg's reach with the heel at its highest and the knee as pre-swing wants it (squared, as a share
+// of the straight leg's), and the ankle's dorsiflexion limit there (radians). Negative while the foot can
+// stay down; 0 at the limit.
 double Gait::trail_overreach(const CharacterState& s) const noexcept {
   const auto& leg = s.legs[1 - s.lead];
   const double surface = terrain_->surface_angle_at(leg.pivot.x);
@@ -254,7 +261,7 @@ double Gait::trail_overreach(const CharacterState& s) const noexcept {
   const Vec2 ankle = body::ankle_from_ball(body_, leg.pivot, lowest);
   const Vec2 d = ankle - s.hip;
   const double straight_sq = (body_.thigh_m + body_.shank_m) * (body_.thigh_m + body_.shank_m);
-  const double reach = (dot(d, d) - straight_sq * 0.9998) / straight_sq;
+  const double reach = (dot(d, d) - trail_reach_sq(s)) / straight_sq;
   const double cramp =
       body::solve_leg_ik(body_, s.hip, s.trunk_pitch, ankle, lowest, std::max(0.0, surface - lowest)).angles.ankle -
       limits_.max.ankle;

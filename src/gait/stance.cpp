@@ -175,19 +175,37 @@ void Gait::place_pelvis(CharacterState& s, Vec2 ankle) const noexcept {
   leg.angles.hip = t_thigh + s.trunk_pitch;
 }
 
+namespace {
+// The trailing leg reaches a hair short of its aim, so that rounding never reads a reachable ankle as out
+// of reach (on the squared distance: about 0.07 deg of knee).
+constexpr double kTrailReachShare = 0.9998;
+}  // namespace
+
+// The squared reach of the trailing leg with the knee flexed as pre-swing wants it (straight when the style
+// leaves it be). Squared distances: no square root on the common path.
+double Gait::trail_reach_sq(const CharacterState& s) const noexcept {
+  const double t = body_.thigh_m, k = body_.shank_m;
+  const double reach_sq = s.trail_knee_aim > 0.0 ? t * t + k * k + 2.0 * t * k * std::cos(s.trail_knee_aim)
+                                                 : (t + k) * (t + k);
+  return reach_sq * kTrailReachShare;
+}
+
+// The pre-swing aim whose reach (trail_reach_sq) is the leg's with this knee: the aim that holds the knee
+// where it is. Not the knee itself: the reach falls short of the aim's, so an aim set to the knee would
+// flex it a little more at every step.
+double Gait::trail_aim_holding(double knee) const noexcept {
+  const double t = body_.thigh_m, k = body_.shank_m;
+  const double reach_sq = t * t + k * k + 2.0 * t * k * std::cos(knee);
+  return std::acos(std::clamp((reach_sq / kTrailReachShare - t * t - k * k) / (2.0 * t * k), -1.0, 1.0));
+}
+
 void Gait::solve_trail(CharacterState& s) const noexcept {
   auto& leg = s.legs[1 - s.lead];
   const std::size_t under = terrain_->feature_index_at(leg.pivot.x);
   const double surface = terrain_->features()[under].angle_rad;  // surface_under(leg.pivot)
-  // The leg reaches with the knee flexed as pre-swing wants it (straight when the style leaves it be).
   const double straight = body_.thigh_m + body_.shank_m;
-  const double reach = s.trail_knee_aim > 0.0
-                           ? std::sqrt(body_.thigh_m * body_.thigh_m + body_.shank_m * body_.shank_m +
-                                       2.0 * body_.thigh_m * body_.shank_m * std::cos(s.trail_knee_aim))
-                           : straight;
   auto ankle_at = [&](double pitch) { return body::ankle_from_ball(body_, leg.pivot, pitch); };
-  // Squared distances: no square root on the common path.
-  const double reach_sq = reach * reach * 0.9998;
+  const double reach_sq = trail_reach_sq(s);
   auto out_of_reach = [&](Vec2 ankle) {
     const Vec2 d = ankle - s.hip;
     return d.x * d.x + d.y * d.y > reach_sq;
@@ -203,7 +221,11 @@ void Gait::solve_trail(CharacterState& s) const noexcept {
     if (dot(at_lowest, at_lowest) > straight * straight * 0.9998) {
       s.toe_off_time_s = std::min(s.toe_off_time_s, s.step_time_s);
     } else if (out_of_reach(ankle_lowest)) {
-      pitch = lowest;  // the heel as high as it goes, the knee as flexed as the leg then allows
+      // The heel as high as it goes and the leg short of the knee pre-swing wants: the foot leaves now.
+      // Held down by its ball until the planned toe off, the leg would be stretched by the pelvis going on
+      // and the knee unfold (12 deg in the default level walk) just before it folds for the swing.
+      s.toe_off_time_s = std::min(s.toe_off_time_s, s.step_time_s);
+      pitch = lowest;
       ankle = ankle_lowest;
     } else {
       // Reachable at lowest, not at pitch: the boundary in closed form (the ankle turns on a circle about

@@ -6,3 +6,4 @@ fuzzygait_add_test(test_gait
 add_dependencies(test_gait fuzzygait)
 fuzzygait_add_test(test_gait_crowd SOURCES crowd_test.cpp crowd_speed_source_test.cpp ../support/allocation_counter.cpp LIBS fuzzygait_gait)
 fuzzygait_add_test(test_gait_speed SOURCES speed_curve_test.cpp LIBS fuzzygait_gait)
+fuzzygait_add_test(test_gait_knee SOURCES swing_knee_test.cpp LIBS fuzzygait_gait fuzzygait_motion)

@@ -190,6 +190,8 @@ class Gait {
   void place_pelvis(CharacterState& s) const noexcept;
   void place_pelvis(CharacterState& s, Vec2 ankle) const noexcept;
   void solve_trail(CharacterState& s) const noexcept;
+  double trail_reach_sq(const CharacterState& s) const noexcept;
+  double trail_aim_holding(double knee) const noexcept;
   double resting_pitch(Vec2 ball, double surface) const noexcept;
   double resting_pitch_on(std::size_t feature, Vec2 ball, double surface) const noexcept;
   double ankle_for_hip_x(Vec2 ankle, double surface, double knee, double hip_x, double trunk) const noexcept;

@@ -38,7 +38,8 @@ struct Style {
   double heel_strike_ankle_deg = 0.0;    // ankle at initial contact
   double toe_off_heel_rise_deg = 35.0;   // sole against the surface when the trailing foot leaves
   double toe_off_knee_deg = 0.0;         // pre-swing: the trailing knee flexes toward this by toe off,
-                                         // the heel rising as far as that takes (0: the knee follows)
+                                         // the heel rising as far as that takes (0: the knee follows);
+                                         // the foot leaves earlier where the heel is as high as it goes
   double max_heel_rise_deg = 58.0;       // beyond this the trailing foot must leave the ground
   double hip_retraction_deg = 4.0;       // terminal swing: the thigh swings back this much before contact
   double swing_sole_toes_up_deg = 4.0;   // mid swing: toes lifted this much above the surface's line
