@@ -1,7 +1,7 @@
 // The trailing knee flexes without a pause from pre-swing, through toe off, to its swing peak (Winter: the
 // knee flexes continuously from about 40 % of the stride to the ~70 % peak). Before the fix the heel reached
 // its highest (max_heel_rise_deg) some 30 ms before the planned toe off and the planted ball held the foot
-// while the pelvis went on, so the knee unfolded just before the foot left: by 12 to 23 deg in these walks
+// while the pelvis went on, so the knee unfolded just before the foot left: by 8 to 23 deg in these walks
 // (26 -> 21 deg at 60 fps in the default level walk, with a kink in the hip curve); and where the pelvis
 // sank onto a slope down and flexed the trailing knee past its aim, it unfolded back to the aim (1.4-1.8).
 // Judged in process at 240 frames/s, fine enough to see a dip of a few internal steps.
