@@ -133,6 +133,14 @@ double start_x_limit_m(const world::Terrain& terrain) noexcept;
 // Empty when x is a start the terrain allows, else what is wrong with it ("start x: expected ...").
 std::string check_start_x(double x_m, const world::Terrain& terrain);
 
+// What a step computed of the pose it leaves, for frame() right after it (Crowd writes every pose so): the
+// swing leg's points where the step last placed it, which are the leg_points frame() computes from the
+// state, bit for bit. Only for the state that step left: another step, or none, makes it stale.
+struct StepPoints {
+  body::LegPoints swing;
+  bool swing_placed = false;  // false: the step ended otherwise (a landing, double support)
+};
+
 class Gait {
  public:
   // The terrain and controller set must outlive the Gait; both are shared, never copied.
@@ -142,8 +150,14 @@ class Gait {
   CharacterState start(const StartPose& pose) const;
   // One internal step of time_step_s: all controllers, kinematics and contacts. No allocation.
   void step(CharacterState& state, ControllerSet::Workspace& workspace) const noexcept;
+  // The same step, leaving in `points` what frame(state, points) may reuse (no allocation).
+  void step(CharacterState& state, ControllerSet::Workspace& workspace, StepPoints& points) const noexcept;
   // The pose as motion.csv describes it (degrees, world positions, contacts).
   motion::Frame frame(const CharacterState& state) const noexcept;
+  // The same pose, with the points the step that left `state` already computed (StepPoints).
+  motion::Frame frame(const CharacterState& state, const StepPoints& points) const noexcept;
+  // Both legs' points (left, right) of that pose, as frame() gives them.
+  std::array<body::LegPoints, 2> leg_points(const CharacterState& state, const StepPoints& points) const noexcept;
 
   const body::SegmentLengths& body() const { return body_; }
   double step_period_s() const { return step_period_; }
@@ -170,14 +184,16 @@ class Gait {
 
   Gait() = default;
   // character.cpp: the step's events. `swung` (when given) receives the swing foot as placed, when the
-  // step swings the swing leg.
-  void integrate(CharacterState& s, ControllerSet::Workspace& ws, double dt,
-                 SwingFoot* swung = nullptr) const noexcept;
+  // step swings the swing leg; `points` (when given) its points, or that it did not swing.
+  void step(CharacterState& s, ControllerSet::Workspace& ws, StepPoints* points) const noexcept;
+  void integrate(CharacterState& s, ControllerSet::Workspace& ws, double dt, SwingFoot* swung = nullptr,
+                 StepPoints* points = nullptr) const noexcept;
   void land(CharacterState& s) const noexcept;
   bool near_footstep(const CharacterState& s, const SwingFoot& foot) const noexcept;
   void toe_off(CharacterState& s) const noexcept;
-  void advance(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept;
-  void advance_double_support(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept;
+  void advance(CharacterState& s, ControllerSet::Workspace& ws, double dt, StepPoints* points) const noexcept;
+  void advance_double_support(CharacterState& s, ControllerSet::Workspace& ws, double dt,
+                              StepPoints* points) const noexcept;
   double trail_overreach(const CharacterState& s) const noexcept;
   void plan_step(CharacterState& s) const noexcept;
   // step_down.cpp
@@ -214,7 +230,9 @@ class Gait {
   }
   double ground_off_span(double x) const noexcept;
   double footstep_ground(const CharacterState& s, double x) const noexcept;
+  struct PathSample;
   double lift_for_clearance(const CharacterState& s) const noexcept;
+  double lift_needed_at(const CharacterState& s, const PathSample& sample, double lift) const noexcept;
   Vec2 swing_path(const CharacterState& s, double progress) const noexcept;
   double swing_clearance(const SwingFoot& foot, double lookahead, double lookbehind) const noexcept;
   double landing_depth(const SwingFoot& foot, int* point) const noexcept;
