@@ -77,8 +77,8 @@ double Gait::lift_needed_at(const CharacterState& s, const PathSample& sample, d
   ankle.y += lift * sample.share;
   const auto ik = body::solve_leg_ik(body_, sample.hip, s.trunk_pitch, ankle, 0.0, 0.0);
   const double pitch = body::shank_angle(s.trunk_pitch, ik.angles) + sample.ankle_angle;
-  const double cos_pitch = std::cos(pitch), sin_pitch = std::sin(pitch);  // each taken once
-  const Vec2 d{cos_pitch, sin_pitch}, n{-sin_pitch, cos_pitch};
+  const SinCos v = sincos(pitch);  // inline, within 2 ulp of std::sin and std::cos: 46 samples a swing
+  const Vec2 d{v.cos, v.sin}, n{-v.sin, v.cos};
   const Vec2 sole = n * (-body_.ankle_height_m);
   const std::array<Vec2, 3> points{sole - d * body_.heel_back_m, sole + d * body_.ball_forward_m,
                                    sole + d * (body_.ball_forward_m + body_.toe_m)};

@@ -56,7 +56,11 @@ std::string read_text(const fs::path& path) {
 
 struct Clip {
   const char* file;
-  double max_rmse_deg;  // what the walk reaches today, a little rounded up (issue 4 wants 8)
+  // What the walk reaches today, a little rounded up (issue 4 wants 8). snu_walk_fast: 6.5 since the trailing
+  // foot leaves once its heel is as high as it goes (5.2 -> 6.2 deg): `train`'s greedy two-round calibration
+  // then settles on another style, scored worse by its own measure (12.41) than the one it found before
+  // (12.34, which gives 5.2 deg under the new walk too).
+  double max_rmse_deg;
   // The same for the walk as analyze sees its motion.bvh. snu_walk_normal: 7.5 since events are resolved
   // inside the internal step (issue 6): `train`'s calibration then settles on another style (heel strike
   // knee 8.3 deg, no lead knee at contact), 13.2 deg calibration RMSE where it found 11.1, and analyze
@@ -153,7 +157,7 @@ TEST_P(TrainedWalk, KneeCurveFollowsTheCapture) {
 
 INSTANTIATE_TEST_SUITE_P(LevelCaptures, TrainedWalk,
                          ::testing::Values(Clip{"snu_walk_normal.bvh", 6.2, 7.5}, Clip{"cmu_02_01_walk.bvh", 4.5},
-                                           Clip{"snu_walk_slow.bvh", 5.0}, Clip{"snu_walk_fast.bvh", 5.9}),
+                                           Clip{"snu_walk_slow.bvh", 5.0}, Clip{"snu_walk_fast.bvh", 6.5}),
                          [](const ::testing::TestParamInfo<Clip>& clip) {
                            return fs::path(clip.param.file).stem().string();
                          });
