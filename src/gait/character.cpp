@@ -215,10 +215,18 @@ void Gait::land(CharacterState& s) const noexcept {
   old.phase = ball_down ? LegPhase::kPreSwing : LegPhase::kSwing;
   s.lead = static_cast<std::uint8_t>(swing_side);
   s.step_time_s = 0.0;
+  s.knee_bump = 0.0;
   s.steps += 1;
   s.landed = 1;
+  const double hip_y = s.hip.y;
   place_pelvis(s);
   plan_step(s);
+  // The pelvis passes from the old stance leg to the new one: its height and vertical velocity carry on
+  // through the loading response (the new leg's moves would make it bounce, ~0.4 m/s up in one step, and a
+  // forefoot settling flat on a tread would drop it at once).
+  begin_jolt(s, 0.0, s.stance[kStanceKnee].key_time, false);
+  s.jolt_c0 = hip_y - s.hip.y;
+  if (s.jolt_c0 != 0.0 && !raise_hip_by_knee(s, stance_ankle(s.legs[s.lead]), s.jolt_c0)) s.jolt_c0 = 0.0;
   if (old.phase == LegPhase::kSwing) {
     toe_off(s);
   } else {
@@ -232,7 +240,12 @@ void Gait::integrate(CharacterState& s, ControllerSet::Workspace& ws, double dt,
   s.step_time_s += dt;
   const double lean = s.trunk_target - s.trunk_pitch;
   s.trunk_pitch += std::clamp(lean, -kTrunkRate * dt, kTrunkRate * dt);
-  place_pelvis(s, advance_stance(s, ws, dt));
+  const double hip_y_before = s.hip.y;
+  s.legs[s.lead].angles.knee -= s.knee_bump;  // the knee's move goes on from its controller's value
+  s.knee_bump = 0.0;
+  const Vec2 ankle = advance_stance(s, ws, dt);
+  place_pelvis(s, ankle);
+  absorb_jolt(s, ankle, hip_y_before, dt);
   auto& trail = s.legs[1 - s.lead];
   if (trail.phase == LegPhase::kPreSwing) {
     trail.sole_pitch = advance_move(s.trail_rise, trail.sole_pitch, ws, dt);

@@ -124,6 +124,8 @@ void Gait::begin_stance_stage(CharacterState& s, int stage, double now) const no
     s.stance[kStanceKnee] = make_move(ControllerId::kKneeStance, leg.angles.knee, s.plan.trail.knee, now, key, kNaN);
   }
   for (auto& m : s.stance) m.stage = static_cast<std::uint8_t>(stage);
+  // The knee and the ankle turn back at their key poses: the hip's vertical velocity carries on.
+  if (stage > 0) begin_jolt(s, now, s.stance[kStanceKnee].key_time - now, true);
 }
 
 Vec2 Gait::advance_stance(CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept {
@@ -154,6 +156,8 @@ Vec2 Gait::advance_stance(CharacterState& s, ControllerSet::Workspace& ws, doubl
     leg.pivot_kind = Pivot::kBall;
     leg.sole_pitch = surface;
     under = terrain_->feature_index_at(leg.pivot.x);
+    // The ankle stops rolling down with the foot: the hip's vertical velocity carries on.
+    begin_jolt(s, s.step_time_s - dt, std::max(s.stance[kStanceKnee].key_time - s.step_time_s, 0.1 * step_period_), true);
   } else if (leg.pivot_kind == Pivot::kBall && s.stance_stage < 2 && pitch > surface) {
     leg.sole_pitch = surface;  // rolling down onto the ball from a toes-down landing stops flat
   } else {

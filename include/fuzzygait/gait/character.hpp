@@ -111,6 +111,12 @@ struct CharacterState {
   Move trail_rise;             // pre-swing: the trailing heel rises toward toe off
   Move trail_knee;             // pre-swing: the trailing knee flexes toward toe off (style toe_off_knee)
   double trail_knee_aim = 0.0; // its value now: the heel rises until the leg reaches with this knee
+  // The pelvis's vertical velocity carried through the stance's events (pelvis_height.cpp): the hip's
+  // vertical speed over the last step, m/s; the extra stance knee flexion this step, rad; the offset of the
+  // hip's height from where the stance leg's moves put it, (c0 + c1 u) (1 - u / window)^2 for u = step time
+  // - jolt_from in [0, window] (c1 NaN: measured on the next step).
+  double hip_vy = 0.0, knee_bump = 0.0;
+  double jolt_c0 = 0.0, jolt_c1 = 0.0, jolt_from = 0.0, jolt_window = 0.0;
 };
 static_assert(sizeof(CharacterState) < 1024, "a character's state stays a small plain struct");
 
@@ -212,6 +218,10 @@ class Gait {
   double resting_pitch_on(std::size_t feature, Vec2 ball, double surface) const noexcept;
   double ankle_for_hip_x(Vec2 ankle, double surface, double knee, double hip_x, double trunk) const noexcept;
   double paced_ankle(const CharacterState& s, Vec2 ankle) const noexcept;
+  // pelvis_height.cpp
+  void begin_jolt(CharacterState& s, double now, double window, bool carry) const noexcept;
+  void absorb_jolt(CharacterState& s, Vec2 ankle, double hip_y_before, double dt) const noexcept;
+  bool raise_hip_by_knee(CharacterState& s, Vec2 ankle, double offset) const noexcept;
   double hip_x_at_pitch(const CharacterState& s, double pitch) const noexcept;
   double heel_up_for_pace(const CharacterState& s, double surface) const noexcept;
   // swing.cpp

@@ -1,0 +1,83 @@
+// The pelvis's height carried smoothly through the stance's events. The pelvis is placed from the stance
+// leg, so wherever that leg's geometry changes its course at once (the new leg taking over at heel strike,
+// vaulting up over its heel while the pelvis was sinking off the old one; a stage of stance beginning; the
+// foot coming flat), the hip's vertical velocity would jump in one step (~0.4 m/s at heel strike: a bounce
+// every step). Instead the stance knee flexes (or extends) a little more than its move says, so that the
+// hip runs an offset o(u) = (c0 + c1 u) (1 - u / W)^2 above where the leg's moves put it: o(0) and o'(0)
+// carry the height and the velocity it had on, and by u = W (the stage's key time, or kJoltWindowS) the
+// offset and its slope are 0, the leg back on its controllers' pose. The extra knee flexion is solved from
+// the stance ankle to the hip (its x kept on the pace) and undone before the next step's knee move.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "fuzzygait/gait/character.hpp"
+
+namespace fuzzygait::gait {
+namespace {
+
+// How long a jolt takes to fade: short enough that the knee strays little from its controller (a few
+// degrees), long enough to spread the turn of the vertical velocity (~0.4 m/s at heel strike) over 50 ms.
+constexpr double kJoltWindowS = 0.05;
+
+double offset_at(const CharacterState& s, double t) {
+  const double u = t - s.jolt_from;
+  if (!(u < s.jolt_window)) return 0.0;
+  if (!(u > 0.0) || std::isnan(s.jolt_c1)) return s.jolt_c0;
+  const double fade = 1.0 - u / s.jolt_window;
+  return (s.jolt_c0 + s.jolt_c1 * u) * fade * fade;
+}
+
+}  // namespace
+
+// A new offset from `now`, taking over the one running: on the same stance leg its value carries on (`carry`);
+// a new stance leg starts from the hip where it is (its leg was placed under it). The slope is measured on
+// the next step, with the jump that step makes. Windows under a millisecond are not worth a knee's move.
+void Gait::begin_jolt(CharacterState& s, double now, double window, bool carry) const noexcept {
+  const double w = std::min(window, kJoltWindowS);
+  s.jolt_c0 = carry ? offset_at(s, now) : 0.0;
+  s.jolt_c1 = std::numeric_limits<double>::quiet_NaN();
+  s.jolt_from = now;
+  s.jolt_window = w > 1e-3 ? w : 0.0;
+}
+
+void Gait::absorb_jolt(CharacterState& s, Vec2 ankle, double hip_y_before, double dt) const noexcept {
+  if (!(dt > 0.0)) return;
+  const double t = s.step_time_s;
+  if (std::isnan(s.jolt_c1)) {
+    // The height's own slope this step, without the offset it had, against the velocity the hip had.
+    const double own = (s.hip.y - (hip_y_before - s.jolt_c0)) / dt;
+    s.jolt_c1 = s.jolt_window > 0.0 ? (s.hip_vy - own) + 2.0 * s.jolt_c0 / s.jolt_window : 0.0;
+  }
+  const double offset = offset_at(s, t);
+  // A leg that cannot take the offset (out of reach, at a limit) ends it: left to come and go from one step
+  // to the next, it would make the hip jump each time.
+  if (offset != 0.0 && !raise_hip_by_knee(s, ankle, offset)) s.jolt_window = 0.0;
+  s.hip_vy = (s.hip.y - hip_y_before) / dt;
+}
+
+// The stance knee and ankle that put the hip `offset` higher at the same x, from the stance ankle: the two-link
+// solution (the knee forward). Out of reach, or past the knee's or the ankle's limits, the leg stays as it is
+// (false).
+bool Gait::raise_hip_by_knee(CharacterState& s, Vec2 ankle, double offset) const noexcept {
+  auto& leg = s.legs[s.lead];
+  const Vec2 hip{s.hip.x, s.hip.y + offset};
+  const Vec2 down = ankle - hip;
+  const double a = body_.shank_m, b = body_.thigh_m;
+  const double cosine = (dot(down, down) - a * a - b * b) / (2.0 * a * b);
+  if (!(std::abs(cosine) <= 1.0)) return false;
+  const double knee = std::acos(cosine);
+  const SinCos k = sincos(knee);
+  const double t_shank = body::angle_of_direction(down) - std::atan2(b * k.sin, a + b * k.cos);
+  const double ankle_angle = leg.sole_pitch - t_shank;
+  if (knee < limits_.min.knee || knee > limits_.max.knee || ankle_angle < limits_.min.ankle ||
+      ankle_angle > limits_.max.ankle)
+    return false;
+  s.knee_bump = knee - leg.angles.knee;
+  leg.angles.knee = knee;
+  leg.angles.ankle = ankle_angle;
+  place_pelvis(s, ankle);
+  return true;
+}
+
+}  // namespace fuzzygait::gait

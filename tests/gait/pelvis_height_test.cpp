@@ -1,0 +1,67 @@
+// The pelvis's height goes on smoothly through the stance's events (src/gait/pelvis_height.cpp): the hip's
+// vertical velocity, from one internal step to the next, changes by little (its acceleration stays
+// bounded), instead of jumping at every heel strike as the stance passes to the new leg and at the
+// stance's key poses. Before, in one step of 1/480 s: 0.35-0.57 m/s on level ground, 0.67 on a slope up,
+// 1.6 on stairs up and 7.7 on stairs down (a forefoot settling flat dropped the hip 1.6 cm at once).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "walk_support.hpp"
+
+namespace fuzzygait::gait::testing {
+namespace {
+
+struct HeightCase {
+  const char* controllers;
+  const char* terrain;
+  double height_m;
+  // m/s per step of 1/480 s (0.1: ~50 m/s^2). On stairs a landing resolved inside a step joins two legs'
+  // courses in that step, and the forefoot settling on a tread turns the course by up to 0.29 m/s there.
+  double limit = 0.15;
+};
+
+// The largest change of the hip's vertical velocity between consecutive internal steps after the first
+// second (the start from standing), m/s, with the time it happens.
+std::pair<double, double> largest_velocity_change(const HeightCase& p) {
+  auto terrain = world::Terrain::build(world::parse_terrain_spec(p.terrain).value());
+  EXPECT_TRUE(terrain.ok());
+  WalkSettings settings;
+  settings.body = body::from_height(p.height_m);
+  auto gait = Gait::build(settings, terrain.value(), builtin_set(p.controllers));
+  EXPECT_TRUE(gait.ok()) << to_string(gait.errors());
+  auto ws = gait->controllers().make_workspace();
+  auto state = gait->start({});
+  double y = state.hip.y, vy = 0.0, t = 0.0;
+  std::pair<double, double> largest{0.0, 0.0};
+  while (state.steps < 12 && state.time_s < 20.0) {
+    gait->step(state, ws);
+    const double v = (state.hip.y - y) / (state.time_s - t);
+    if (state.time_s > 1.0) largest = std::max(largest, std::pair<double, double>{std::abs(v - vy), state.time_s});
+    y = state.hip.y, vy = v, t = state.time_s;
+  }
+  return largest;
+}
+
+class PelvisHeight : public ::testing::TestWithParam<HeightCase> {};
+
+TEST_P(PelvisHeight, VerticalVelocityHasNoJumps) {
+  const HeightCase& p = GetParam();
+  const auto [change, at] = largest_velocity_change(p);
+  std::printf("%s, %s, %.2f m: largest change of the hip's vertical velocity in one step %.3f m/s (at %.3f s)\n",
+              p.controllers, p.terrain, p.height_m, change, at);
+  EXPECT_LE(change, p.limit);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    PresetsBodiesTerrains, PelvisHeight,
+    ::testing::Values(HeightCase{"default", "flat", 1.75}, HeightCase{"default", "flat", 1.5},
+                      HeightCase{"default", "flat", 1.95}, HeightCase{"light", "flat", 1.75},
+                      HeightCase{"heavy", "flat", 1.75}, HeightCase{"default", "slope:8", 1.75},
+                      HeightCase{"default", "slope:-8", 1.75}, HeightCase{"default", "stairs:0.17:0.28:8", 1.75, 0.35},
+                      HeightCase{"default", "stairs:-0.17:0.28:8", 1.75, 0.35}));
+
+}  // namespace
+}  // namespace fuzzygait::gait::testing
