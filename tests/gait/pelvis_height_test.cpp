@@ -26,12 +26,9 @@ struct HeightCase {
 // The largest change of the hip's vertical velocity between consecutive internal steps after the first
 // second (the start from standing), m/s, with the time it happens.
 std::pair<double, double> largest_velocity_change(const HeightCase& p) {
-  auto terrain = world::Terrain::build(world::parse_terrain_spec(p.terrain).value());
-  EXPECT_TRUE(terrain.ok());
-  WalkSettings settings;
-  settings.body = body::from_height(p.height_m);
-  auto gait = Gait::build(settings, terrain.value(), builtin_set(p.controllers));
-  EXPECT_TRUE(gait.ok()) << to_string(gait.errors());
+  const auto walk = stepped_walk(p.controllers, p.terrain, p.height_m);
+  if (!walk.gait) return {1e9, 0.0};
+  const Gait* gait = &*walk.gait;
   auto ws = gait->controllers().make_workspace();
   auto state = gait->start({});
   double y = state.hip.y, vy = 0.0, t = 0.0;

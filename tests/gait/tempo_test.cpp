@@ -22,13 +22,9 @@ struct TempoCase {
 
 // Steps per minute from the median time between landings after the first two steps (the start).
 double measured_cadence(const TempoCase& p) {
-  auto terrain = world::Terrain::build(world::parse_terrain_spec(p.terrain).value());
-  EXPECT_TRUE(terrain.ok());
-  WalkSettings settings;
-  settings.body = body::from_height(p.height_m);
-  settings.tempo_steps_per_min = p.tempo;
-  auto gait = Gait::build(settings, terrain.value(), builtin_set(p.controllers));
-  EXPECT_TRUE(gait.ok()) << to_string(gait.errors());
+  const auto walk = stepped_walk(p.controllers, p.terrain, p.height_m, p.tempo);
+  if (!walk.gait) return 0.0;
+  const Gait* gait = &*walk.gait;
   auto ws = gait->controllers().make_workspace();
   auto state = gait->start({});
   std::vector<double> landings;

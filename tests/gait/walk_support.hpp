@@ -7,6 +7,8 @@
 #include <fstream>
 #include <functional>
 #include <iterator>
+#include <memory>
+#include <optional>
 #include <string>
 #include <unistd.h>
 
@@ -55,6 +57,28 @@ inline const ControllerSet& builtin_set(const std::string& name) {
   const auto& set = name == "light" ? light_set : name == "heavy" ? heavy_set : default_set;
   EXPECT_TRUE(set.ok()) << to_string(set.errors());
   return set.value();
+}
+
+// A gait of a shipped set on a terrain spec, for tests that step it themselves (the terrain, held here, outlives
+// the gait that points to it). tempo 0: the style's.
+struct SteppedWalk {
+  std::unique_ptr<world::Terrain> terrain;
+  std::optional<Gait> gait;
+};
+
+inline SteppedWalk stepped_walk(const std::string& controllers, const std::string& terrain_spec, double height_m,
+                                double tempo = 0.0) {
+  SteppedWalk walk;
+  auto terrain = world::Terrain::build(world::parse_terrain_spec(terrain_spec).value());
+  EXPECT_TRUE(terrain.ok()) << to_string(terrain.errors());
+  walk.terrain = std::make_unique<world::Terrain>(std::move(terrain).value());
+  WalkSettings settings;
+  settings.body = body::from_height(height_m);
+  settings.tempo_steps_per_min = tempo;
+  auto gait = Gait::build(settings, *walk.terrain, builtin_set(controllers));
+  EXPECT_TRUE(gait.ok()) << to_string(gait.errors());
+  if (gait.ok()) walk.gait.emplace(std::move(gait).value());
+  return walk;
 }
 
 inline JudgedWalk run_and_judge(const WalkCase& c) {
