@@ -56,21 +56,14 @@ void Gait::absorb_jolt(CharacterState& s, Vec2 ankle, double hip_y_before, doubl
   s.hip_vy = (s.hip.y - hip_y_before) / dt;
 }
 
-// The stance knee and ankle that put the hip `offset` higher at the same x, from the stance ankle: the two-link
-// solution (the knee forward). Out of reach, or past the knee's or the ankle's limits, the leg stays as it is
-// (false).
+// The stance knee and ankle that put the hip `offset` higher at the same x, from the stance ankle: the leg's
+// IK (the knee forward). Out of reach, or past the knee's or the ankle's limits, the leg stays as it is (false).
 bool Gait::raise_hip_by_knee(CharacterState& s, Vec2 ankle, double offset) const noexcept {
   auto& leg = s.legs[s.lead];
   const Vec2 hip{s.hip.x, s.hip.y + offset};
-  const Vec2 down = ankle - hip;
-  const double a = body_.shank_m, b = body_.thigh_m;
-  const double cosine = (dot(down, down) - a * a - b * b) / (2.0 * a * b);
-  if (!(std::abs(cosine) <= 1.0)) return false;
-  const double knee = std::acos(cosine);
-  const SinCos k = sincos(knee);
-  const double t_shank = body::angle_of_direction(down) - std::atan2(b * k.sin, a + b * k.cos);
-  const double ankle_angle = leg.sole_pitch - t_shank;
-  if (knee < limits_.min.knee || knee > limits_.max.knee || ankle_angle < limits_.min.ankle ||
+  const auto ik = body::solve_leg_ik(body_, hip, s.trunk_pitch, ankle, leg.sole_pitch);
+  const double knee = ik.angles.knee, ankle_angle = ik.angles.ankle;
+  if (!ik.reachable || knee < limits_.min.knee || knee > limits_.max.knee || ankle_angle < limits_.min.ankle ||
       ankle_angle > limits_.max.ankle)
     return false;
   s.knee_bump = knee - leg.angles.knee;

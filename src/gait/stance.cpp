@@ -72,6 +72,12 @@ ShankRoot shank_root(const body::SegmentLengths& body, double ankle_x, double kn
   return root;
 }
 
+// The hip's x over a stance ankle at `ankle_x` with the shank at t_shank from the vertical and the knee flexed
+// by `knee` (place_pelvis's geometry, along x).
+double hip_x_over_ankle(const body::SegmentLengths& body, double ankle_x, double t_shank, double knee) {
+  return ankle_x - body.shank_m * std::sin(t_shank) - body.thigh_m * std::sin(t_shank + knee);
+}
+
 }  // namespace
 
 // The stance ankle angle (foot flat at `surface`, ankle joint at `ankle`) that puts the hip at hip_x with
@@ -80,9 +86,7 @@ ShankRoot shank_root(const body::SegmentLengths& body, double ankle_x, double kn
 // midpoints, the same answer, a third of the sines.
 double Gait::ankle_for_hip_x(Vec2 ankle, double surface, double knee, double hip_x, double trunk) const noexcept {
   (void)trunk;
-  auto hip_x_at = [&](double t_shank) {
-    return ankle.x - body_.shank_m * std::sin(t_shank) - body_.thigh_m * std::sin(t_shank + knee);
-  };
+  auto hip_x_at = [&](double t_shank) { return hip_x_over_ankle(body_, ankle.x, t_shank, knee); };
   // t_shank from the vertical, forward positive: the knee ahead of the ankle has a negative angle.
   double lo = degrees_to_radians(-75.0), hi = degrees_to_radians(75.0) - knee;
   const ShankRoot root = shank_root(body_, ankle.x, knee, hip_x, lo, hi);
@@ -198,7 +202,7 @@ double Gait::hip_x_at_pitch(const CharacterState& s, double pitch) const noexcep
   const auto& leg = s.legs[s.lead];
   const Vec2 ankle = body::ankle_from_ball(body_, leg.pivot, pitch);
   const double t_shank = pitch - limits_.max.ankle;
-  return ankle.x - body_.shank_m * std::sin(t_shank) - body_.thigh_m * std::sin(t_shank + leg.angles.knee);
+  return hip_x_over_ankle(body_, ankle.x, t_shank, leg.angles.knee);
 }
 
 // The sole pitch, between the current one and the style's highest heel rise, that puts the hip at the pace
