@@ -179,4 +179,28 @@ LegIkSolution solve_leg_ik(const SegmentLengths& s, Vec2 hip, double trunk_pitch
   return solution;
 }
 
+Vec2 shank_direction(const SegmentLengths& s, Vec2 hip, double trunk_pitch_rad, Vec2 ankle_target) {
+  const Vec2 to_target = ankle_target - hip;
+  const double reach = to_target.length();
+  const double shortest = std::abs(s.thigh_m - s.shank_m);
+  if (!(reach <= s.thigh_m + s.shank_m) || reach < shortest || reach <= 0.0) {
+    const auto ik = solve_leg_ik(s, hip, trunk_pitch_rad, ankle_target, 0.0);
+    return direction_at(shank_angle(trunk_pitch_rad, ik.angles));
+  }
+  // The same triangle as solve_leg_ik's: the thigh turns forward of the hip-ankle line by the hip's angle
+  // (cosine c_hip), the shank back from the thigh by pi less the knee's inner angle (cosine c_knee).
+  const auto cosine = [](double a, double b, double c) { return std::clamp((a * a + b * b - c * c) / (2.0 * a * b), -1.0, 1.0); };
+  const double c_hip = cosine(s.thigh_m, reach, s.shank_m), c_knee = cosine(s.thigh_m, s.shank_m, reach);
+  const double s_hip = std::sqrt(std::max(0.0, 1.0 - c_hip * c_hip));
+  const double s_knee = std::sqrt(std::max(0.0, 1.0 - c_knee * c_knee));
+  // An angle t from the downward vertical has direction (sin t, -cos t).
+  const double sin_target = to_target.x / reach, cos_target = -to_target.y / reach;
+  const double sin_thigh = sin_target * c_hip + cos_target * s_hip;
+  const double cos_thigh = cos_target * c_hip - sin_target * s_hip;
+  // t_shank = t_thigh - (pi - knee inner angle): sin and cos of t_thigh + inner angle, negated.
+  const double sin_shank = -(sin_thigh * c_knee + cos_thigh * s_knee);
+  const double cos_shank = -(cos_thigh * c_knee - sin_thigh * s_knee);
+  return {sin_shank, -cos_shank};
+}
+
 }  // namespace fuzzygait::body

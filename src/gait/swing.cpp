@@ -43,7 +43,7 @@ Vec2 Gait::swing_path(const CharacterState& s, double p) const noexcept {
 struct Gait::PathSample {
   Vec2 base;           // swing_path at p: the ankle before the lift
   Vec2 hip;            // the hip expected then
-  double ankle_angle;  // on its way from toe off to neutral and on to contact
+  SinCos ankle;        // the ankle's angle, on its way from toe off to neutral and on to contact
   double share;        // lift_share(p)
 };
 
@@ -59,7 +59,7 @@ double Gait::lift_for_clearance(const CharacterState& s) const noexcept {
     if (p > 0.97) break;
     const double ankle_angle = p < 0.6 ? s.swing_value[kSwingAnkle] * (1.0 - p / 0.6)
                                        : s.plan.lead.ankle * (p - 0.6) / 0.4;
-    samples[count++] = {swing_path(s, p), lerp(s.hip, s.plan.hip, p), ankle_angle, lift_share(p)};
+    samples[count++] = {swing_path(s, p), lerp(s.hip, s.plan.hip, p), sincos(ankle_angle), lift_share(p)};
   }
   double lift = 0.0;
   for (int pass = 0; pass < 2; ++pass) {
@@ -75,9 +75,11 @@ double Gait::lift_for_clearance(const CharacterState& s) const noexcept {
 double Gait::lift_needed_at(const CharacterState& s, const PathSample& sample, double lift) const noexcept {
   Vec2 ankle = sample.base;
   ankle.y += lift * sample.share;
-  const auto ik = body::solve_leg_ik(body_, sample.hip, s.trunk_pitch, ankle, 0.0, 0.0);
-  const double pitch = body::shank_angle(s.trunk_pitch, ik.angles) + sample.ankle_angle;
-  const SinCos v = sincos(pitch);  // inline, within 2 ulp of std::sin and std::cos: 46 samples a swing
+  // The sole's pitch is the shank's angle plus the ankle's: the shank's direction (sin t, -cos t) turned
+  // by the ankle, without an angle (46 samples a swing).
+  const Vec2 shank = body::shank_direction(body_, sample.hip, s.trunk_pitch, ankle);
+  const double sin_t = shank.x, cos_t = -shank.y;
+  const SinCos v{sin_t * sample.ankle.cos + cos_t * sample.ankle.sin, cos_t * sample.ankle.cos - sin_t * sample.ankle.sin};
   const Vec2 d{v.cos, v.sin}, n{-v.sin, v.cos};
   const Vec2 sole = n * (-body_.ankle_height_m);
   const std::array<Vec2, 3> points{sole - d * body_.heel_back_m, sole + d * body_.ball_forward_m,

@@ -147,5 +147,35 @@ TEST(InverseKinematics, OddProportionsRoundTripToo) {
   }
 }
 
+// shank_direction is the direction of solve_leg_ik's shank angle, to rounding, wherever the target lies:
+// within reach (its own formula), out of reach, nearer than |thigh - shank|, on the hip.
+TEST(InverseKinematics, ShankDirectionIsTheSolvedShanksDirection) {
+  for (double height : {0.5, 1.75, 3.0}) {
+    SegmentLengths s = from_height(height);
+    for (double shank_scale : {1.0, 1.3, 0.7}) {
+      s.shank_m = from_height(height).shank_m * shank_scale;
+      std::mt19937 rng(static_cast<unsigned>(height * 100 + shank_scale * 10));
+      const double leg = s.thigh_m + s.shank_m;
+      std::uniform_real_distribution<double> along(-1.2 * leg, 1.2 * leg), pitch_angle(-0.4, 0.6);
+      const Vec2 hip{0.4, 1.1};
+      int within = 0;
+      for (int i = 0; i < 2000; ++i) {
+        const double pitch = pitch_angle(rng);
+        const Vec2 target = i == 0 ? hip : Vec2{hip.x + along(rng), hip.y + along(rng)};
+        const auto ik = solve_leg_ik(s, hip, pitch, target, 0.0);
+        within += ik.reachable ? 1 : 0;
+        const Vec2 expected = direction_at(shank_angle(pitch, ik.angles));
+        const Vec2 got = shank_direction(s, hip, pitch, target);
+        // Near a straight knee both lose digits to the cosine's rounding (acos and sqrt alike).
+        const double tolerance = ik.angles.knee > 1e-3 ? 1e-12 : 1e-7;
+        ASSERT_NEAR(got.x, expected.x, tolerance) << "target " << target.x << ", " << target.y;
+        ASSERT_NEAR(got.y, expected.y, tolerance) << "target " << target.x << ", " << target.y;
+        ASSERT_NEAR(got.length(), 1.0, 1e-12);
+      }
+      EXPECT_GT(within, 200);  // the formula's own branch is exercised, not only the fallback
+    }
+  }
+}
+
 }  // namespace
 }  // namespace fuzzygait::body

@@ -87,4 +87,11 @@ struct LegIkSolution {
 LegIkSolution solve_leg_ik(const SegmentLengths& segments, Vec2 hip, double trunk_pitch_rad,
                            Vec2 ankle_target, double sole_pitch_rad, double ball_extension_rad = 0.0);
 
+// The shank's unit direction (knee to ankle) in the pose solve_leg_ik finds for `ankle_target`: what a
+// question about the foot's pitch needs, without the angles. Within the leg's reach it comes from the
+// triangle's cosines and square roots alone (solve_leg_ik spends an atan2 and two acos on it, and turning
+// the angle back into a direction a sincos): the gait asks this of every sample on a swing's way. Out of
+// reach, folded or on the hip, it is solve_leg_ik's pose turned into a direction.
+Vec2 shank_direction(const SegmentLengths& segments, Vec2 hip, double trunk_pitch_rad, Vec2 ankle_target);
+
 }  // namespace fuzzygait::body
