@@ -109,5 +109,66 @@ std::vector<KneeCase> knee_cases() {
 
 INSTANTIATE_TEST_SUITE_P(Presets, SwingKnee, ::testing::ValuesIn(knee_cases()));
 
+// How fast the knee folds in early swing, seen at 60 frames/s. The shipped knee_lift rushed the lift in
+// at once and then crept into its peak ("start fast, end stay"): the knee snapped by 13 deg in the frame
+// after toe off, then stood still (0.7 deg a frame) before it went on to its peak; its fastest fold was
+// 860-1040 deg/s on level ground, 1470-1860 deg/s up an 8 deg slope (Winter: about 390 deg/s at toe off).
+// Now the lift starts slow and eases into the peak slowly: 630-760 and 890-1050 deg/s.
+double fastest_early_fold_deg_per_s(const motion::Clip& clip) {
+  double fastest = 0.0;
+  for (std::size_t side = 0; side < 2; ++side) {
+    const auto knee = [&](std::size_t f) { return clip.frames[f].legs[side].knee_deg; };
+    for (std::size_t f = 1; f < clip.frames.size(); ++f) {
+      if (!(clip.frames[f - 1].legs[side].contact && !clip.frames[f].legs[side].contact)) continue;
+      std::size_t landing = f;
+      while (landing < clip.frames.size() && !clip.frames[landing].legs[side].contact) ++landing;
+      if (landing == clip.frames.size()) continue;
+      std::size_t at_peak = f;
+      for (std::size_t g = f; g < landing; ++g) at_peak = knee(g) > knee(at_peak) ? g : at_peak;
+      for (std::size_t g = f; g <= at_peak; ++g) {
+        const double dt = clip.frames[g].time_s - clip.frames[g - 1].time_s;
+        fastest = std::max(fastest, (knee(g) - knee(g - 1)) / dt);
+      }
+    }
+  }
+  return fastest;
+}
+
+struct FoldCase {
+  double height_m;
+  const char* terrain;
+  double limit_deg_per_s;
+};
+
+class EarlySwing : public ::testing::TestWithParam<FoldCase> {};
+
+TEST_P(EarlySwing, TheKneeFoldsWithoutASnapAtToeOff) {
+  const FoldCase& k = GetParam();
+  auto terrain = world::Terrain::build(spec(k.terrain));
+  ASSERT_TRUE(terrain.ok());
+  WalkSettings settings;
+  settings.body = body::from_height(k.height_m);
+  auto gait = Gait::build(settings, *terrain, builtin_set("default"));
+  ASSERT_TRUE(gait.ok()) << to_string(gait.errors());
+  const auto walk = simulate_walk(*gait, {12, 60.0, {}});
+  ASSERT_EQ(walk.steps_taken, 12);
+  const double fastest = fastest_early_fold_deg_per_s(walk.clip);
+  std::printf("default, %.2f m, %s: fastest knee fold toe off to peak %.0f deg/s\n", k.height_m, k.terrain, fastest);
+  EXPECT_GT(fastest, 200.0);  // it does fold
+  EXPECT_LE(fastest, k.limit_deg_per_s);
+}
+
+std::vector<FoldCase> fold_cases() {
+  std::vector<FoldCase> cases;
+  for (double height : {1.50, 1.75, 1.95}) {
+    cases.push_back({height, "flat", 800.0});
+    cases.push_back({height, "slope:-8", 800.0});
+    cases.push_back({height, "slope:8", 1100.0});  // uphill the knee folds further: the ground rises ahead
+  }
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(DefaultSet, EarlySwing, ::testing::ValuesIn(fold_cases()));
+
 }  // namespace
 }  // namespace fuzzygait::gait::testing
