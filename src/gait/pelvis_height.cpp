@@ -50,26 +50,44 @@ void Gait::absorb_jolt(CharacterState& s, Vec2 ankle, double hip_y_before, doubl
     s.jolt_c1 = s.jolt_window > 0.0 ? (s.hip_vy - own) + 2.0 * s.jolt_c0 / s.jolt_window : 0.0;
   }
   const double offset = offset_at(s, t);
-  // A leg that cannot take the offset (out of reach, at a limit) ends it: left to come and go from one step
-  // to the next, it would make the hip jump each time.
-  if (offset != 0.0 && !raise_hip_by_knee(s, ankle, offset)) s.jolt_window = 0.0;
+  if (offset != 0.0 && !raise_hip_by_knee(s, ankle, offset)) {
+    // The leg cannot take the whole offset (out of reach, at a limit): it takes the most it can, found by
+    // bisection, so that the hip comes off the offset along the limit as it nears (dropped at once, the offset
+    // made the hip jump, 0.6 mm within 1/480 s with the ankle at its limit going down stairs). A leg that
+    // can take none of it ends it: left to come and go from one step to the next, it would make the hip jump.
+    double fits = 0.0, fails = 1.0;
+    for (int i = 0; i < 10; ++i) {
+      const double mid = 0.5 * (fits + fails);
+      (hip_raise_fits(s, ankle, mid * offset, nullptr) ? fits : fails) = mid;
+    }
+    if (!(fits > 0.0 && raise_hip_by_knee(s, ankle, fits * offset))) s.jolt_window = 0.0;
+  }
   s.hip_vy = (s.hip.y - hip_y_before) / dt;
 }
 
 // The stance knee and ankle that put the hip `offset` higher at the same x, from the stance ankle: the leg's
 // IK (the knee forward). Out of reach, or past the knee's or the ankle's limits, the leg stays as it is (false).
 bool Gait::raise_hip_by_knee(CharacterState& s, Vec2 ankle, double offset) const noexcept {
+  body::LegAngles solved;
+  if (!hip_raise_fits(s, ankle, offset, &solved)) return false;
   auto& leg = s.legs[s.lead];
+  s.knee_bump = solved.knee - leg.angles.knee;
+  leg.angles.knee = solved.knee;
+  leg.angles.ankle = solved.ankle;
+  place_pelvis(s, ankle);
+  return true;
+}
+
+// Whether the stance leg reaches a hip `offset` higher within its knee's and ankle's limits (its angles then
+// in `solved`, when given).
+bool Gait::hip_raise_fits(const CharacterState& s, Vec2 ankle, double offset, body::LegAngles* solved) const noexcept {
   const Vec2 hip{s.hip.x, s.hip.y + offset};
-  const auto ik = body::solve_leg_ik(body_, hip, s.trunk_pitch, ankle, leg.sole_pitch);
+  const auto ik = body::solve_leg_ik(body_, hip, s.trunk_pitch, ankle, s.legs[s.lead].sole_pitch);
   const double knee = ik.angles.knee, ankle_angle = ik.angles.ankle;
   if (!ik.reachable || knee < limits_.min.knee || knee > limits_.max.knee || ankle_angle < limits_.min.ankle ||
       ankle_angle > limits_.max.ankle)
     return false;
-  s.knee_bump = knee - leg.angles.knee;
-  leg.angles.knee = knee;
-  leg.angles.ankle = ankle_angle;
-  place_pelvis(s, ankle);
+  if (solved) *solved = ik.angles;
   return true;
 }
 

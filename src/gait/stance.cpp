@@ -181,7 +181,9 @@ Vec2 Gait::advance_stance(CharacterState& s, ControllerSet::Workspace& ws, doubl
   }
   // Toes stay flat on the ground while the heel is up.
   leg.angles.ball = leg.pivot_kind == Pivot::kBall ? std::max(0.0, surface - leg.sole_pitch) : leg.angles.ball;
-  s.pace_x = s.step_time_s > s.pace.key_time ? s.pace_x + s.pace_speed * dt : advance_move(s.pace, s.pace_x, ws, dt);
+  s.pace_x = s.step_time_s > s.pace.key_time ? s.pace_x + s.pace_speed * dt
+             : s.steps == 0                    ? initiation_pace_x(s, ws, dt)
+                                               : advance_move(s.pace, s.pace_x, ws, dt);
   Vec2 ankle = stance_ankle(leg);
   leg.angles.ankle = paced_ankle(s, ankle);
   if (leg.pivot_kind == Pivot::kBall && leg.angles.ankle >= limits_.max.ankle && hip_x_at_pitch(s, leg.sole_pitch) < s.pace_x) {
@@ -194,6 +196,22 @@ Vec2 Gait::advance_stance(CharacterState& s, ControllerSet::Workspace& ws, doubl
     ankle = stance_ankle(leg);
   }
   return ankle;
+}
+
+// Gait initiation: standing, the pelvis is at rest, and over the first step it gathers speed up to the walk's
+// pace (a step length a period) at the first landing, on the same way by the same time. Its velocity, as a
+// share of the step's mean, is V(u) = a u + b u^2 over the step's share u: V(0) = 0, V(1) = r, integral 1
+// (a = 6 - 2r, b = 3r - 6; r kept in [1, 3], where V stays positive). Under the stance ankle's controller
+// it would start at the step's mean at once (0.7 m/s in the default walk) and jump to the walk's pace at
+// the landing (1.2 m/s).
+double Gait::initiation_pace_x(const CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept {
+  const double way = s.pace.to - s.pace.from;
+  if (!(way > 0.0 && s.pace_speed > 0.0)) return advance_move(s.pace, s.pace_x, ws, dt);
+  const double duration = way / s.pace_speed;  // plan_step's: from the plan to the landing
+  const double u = std::clamp(1.0 - (s.pace.key_time - s.step_time_s) / duration, 0.0, 1.0);
+  const double r = std::clamp(step_length_ / step_period_ / s.pace_speed, 1.0, 3.0);
+  const double a = 6.0 - 2.0 * r, b = 3.0 * r - 6.0;
+  return s.pace.from + way * u * u * (0.5 * a + b * u / 3.0);
 }
 
 // The hip's x with the stance foot on its ball at sole pitch `pitch`, the ankle at its dorsiflexion limit and

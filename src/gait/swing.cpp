@@ -289,8 +289,12 @@ void Gait::guard_clearance(CharacterState& s, double dt, SwingFoot& foot) const 
   const double deficit = std::max(wanted > 0.0 ? (wanted - clearance) / wanted : 0.0,
                                   (forefoot_wanted - forefoot) / forefoot_wanted);
   if (deficit <= 0.0) return;
-  constexpr double kLiftRate = 1.5;  // m/s at the full deficit
-  s.swing_value[kSwingLift] += kLiftRate * dt * std::min(1.0, deficit);
+  // m/s at the full deficit; faster before a riser ahead, which the foot must be over by the time it gets
+  // there (a long step over short treads: the toes passed a nosing 4.9 mm over it at 1.5 m/s).
+  constexpr double kLiftRate = 1.5, kRiserLiftRate = 2.0;
+  const double under = std::min({foot.points.heel.y - foot.ground[0], forefoot});
+  const double rate = clearance < under - 1e-9 ? kRiserLiftRate : kLiftRate;
+  s.swing_value[kSwingLift] += rate * dt * std::min(1.0, deficit);
   foot = place_swing_leg(s);
 }
 

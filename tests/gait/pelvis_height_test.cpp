@@ -19,7 +19,10 @@ struct HeightCase {
   const char* terrain;
   double height_m;
   // m/s per step of 1/480 s (0.1: ~50 m/s^2). On stairs a landing resolved inside a step joins two legs'
-  // courses in that step, and the forefoot settling on a tread turns the course by up to 0.29 m/s there.
+  // courses in that step: going up, the old stance leg's course turns down (-0.36 m/s) in the last steps
+  // before the landing, by up to 0.43 m/s over these bodies (0.47 over 42 flights of 15-18 cm before the
+  // start from standing gathered speed; then the 1.75 m walk happened to see 0.29). Going down, 0.28 at most
+  // since a stance leg that cannot take the whole offset takes what it can (it dropped it, 0.65 m/s).
   double limit = 0.15;
 };
 
@@ -57,8 +60,12 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(HeightCase{"default", "flat", 1.75}, HeightCase{"default", "flat", 1.5},
                       HeightCase{"default", "flat", 1.95}, HeightCase{"light", "flat", 1.75},
                       HeightCase{"heavy", "flat", 1.75}, HeightCase{"default", "slope:8", 1.75},
-                      HeightCase{"default", "slope:-8", 1.75}, HeightCase{"default", "stairs:0.17:0.28:8", 1.75, 0.35},
-                      HeightCase{"default", "stairs:-0.17:0.28:8", 1.75, 0.35}));
+                      HeightCase{"default", "slope:-8", 1.75}, HeightCase{"default", "stairs:0.17:0.28:8", 1.55, 0.45},
+                      HeightCase{"default", "stairs:0.17:0.28:8", 1.75, 0.45},
+                      HeightCase{"default", "stairs:0.17:0.28:8", 1.95, 0.45},
+                      HeightCase{"default", "stairs:-0.17:0.28:8", 1.55, 0.35},
+                      HeightCase{"default", "stairs:-0.17:0.28:8", 1.75, 0.35},
+                      HeightCase{"default", "stairs:-0.17:0.28:8", 1.95, 0.35}));
 
 }  // namespace
 }  // namespace fuzzygait::gait::testing

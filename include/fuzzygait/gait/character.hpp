@@ -218,10 +218,12 @@ class Gait {
   double resting_pitch_on(std::size_t feature, Vec2 ball, double surface) const noexcept;
   double ankle_for_hip_x(Vec2 ankle, double surface, double knee, double hip_x, double trunk) const noexcept;
   double paced_ankle(const CharacterState& s, Vec2 ankle) const noexcept;
+  double initiation_pace_x(const CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept;
   // pelvis_height.cpp
   void begin_jolt(CharacterState& s, double now, double window, bool carry) const noexcept;
   void absorb_jolt(CharacterState& s, Vec2 ankle, double hip_y_before, double dt) const noexcept;
   bool raise_hip_by_knee(CharacterState& s, Vec2 ankle, double offset) const noexcept;
+  bool hip_raise_fits(const CharacterState& s, Vec2 ankle, double offset, body::LegAngles* solved) const noexcept;
   double hip_x_at_pitch(const CharacterState& s, double pitch) const noexcept;
   double heel_up_for_pace(const CharacterState& s, double surface) const noexcept;
   // swing.cpp
