@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "walk_support.hpp"
 
@@ -66,6 +67,61 @@ INSTANTIATE_TEST_SUITE_P(
                       HeightCase{"default", "stairs:-0.17:0.28:8", 1.55, 0.35},
                       HeightCase{"default", "stairs:-0.17:0.28:8", 1.75, 0.35},
                       HeightCase{"default", "stairs:-0.17:0.28:8", 1.95, 0.35}));
+
+// The hip is highest at mid-stance and falls from there to the next landing (Winter: it moves up and down
+// twice a stride, highest at mid-stance), instead of dipping and rising again as the heel leaves the ground:
+// the default heel_rise began at its full rate (5.3 mm down and up again in every step); it now starts slow,
+// a little earlier (heel_rise_share 0.5), and slows the fall. The largest rise after a fall from the step's
+// peak, per step from landing to landing after the first second, of the hip's height over the ground, mm. On
+// level ground only: on a slope the stance leg's push lifts the hip over the ground late in the step.
+double largest_rebound_mm(const char* terrain_spec, double height_m) {
+  const auto walk = stepped_walk("default", terrain_spec, height_m);
+  if (!walk.gait) return 1e9;
+  const Gait* gait = &*walk.gait;
+  auto ws = gait->controllers().make_workspace();
+  auto state = gait->start({});
+  std::vector<double> step_heights;
+  double largest = 0.0;
+  const auto judge = [&] {
+    if (step_heights.size() < 4) return;
+    const auto half = step_heights.begin() + static_cast<std::ptrdiff_t>(step_heights.size() / 2);
+    auto at = std::max_element(step_heights.begin(), half);
+    double lowest = *at;
+    for (; at != step_heights.end(); ++at) {
+      lowest = std::min(lowest, *at);
+      largest = std::max(largest, *at - lowest);
+    }
+  };
+  auto steps = state.steps;
+  while (state.steps < 12 && state.time_s < 20.0) {
+    gait->step(state, ws);
+    if (state.steps != steps) {
+      if (state.time_s > 1.0) judge();
+      step_heights.clear();
+      steps = state.steps;
+    }
+    step_heights.push_back(state.hip.y - walk.terrain->height_at(state.hip.x));  // over the ground: slopes too
+  }
+  return 1000.0 * largest;
+}
+
+struct PeakCase {
+  const char* terrain;
+  double height_m;
+};
+
+class PelvisPeak : public ::testing::TestWithParam<PeakCase> {};
+
+TEST_P(PelvisPeak, HighestAtMidStanceThenFallsToTheLanding) {
+  const PeakCase& p = GetParam();
+  const double rebound = largest_rebound_mm(p.terrain, p.height_m);
+  std::printf("default, %s, %.2f m: largest rise after the hip's fall from its peak in a step %.2f mm\n", p.terrain,
+              p.height_m, rebound);
+  EXPECT_LE(rebound, 1.5);
+}
+
+INSTANTIATE_TEST_SUITE_P(DefaultSet, PelvisPeak,
+                         ::testing::Values(PeakCase{"flat", 1.5}, PeakCase{"flat", 1.75}, PeakCase{"flat", 1.95}));
 
 }  // namespace
 }  // namespace fuzzygait::gait::testing
