@@ -78,15 +78,22 @@ struct KneeCase {
 
 class SwingKnee : public ::testing::TestWithParam<KneeCase> {};
 
+// Twelve steps of a shipped set from standing, sampled at `fps`.
+WalkResult twelve_steps(const char* controllers, const char* terrain_spec, double height_m, double fps) {
+  auto terrain = world::Terrain::build(spec(terrain_spec));
+  EXPECT_TRUE(terrain.ok());
+  if (!terrain.ok()) return {};
+  WalkSettings settings;
+  settings.body = body::from_height(height_m);
+  auto gait = Gait::build(settings, *terrain, builtin_set(controllers));
+  EXPECT_TRUE(gait.ok()) << to_string(gait.errors());
+  if (!gait.ok()) return {};
+  return simulate_walk(*gait, {12, fps, {}});
+}
+
 TEST_P(SwingKnee, FlexesFromPreSwingThroughToeOffToItsPeak) {
   const KneeCase& k = GetParam();
-  auto terrain = world::Terrain::build(spec(k.terrain));
-  ASSERT_TRUE(terrain.ok());
-  WalkSettings settings;
-  settings.body = body::from_height(k.height_m);
-  auto gait = Gait::build(settings, *terrain, builtin_set(k.controllers));
-  ASSERT_TRUE(gait.ok()) << to_string(gait.errors());
-  const auto walk = simulate_walk(*gait, {12, 240.0, {}});
+  const auto walk = twelve_steps(k.controllers, k.terrain, k.height_m, 240.0);
   ASSERT_EQ(walk.steps_taken, 12);
   const KneeRun run = judge_knees(walk.clip);
   std::printf("%s, %.2f m, %s: %d swings, knee drop before its peak %.2f deg at most, peak %.1f deg\n",
@@ -144,13 +151,7 @@ class EarlySwing : public ::testing::TestWithParam<FoldCase> {};
 
 TEST_P(EarlySwing, TheKneeFoldsWithoutASnapAtToeOff) {
   const FoldCase& k = GetParam();
-  auto terrain = world::Terrain::build(spec(k.terrain));
-  ASSERT_TRUE(terrain.ok());
-  WalkSettings settings;
-  settings.body = body::from_height(k.height_m);
-  auto gait = Gait::build(settings, *terrain, builtin_set("default"));
-  ASSERT_TRUE(gait.ok()) << to_string(gait.errors());
-  const auto walk = simulate_walk(*gait, {12, 60.0, {}});
+  const auto walk = twelve_steps("default", k.terrain, k.height_m, 60.0);
   ASSERT_EQ(walk.steps_taken, 12);
   const double fastest = fastest_early_fold_deg_per_s(walk.clip);
   std::printf("default, %.2f m, %s: fastest knee fold toe off to peak %.0f deg/s\n", k.height_m, k.terrain, fastest);
