@@ -234,6 +234,17 @@ void Gait::land(CharacterState& s) const noexcept {
   }
 }
 
+// From standing every joint is at rest: in the walk's first kInitiationEaseS its moves ease in, their speed
+// rising from 0 with the time walked (the heel of the leg about to swing rose at 0.6 m/s, its knee at
+// 1400 deg/s, from the first step of 1/480 s). Their key poses then come up to kInitiationEaseS / 2 late;
+// the first toe off and landing keep their times.
+constexpr double kInitiationEaseS = 0.08;
+
+double Gait::moves_dt(const CharacterState& s, double dt) const noexcept {
+  if (s.steps != 0 || !(s.time_s < kInitiationEaseS)) return dt;
+  return dt * std::max(s.time_s, 0.0) / kInitiationEaseS;
+}
+
 void Gait::integrate(CharacterState& s, ControllerSet::Workspace& ws, double dt, SwingFoot* swung,
                      StepPoints* points) const noexcept {
   s.time_s += dt;
@@ -248,8 +259,8 @@ void Gait::integrate(CharacterState& s, ControllerSet::Workspace& ws, double dt,
   absorb_jolt(s, ankle, hip_y_before, dt);
   auto& trail = s.legs[1 - s.lead];
   if (trail.phase == LegPhase::kPreSwing) {
-    trail.sole_pitch = advance_move(s.trail_rise, trail.sole_pitch, ws, dt);
-    s.trail_knee_aim = advance_move(s.trail_knee, s.trail_knee_aim, ws, dt);
+    trail.sole_pitch = advance_move(s.trail_rise, trail.sole_pitch, ws, moves_dt(s, dt));
+    s.trail_knee_aim = advance_move(s.trail_knee, s.trail_knee_aim, ws, moves_dt(s, dt));
     // Where the pelvis, not the aim, has flexed the knee further (it sinks onto a slope down), the aim
     // holds that flexion: the heel then rises to keep it, and the knee folds on into the swing instead of
     // unfolding back to the aim while the foot is still down.

@@ -143,10 +143,11 @@ Vec2 Gait::advance_stance(CharacterState& s, ControllerSet::Workspace& ws, doubl
     }
   }
   const double pitch_before = leg.sole_pitch;
-  const double pitch = advance_move(s.stance[kSolePitch], leg.sole_pitch, ws, dt);
-  leg.angles.ankle = std::clamp(advance_move(s.stance[kStanceAnkle], leg.angles.ankle, ws, dt), limits_.min.ankle,
-                                limits_.max.ankle);
-  leg.angles.knee = std::clamp(advance_move(s.stance[kStanceKnee], leg.angles.knee, ws, dt), limits_.min.knee,
+  const double move_dt = moves_dt(s, dt);
+  const double pitch = advance_move(s.stance[kSolePitch], leg.sole_pitch, ws, move_dt);
+  leg.angles.ankle = std::clamp(advance_move(s.stance[kStanceAnkle], leg.angles.ankle, ws, move_dt),
+                                limits_.min.ankle, limits_.max.ankle);
+  leg.angles.knee = std::clamp(advance_move(s.stance[kStanceKnee], leg.angles.knee, ws, move_dt), limits_.min.knee,
                                limits_.max.knee);
   std::size_t under = terrain_->feature_index_at(leg.pivot.x);
   const double surface = terrain_->features()[under].angle_rad;  // surface_under(leg.pivot)

@@ -218,6 +218,7 @@ class Gait {
   double resting_pitch_on(std::size_t feature, Vec2 ball, double surface) const noexcept;
   double ankle_for_hip_x(Vec2 ankle, double surface, double knee, double hip_x, double trunk) const noexcept;
   double paced_ankle(const CharacterState& s, Vec2 ankle) const noexcept;
+  double moves_dt(const CharacterState& s, double dt) const noexcept;
   double initiation_pace_x(const CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept;
   // pelvis_height.cpp
   void begin_jolt(CharacterState& s, double now, double window, bool carry) const noexcept;
