@@ -74,8 +74,8 @@ INSTANTIATE_TEST_SUITE_P(
 // a little earlier (heel_rise_share 0.5), and slows the fall. The largest rise after a fall from the step's
 // peak, per step from landing to landing after the first second, of the hip's height over the ground, mm. On
 // level ground only: on a slope the stance leg's push lifts the hip over the ground late in the step.
-double largest_rebound_mm(const char* terrain_spec, double height_m) {
-  const auto walk = stepped_walk("default", terrain_spec, height_m);
+double largest_rebound_mm(const char* controllers, const char* terrain_spec, double height_m) {
+  const auto walk = stepped_walk(controllers, terrain_spec, height_m);
   if (!walk.gait) return 1e9;
   const Gait* gait = &*walk.gait;
   auto ws = gait->controllers().make_workspace();
@@ -106,6 +106,7 @@ double largest_rebound_mm(const char* terrain_spec, double height_m) {
 }
 
 struct PeakCase {
+  const char* controllers;
   const char* terrain;
   double height_m;
 };
@@ -114,14 +115,17 @@ class PelvisPeak : public ::testing::TestWithParam<PeakCase> {};
 
 TEST_P(PelvisPeak, HighestAtMidStanceThenFallsToTheLanding) {
   const PeakCase& p = GetParam();
-  const double rebound = largest_rebound_mm(p.terrain, p.height_m);
-  std::printf("default, %s, %.2f m: largest rise after the hip's fall from its peak in a step %.2f mm\n", p.terrain,
-              p.height_m, rebound);
+  const double rebound = largest_rebound_mm(p.controllers, p.terrain, p.height_m);
+  std::printf("%s, %s, %.2f m: largest rise after the hip's fall from its peak in a step %.2f mm\n", p.controllers,
+              p.terrain, p.height_m, rebound);
   EXPECT_LE(rebound, 1.5);
 }
 
-INSTANTIATE_TEST_SUITE_P(DefaultSet, PelvisPeak,
-                         ::testing::Values(PeakCase{"flat", 1.5}, PeakCase{"flat", 1.75}, PeakCase{"flat", 1.95}));
+// The presets rose again by 5.5 (light) and 7.3 mm (heavy); heavy's heel now rises from 0.6 of the step, not 0.68.
+INSTANTIATE_TEST_SUITE_P(ShippedSets, PelvisPeak,
+                         ::testing::Values(PeakCase{"default", "flat", 1.5}, PeakCase{"default", "flat", 1.75},
+                                           PeakCase{"default", "flat", 1.95}, PeakCase{"light", "flat", 1.75},
+                                           PeakCase{"heavy", "flat", 1.75}));
 
 }  // namespace
 }  // namespace fuzzygait::gait::testing

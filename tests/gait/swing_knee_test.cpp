@@ -120,7 +120,7 @@ INSTANTIATE_TEST_SUITE_P(Presets, SwingKnee, ::testing::ValuesIn(knee_cases()));
 // at once and then crept into its peak ("start fast, end stay"): the knee snapped by 13 deg in the frame
 // after toe off, then stood still (0.7 deg a frame) before it went on to its peak; its fastest fold was
 // 860-1040 deg/s on level ground, 1470-1860 deg/s up an 8 deg slope (Winter: about 390 deg/s at toe off).
-// Now the lift starts slow and eases into the peak slowly: 630-760 and 890-1050 deg/s.
+// Now the lift starts slow and eases into the peak slowly: 630-730 and 820-950 deg/s.
 double fastest_early_fold_deg_per_s(const motion::Clip& clip) {
   double fastest = 0.0;
   for (std::size_t side = 0; side < 2; ++side) {
@@ -142,6 +142,7 @@ double fastest_early_fold_deg_per_s(const motion::Clip& clip) {
 }
 
 struct FoldCase {
+  const char* controllers;
   double height_m;
   const char* terrain;
   double limit_deg_per_s;
@@ -151,10 +152,11 @@ class EarlySwing : public ::testing::TestWithParam<FoldCase> {};
 
 TEST_P(EarlySwing, TheKneeFoldsWithoutASnapAtToeOff) {
   const FoldCase& k = GetParam();
-  const auto walk = twelve_steps("default", k.terrain, k.height_m, 60.0);
+  const auto walk = twelve_steps(k.controllers, k.terrain, k.height_m, 60.0);
   ASSERT_EQ(walk.steps_taken, 12);
   const double fastest = fastest_early_fold_deg_per_s(walk.clip);
-  std::printf("default, %.2f m, %s: fastest knee fold toe off to peak %.0f deg/s\n", k.height_m, k.terrain, fastest);
+  std::printf("%s, %.2f m, %s: fastest knee fold toe off to peak %.0f deg/s\n", k.controllers, k.height_m, k.terrain,
+              fastest);
   EXPECT_GT(fastest, 200.0);  // it does fold
   EXPECT_LE(fastest, k.limit_deg_per_s);
 }
@@ -162,14 +164,17 @@ TEST_P(EarlySwing, TheKneeFoldsWithoutASnapAtToeOff) {
 std::vector<FoldCase> fold_cases() {
   std::vector<FoldCase> cases;
   for (double height : {1.50, 1.75, 1.95}) {
-    cases.push_back({height, "flat", 800.0});
-    cases.push_back({height, "slope:-8", 800.0});
-    cases.push_back({height, "slope:8", 1100.0});  // uphill the knee folds further: the ground rises ahead
+    cases.push_back({"default", height, "flat", 800.0});
+    cases.push_back({"default", height, "slope:-8", 800.0});
+    cases.push_back({"default", height, "slope:8", 1100.0});  // uphill the knee folds further: the ground rises ahead
   }
+  // The presets had the same rules: light 958 deg/s, heavy (a slow walk) 1754; now about 860 both.
+  cases.push_back({"light", 1.75, "flat", 900.0});
+  cases.push_back({"heavy", 1.75, "flat", 900.0});
   return cases;
 }
 
-INSTANTIATE_TEST_SUITE_P(DefaultSet, EarlySwing, ::testing::ValuesIn(fold_cases()));
+INSTANTIATE_TEST_SUITE_P(ShippedSets, EarlySwing, ::testing::ValuesIn(fold_cases()));
 
 }  // namespace
 }  // namespace fuzzygait::gait::testing
