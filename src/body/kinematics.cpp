@@ -189,7 +189,9 @@ Vec2 shank_direction(const SegmentLengths& s, Vec2 hip, double trunk_pitch_rad, 
   }
   // The same triangle as solve_leg_ik's: the thigh turns forward of the hip-ankle line by the hip's angle
   // (cosine c_hip), the shank back from the thigh by pi less the knee's inner angle (cosine c_knee).
-  const auto cosine = [](double a, double b, double c) { return std::clamp((a * a + b * b - c * c) / (2.0 * a * b), -1.0, 1.0); };
+  const auto cosine = [](double a, double b, double c) {
+    return std::clamp((a * a + b * b - c * c) / (2.0 * a * b), -1.0, 1.0);
+  };
   const double c_hip = cosine(s.thigh_m, reach, s.shank_m), c_knee = cosine(s.thigh_m, s.shank_m, reach);
   const double s_hip = std::sqrt(std::max(0.0, 1.0 - c_hip * c_hip));
   const double s_knee = std::sqrt(std::max(0.0, 1.0 - c_knee * c_knee));

@@ -235,9 +235,9 @@ void Gait::land(CharacterState& s) const noexcept {
 }
 
 // From standing every joint is at rest: in the walk's first kInitiationEaseS its moves ease in, their speed
-// rising from 0 with the time walked (the heel of the leg about to swing rose at 0.6 m/s, its knee at
-// 1400 deg/s, from the first step of 1/480 s). Their key poses then come up to kInitiationEaseS / 2 late;
-// the first toe off and landing keep their times.
+// rising from 0 with the time walked (over the first step of 1/480 s the fastest joint, the knee of the leg
+// about to swing, turned at 1830-3160 deg/s, its heel rising at 0.6 m/s). Their key poses then come up to
+// kInitiationEaseS / 2 late; the first toe off and landing keep their times.
 constexpr double kInitiationEaseS = 0.08;
 
 double Gait::moves_dt(const CharacterState& s, double dt) const noexcept {

@@ -52,9 +52,10 @@ void Gait::absorb_jolt(CharacterState& s, Vec2 ankle, double hip_y_before, doubl
   const double offset = offset_at(s, t);
   if (offset != 0.0 && !raise_hip_by_knee(s, ankle, offset)) {
     // The leg cannot take the whole offset (out of reach, at a limit): it takes the most it can, found by
-    // bisection, so that the hip comes off the offset along the limit as it nears (dropped at once, the offset
-    // made the hip jump, 0.6 mm within 1/480 s with the ankle at its limit going down stairs). A leg that
-    // can take none of it ends it: left to come and go from one step to the next, it would make the hip jump.
+    // bisection, so that the hip comes off the offset along the limit as it nears (dropped at once, the
+    // offset made the hip jump, 0.6 mm within 1/480 s with the ankle at its limit going down stairs). A leg
+    // that can take none of it ends it: left to come and go from one step to the next, it would make the hip
+    // jump.
     double fits = 0.0, fails = 1.0;
     for (int i = 0; i < 10; ++i) {
       const double mid = 0.5 * (fits + fails);
@@ -80,7 +81,8 @@ bool Gait::raise_hip_by_knee(CharacterState& s, Vec2 ankle, double offset) const
 
 // Whether the stance leg reaches a hip `offset` higher within its knee's and ankle's limits (its angles then
 // in `solved`, when given).
-bool Gait::hip_raise_fits(const CharacterState& s, Vec2 ankle, double offset, body::LegAngles* solved) const noexcept {
+bool Gait::hip_raise_fits(const CharacterState& s, Vec2 ankle, double offset,
+                          body::LegAngles* solved) const noexcept {
   const Vec2 hip{s.hip.x, s.hip.y + offset};
   const auto ik = body::solve_leg_ik(body_, hip, s.trunk_pitch, ankle, s.legs[s.lead].sole_pitch);
   const double knee = ik.angles.knee, ankle_angle = ik.angles.ankle;

@@ -147,8 +147,8 @@ Vec2 Gait::advance_stance(CharacterState& s, ControllerSet::Workspace& ws, doubl
   const double pitch = advance_move(s.stance[kSolePitch], leg.sole_pitch, ws, move_dt);
   leg.angles.ankle = std::clamp(advance_move(s.stance[kStanceAnkle], leg.angles.ankle, ws, move_dt),
                                 limits_.min.ankle, limits_.max.ankle);
-  leg.angles.knee = std::clamp(advance_move(s.stance[kStanceKnee], leg.angles.knee, ws, move_dt), limits_.min.knee,
-                               limits_.max.knee);
+  leg.angles.knee = std::clamp(advance_move(s.stance[kStanceKnee], leg.angles.knee, ws, move_dt),
+                               limits_.min.knee, limits_.max.knee);
   std::size_t under = terrain_->feature_index_at(leg.pivot.x);
   const double surface = terrain_->features()[under].angle_rad;  // surface_under(leg.pivot)
   if (leg.pivot_kind == Pivot::kHeel && pitch <= surface) {
@@ -183,8 +183,8 @@ Vec2 Gait::advance_stance(CharacterState& s, ControllerSet::Workspace& ws, doubl
   // Toes stay flat on the ground while the heel is up.
   leg.angles.ball = leg.pivot_kind == Pivot::kBall ? std::max(0.0, surface - leg.sole_pitch) : leg.angles.ball;
   s.pace_x = s.step_time_s > s.pace.key_time ? s.pace_x + s.pace_speed * dt
-             : s.steps == 0                    ? initiation_pace_x(s, ws, dt)
-                                               : advance_move(s.pace, s.pace_x, ws, dt);
+             : s.steps == 0                  ? initiation_pace_x(s, ws, dt)
+                                             : advance_move(s.pace, s.pace_x, ws, dt);
   Vec2 ankle = stance_ankle(leg);
   leg.angles.ankle = paced_ankle(s, ankle);
   if (leg.pivot_kind == Pivot::kBall && leg.angles.ankle >= limits_.max.ankle && hip_x_at_pitch(s, leg.sole_pitch) < s.pace_x) {
@@ -205,7 +205,8 @@ Vec2 Gait::advance_stance(CharacterState& s, ControllerSet::Workspace& ws, doubl
 // (a = 6 - 2r, b = 3r - 6; r kept in [1, 3], where V stays positive). Under the stance ankle's controller
 // it would start at the step's mean at once (0.7 m/s in the default walk) and jump to the walk's pace at
 // the landing (1.2 m/s).
-double Gait::initiation_pace_x(const CharacterState& s, ControllerSet::Workspace& ws, double dt) const noexcept {
+double Gait::initiation_pace_x(const CharacterState& s, ControllerSet::Workspace& ws,
+                               double dt) const noexcept {
   const double way = s.pace.to - s.pace.from;
   if (!(way > 0.0 && s.pace_speed > 0.0)) return advance_move(s.pace, s.pace_x, ws, dt);
   const double duration = way / s.pace_speed;  // plan_step's: from the plan to the landing

@@ -79,7 +79,8 @@ double Gait::lift_needed_at(const CharacterState& s, const PathSample& sample, d
   // by the ankle, without an angle (46 samples a swing).
   const Vec2 shank = body::shank_direction(body_, sample.hip, s.trunk_pitch, ankle);
   const double sin_t = shank.x, cos_t = -shank.y;
-  const SinCos v{sin_t * sample.ankle.cos + cos_t * sample.ankle.sin, cos_t * sample.ankle.cos - sin_t * sample.ankle.sin};
+  const SinCos v{sin_t * sample.ankle.cos + cos_t * sample.ankle.sin,
+                 cos_t * sample.ankle.cos - sin_t * sample.ankle.sin};
   const Vec2 d{v.cos, v.sin}, n{-v.sin, v.cos};
   const Vec2 sole = n * (-body_.ankle_height_m);
   const std::array<Vec2, 3> points{sole - d * body_.heel_back_m, sole + d * body_.ball_forward_m,

@@ -22,8 +22,8 @@ struct StartCase {
 };
 
 struct StartRun {
-  double first_speed = 0.0;    // m/s: the pelvis's forward speed over the first internal step
-  double largest_change = 0.0; // m/s: largest change of that speed from one step to the next, first 2 steps
+  double first_speed = 0.0;     // m/s: the pelvis's forward speed over the first internal step
+  double largest_change = 0.0;  // m/s: largest change of that speed from one step to the next, first 2 steps
   double speed_at_landing = 0.0;
   double first_joint_speed = 0.0;  // deg/s: the fastest joint of either leg over the first internal step
 };
@@ -71,23 +71,26 @@ class Initiation : public ::testing::TestWithParam<StartCase> {};
 TEST_P(Initiation, ThePelvisAndTheJointsGatherSpeedFromRest) {
   const StartCase& c = GetParam();
   const StartRun run = run_start(c);
-  std::printf("%s, %s, %.2f m: first step %.3f m/s, fastest joint %.0f deg/s; largest change %.3f m/s a step, "
-              "%.2f m/s at the first landing\n",
-              c.controllers, c.terrain, c.height_m, run.first_speed, run.first_joint_speed, run.largest_change,
-              run.speed_at_landing);
-  EXPECT_LT(run.first_speed, 0.05);  // at rest, not at 0.7 m/s
+  std::printf(
+      "%s, %s, %.2f m: first step %.3f m/s, fastest joint %.0f deg/s; largest change %.3f m/s a step, "
+      "%.2f m/s at the first landing\n",
+      c.controllers, c.terrain, c.height_m, run.first_speed, run.first_joint_speed, run.largest_change,
+      run.speed_at_landing);
+  EXPECT_LT(run.first_speed, 0.05);         // at rest, not at 0.7 m/s
   EXPECT_LT(run.first_joint_speed, 250.0);  // before: 1830-3160 deg/s
   EXPECT_LT(run.largest_change, 0.05);
   EXPECT_GT(run.speed_at_landing, 0.5);  // walking by the first landing
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    PresetsBodiesTerrains, Initiation,
-    ::testing::Values(StartCase{"default", "flat", 1.75}, StartCase{"default", "flat", 1.5},
-                      StartCase{"default", "flat", 1.95}, StartCase{"light", "flat", 1.75},
-                      StartCase{"heavy", "flat", 1.75}, StartCase{"default", "slope:8", 1.75},
-                      StartCase{"default", "slope:-8", 1.75}, StartCase{"default", "stairs:0.17:0.28:8", 1.75},
-                      StartCase{"default", "stairs:-0.17:0.28:8", 1.75}));
+INSTANTIATE_TEST_SUITE_P(PresetsBodiesTerrains, Initiation,
+                         ::testing::Values(StartCase{"default", "flat", 1.75},
+                                           StartCase{"default", "flat", 1.5},
+                                           StartCase{"default", "flat", 1.95},
+                                           StartCase{"light", "flat", 1.75}, StartCase{"heavy", "flat", 1.75},
+                                           StartCase{"default", "slope:8", 1.75},
+                                           StartCase{"default", "slope:-8", 1.75},
+                                           StartCase{"default", "stairs:0.17:0.28:8", 1.75},
+                                           StartCase{"default", "stairs:-0.17:0.28:8", 1.75}));
 
 }  // namespace
 }  // namespace fuzzygait::gait::testing

@@ -61,7 +61,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(HeightCase{"default", "flat", 1.75}, HeightCase{"default", "flat", 1.5},
                       HeightCase{"default", "flat", 1.95}, HeightCase{"light", "flat", 1.75},
                       HeightCase{"heavy", "flat", 1.75}, HeightCase{"default", "slope:8", 1.75},
-                      HeightCase{"default", "slope:-8", 1.75}, HeightCase{"default", "stairs:0.17:0.28:8", 1.55, 0.45},
+                      HeightCase{"default", "slope:-8", 1.75},
+                      HeightCase{"default", "stairs:0.17:0.28:8", 1.55, 0.45},
                       HeightCase{"default", "stairs:0.17:0.28:8", 1.75, 0.45},
                       HeightCase{"default", "stairs:0.17:0.28:8", 1.95, 0.45},
                       HeightCase{"default", "stairs:-0.17:0.28:8", 1.55, 0.35},
@@ -100,7 +101,8 @@ double largest_rebound_mm(const char* controllers, const char* terrain_spec, dou
       step_heights.clear();
       steps = state.steps;
     }
-    step_heights.push_back(state.hip.y - walk.terrain->height_at(state.hip.x));  // over the ground: slopes too
+    step_heights.push_back(state.hip.y -
+                           walk.terrain->height_at(state.hip.x));  // over the ground: slopes too
   }
   return 1000.0 * largest;
 }
@@ -116,14 +118,16 @@ class PelvisPeak : public ::testing::TestWithParam<PeakCase> {};
 TEST_P(PelvisPeak, HighestAtMidStanceThenFallsToTheLanding) {
   const PeakCase& p = GetParam();
   const double rebound = largest_rebound_mm(p.controllers, p.terrain, p.height_m);
-  std::printf("%s, %s, %.2f m: largest rise after the hip's fall from its peak in a step %.2f mm\n", p.controllers,
-              p.terrain, p.height_m, rebound);
+  std::printf("%s, %s, %.2f m: largest rise after the hip's fall from its peak in a step %.2f mm\n",
+              p.controllers, p.terrain, p.height_m, rebound);
   EXPECT_LE(rebound, 1.5);
 }
 
-// The presets rose again by 5.5 (light) and 7.3 mm (heavy); heavy's heel now rises from 0.6 of the step, not 0.68.
+// The presets rose again by 5.5 (light) and 7.3 mm (heavy); heavy's heel now rises from 0.6 of the step, not
+// 0.68.
 INSTANTIATE_TEST_SUITE_P(ShippedSets, PelvisPeak,
-                         ::testing::Values(PeakCase{"default", "flat", 1.5}, PeakCase{"default", "flat", 1.75},
+                         ::testing::Values(PeakCase{"default", "flat", 1.5},
+                                           PeakCase{"default", "flat", 1.75},
                                            PeakCase{"default", "flat", 1.95}, PeakCase{"light", "flat", 1.75},
                                            PeakCase{"heavy", "flat", 1.75}));
 

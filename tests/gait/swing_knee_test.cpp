@@ -155,8 +155,8 @@ TEST_P(EarlySwing, TheKneeFoldsWithoutASnapAtToeOff) {
   const auto walk = twelve_steps(k.controllers, k.terrain, k.height_m, 60.0);
   ASSERT_EQ(walk.steps_taken, 12);
   const double fastest = fastest_early_fold_deg_per_s(walk.clip);
-  std::printf("%s, %.2f m, %s: fastest knee fold toe off to peak %.0f deg/s\n", k.controllers, k.height_m, k.terrain,
-              fastest);
+  std::printf("%s, %.2f m, %s: fastest knee fold toe off to peak %.0f deg/s\n", k.controllers, k.height_m,
+              k.terrain, fastest);
   EXPECT_GT(fastest, 200.0);  // it does fold
   EXPECT_LE(fastest, k.limit_deg_per_s);
 }
@@ -166,7 +166,8 @@ std::vector<FoldCase> fold_cases() {
   for (double height : {1.50, 1.75, 1.95}) {
     cases.push_back({"default", height, "flat", 800.0});
     cases.push_back({"default", height, "slope:-8", 800.0});
-    cases.push_back({"default", height, "slope:8", 1100.0});  // uphill the knee folds further: the ground rises ahead
+    cases.push_back(
+        {"default", height, "slope:8", 1100.0});  // uphill the knee folds further: the ground rises ahead
   }
   // The presets had the same rules: light 958 deg/s, heavy (a slow walk) 1754; now about 860 both.
   cases.push_back({"light", 1.75, "flat", 900.0});

@@ -224,7 +224,8 @@ class Gait {
   void begin_jolt(CharacterState& s, double now, double window, bool carry) const noexcept;
   void absorb_jolt(CharacterState& s, Vec2 ankle, double hip_y_before, double dt) const noexcept;
   bool raise_hip_by_knee(CharacterState& s, Vec2 ankle, double offset) const noexcept;
-  bool hip_raise_fits(const CharacterState& s, Vec2 ankle, double offset, body::LegAngles* solved) const noexcept;
+  bool hip_raise_fits(const CharacterState& s, Vec2 ankle, double offset,
+                      body::LegAngles* solved) const noexcept;
   double hip_x_at_pitch(const CharacterState& s, double pitch) const noexcept;
   double heel_up_for_pace(const CharacterState& s, double surface) const noexcept;
   // swing.cpp
