@@ -259,8 +259,9 @@ void Gait::integrate(CharacterState& s, ControllerSet::Workspace& ws, double dt,
   absorb_jolt(s, ankle, hip_y_before, dt);
   auto& trail = s.legs[1 - s.lead];
   if (trail.phase == LegPhase::kPreSwing) {
-    trail.sole_pitch = advance_move(s.trail_rise, trail.sole_pitch, ws, moves_dt(s, dt));
-    s.trail_knee_aim = advance_move(s.trail_knee, s.trail_knee_aim, ws, moves_dt(s, dt));
+    const double move_dt = moves_dt(s, dt);
+    trail.sole_pitch = advance_move(s.trail_rise, trail.sole_pitch, ws, move_dt);
+    s.trail_knee_aim = advance_move(s.trail_knee, s.trail_knee_aim, ws, move_dt);
     // Where the pelvis, not the aim, has flexed the knee further (it sinks onto a slope down), the aim
     // holds that flexion: the heel then rises to keep it, and the knee folds on into the swing instead of
     // unfolding back to the aim while the foot is still down.

@@ -57,11 +57,16 @@ void Gait::absorb_jolt(CharacterState& s, Vec2 ankle, double hip_y_before, doubl
     // that can take none of it ends it: left to come and go from one step to the next, it would make the hip
     // jump.
     double fits = 0.0, fails = 1.0;
+    body::LegAngles best;  // written on each fit only: the leg at share `fits`
     for (int i = 0; i < 10; ++i) {
       const double mid = 0.5 * (fits + fails);
-      (hip_raise_fits(s, ankle, mid * offset, nullptr) ? fits : fails) = mid;
+      (hip_raise_fits(s, ankle, mid * offset, &best) ? fits : fails) = mid;
     }
-    if (!(fits > 0.0 && raise_hip_by_knee(s, ankle, fits * offset))) s.jolt_window = 0.0;
+    if (fits > 0.0) {
+      take_hip_raise(s, ankle, best);
+    } else {
+      s.jolt_window = 0.0;
+    }
   }
   s.hip_vy = (s.hip.y - hip_y_before) / dt;
 }
@@ -71,12 +76,17 @@ void Gait::absorb_jolt(CharacterState& s, Vec2 ankle, double hip_y_before, doubl
 bool Gait::raise_hip_by_knee(CharacterState& s, Vec2 ankle, double offset) const noexcept {
   body::LegAngles solved;
   if (!hip_raise_fits(s, ankle, offset, &solved)) return false;
+  take_hip_raise(s, ankle, solved);
+  return true;
+}
+
+// The stance leg takes the knee and ankle hip_raise_fits solved; the pelvis goes where they put it.
+void Gait::take_hip_raise(CharacterState& s, Vec2 ankle, const body::LegAngles& solved) const noexcept {
   auto& leg = s.legs[s.lead];
   s.knee_bump = solved.knee - leg.angles.knee;
   leg.angles.knee = solved.knee;
   leg.angles.ankle = solved.ankle;
   place_pelvis(s, ankle);
-  return true;
 }
 
 // Whether the stance leg reaches a hip `offset` higher within its knee's and ankle's limits (its angles then

@@ -21,8 +21,8 @@ struct HeightCase {
   double height_m;
   // m/s per step of 1/480 s (0.1: ~50 m/s^2). On stairs a landing resolved inside a step joins two legs'
   // courses in that step: going up, the old stance leg's course turns down (-0.36 m/s) in the last steps
-  // before the landing, by up to 0.43 m/s over these bodies (0.47 over 42 flights of 15-18 cm before the
-  // start from standing gathered speed; then the 1.75 m walk happened to see 0.29). Going down, 0.28 at most
+  // before the landing, by up to 0.38 m/s over these bodies (0.47 over 42 flights of 15-18 cm before the
+  // start from standing gathered speed; then the 1.75 m walk happened to see 0.29). Going down, 0.25 at most
   // since a stance leg that cannot take the whole offset takes what it can (it dropped it, 0.65 m/s).
   double limit = 0.15;
 };

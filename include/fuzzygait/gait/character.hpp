@@ -226,6 +226,7 @@ class Gait {
   bool raise_hip_by_knee(CharacterState& s, Vec2 ankle, double offset) const noexcept;
   bool hip_raise_fits(const CharacterState& s, Vec2 ankle, double offset,
                       body::LegAngles* solved) const noexcept;
+  void take_hip_raise(CharacterState& s, Vec2 ankle, const body::LegAngles& solved) const noexcept;
   double hip_x_at_pitch(const CharacterState& s, double pitch) const noexcept;
   double heel_up_for_pace(const CharacterState& s, double surface) const noexcept;
   // swing.cpp
