@@ -143,7 +143,7 @@ double ball_pitch_for_reach(const SegmentLengths& s, Vec2 ball, Vec2 hip, double
   if (!(c >= -1.0)) return nan;  // out of reach at every pitch (or a non-finite input)
   // Out of reach at highest, so cos(psi) > c there, psi in (-a, a) with a = acos(c); lowering the pitch,
   // the ankle comes within reach at psi = -a.
-  const double psi = std::atan2(cross(w, turned), dot(w, turned));
+  const double psi = fuzzygait::atan2(cross(w, turned), dot(w, turned));
   const double pitch = highest - (psi + std::acos(std::min(c, 1.0)));
   return pitch >= lowest ? pitch : nan;
 }

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "fuzzygait/gait/character.hpp"
+#include "fuzzygait/math/atan2.hpp"
 
 namespace fuzzygait::gait {
 namespace {
@@ -62,10 +63,11 @@ ShankRoot shank_root(const body::SegmentLengths& body, double ankle_x, double kn
                      double hi) {
   ShankRoot root;
   if (!(knee >= 0.0 && knee <= 2.5 && body.thigh_m > 0.0 && body.shank_m > 0.0)) return root;
-  const double a = body.shank_m + body.thigh_m * std::cos(knee), b = body.thigh_m * std::sin(knee);
+  const SinCos k = sincos(knee);
+  const double a = body.shank_m + body.thigh_m * k.cos, b = body.thigh_m * k.sin;
   const double sine = (ankle_x - hip_x) / std::sqrt(a * a + b * b);
   if (!(std::abs(sine) < 1.0)) return root;
-  const double t = std::asin(sine) - std::atan2(b, a);
+  const double t = std::asin(sine) - fuzzygait::atan2(b, a);
   if (!(t >= lo && t <= hi)) return root;
   root.t = t;
   root.margin = 1e-9 * (1.0 + std::abs(ankle_x) + std::abs(hip_x));
@@ -75,7 +77,9 @@ ShankRoot shank_root(const body::SegmentLengths& body, double ankle_x, double kn
 // The hip's x over a stance ankle at `ankle_x` with the shank at t_shank from the vertical and the knee flexed
 // by `knee` (place_pelvis's geometry, along x).
 double hip_x_over_ankle(const body::SegmentLengths& body, double ankle_x, double t_shank, double knee) {
-  return ankle_x - body.shank_m * std::sin(t_shank) - body.thigh_m * std::sin(t_shank + knee);
+  // Both sines at once: the bisections of heel_up_for_pace and ankle_for_hip_x call this 30 times a step.
+  const auto [shank, thigh] = body::sincos_pair(t_shank, t_shank + knee);
+  return ankle_x - body.shank_m * shank.sin - body.thigh_m * thigh.sin;
 }
 
 }  // namespace
@@ -175,8 +179,9 @@ Vec2 Gait::advance_stance(CharacterState& s, ControllerSet::Workspace& ws, doubl
     // The heel comes down about the ball only as far as the ground behind allows (a riser's edge on the
     // way down stairs): the foot then stays on its ball.
     const Vec2 ankle = body::ankle_from_ball(body_, leg.pivot, leg.sole_pitch);
-    const Vec2 n{-std::sin(leg.sole_pitch), std::cos(leg.sole_pitch)};
-    const Vec2 d{std::cos(leg.sole_pitch), std::sin(leg.sole_pitch)};
+    const SinCos sole = sincos(leg.sole_pitch);
+    const Vec2 n{-sole.sin, sole.cos};
+    const Vec2 d{sole.cos, sole.sin};
     const Vec2 heel = ankle - n * body_.ankle_height_m - d * body_.heel_back_m;
     if (terrain_->height_at(heel.x) > heel.y + 1e-4) leg.sole_pitch = pitch_before;
   }
@@ -257,7 +262,7 @@ double Gait::paced_ankle(const CharacterState& s, Vec2 ankle) const noexcept {
   if (!(std::abs(sine) <= 1.0)) return leg.angles.ankle;
   // t = asin(sine) - atan2(b, a), from its sine and cosine (the angle sum written out): one atan2.
   const double cosine = std::sqrt(1.0 - sine * sine);
-  const double t_shank = std::atan2(sine * a - cosine * b, cosine * a + sine * b);
+  const double t_shank = fuzzygait::atan2(sine * a - cosine * b, cosine * a + sine * b);
   return std::clamp(leg.sole_pitch - t_shank, limits_.min.ankle, limits_.max.ankle);
 }
 
@@ -274,8 +279,9 @@ void Gait::place_pelvis(CharacterState& s, Vec2 ankle) const noexcept {
   auto& leg = s.legs[s.lead];
   const double t_shank = leg.sole_pitch - leg.angles.ankle;
   const double t_thigh = t_shank + leg.angles.knee;
-  const Vec2 knee = ankle - body::direction_at(t_shank) * body_.shank_m;
-  s.hip = knee - body::direction_at(t_thigh) * body_.thigh_m;
+  const auto [shank, thigh] = body::sincos_pair(t_shank, t_thigh);  // bit for bit two direction_at
+  const Vec2 knee = ankle - body::direction_of(shank) * body_.shank_m;
+  s.hip = knee - body::direction_of(thigh) * body_.thigh_m;
   leg.angles.hip = t_thigh + s.trunk_pitch;
 }
 
@@ -289,7 +295,7 @@ constexpr double kTrailReachShare = 0.9998;
 // leaves it be). Squared distances: no square root on the common path.
 double Gait::trail_reach_sq(const CharacterState& s) const noexcept {
   const double t = body_.thigh_m, k = body_.shank_m;
-  const double reach_sq = s.trail_knee_aim > 0.0 ? t * t + k * k + 2.0 * t * k * std::cos(s.trail_knee_aim)
+  const double reach_sq = s.trail_knee_aim > 0.0 ? t * t + k * k + 2.0 * t * k * sincos(s.trail_knee_aim).cos
                                                  : (t + k) * (t + k);
   return reach_sq * kTrailReachShare;
 }
@@ -299,7 +305,7 @@ double Gait::trail_reach_sq(const CharacterState& s) const noexcept {
 // flex it a little more at every step.
 double Gait::trail_aim_holding(double knee) const noexcept {
   const double t = body_.thigh_m, k = body_.shank_m;
-  const double reach_sq = t * t + k * k + 2.0 * t * k * std::cos(knee);
+  const double reach_sq = t * t + k * k + 2.0 * t * k * sincos(knee).cos;
   return std::acos(std::clamp((reach_sq / kTrailReachShare - t * t - k * k) / (2.0 * t * k), -1.0, 1.0));
 }
 

@@ -14,6 +14,7 @@
 #include <cmath>
 
 #include "fuzzygait/body/segments.hpp"
+#include "fuzzygait/math/atan2.hpp"
 #include "fuzzygait/math/sincos.hpp"
 #include "fuzzygait/math/vec2.hpp"
 
@@ -46,7 +47,7 @@ inline Vec2 direction_at(double t_rad) {
 std::array<SinCos, 2> sincos_pair(double a, double b) noexcept;
 // Inverse of direction_at for any non-zero vector: the angle in (-pi, pi].
 inline double angle_of_direction(Vec2 v) {
-  return std::atan2(v.x, -v.y);
+  return fuzzygait::atan2(v.x, -v.y);
 }
 
 // Segment angles from the vertical (t_thigh, t_shank) and the sole pitch phi for a pose.
