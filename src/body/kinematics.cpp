@@ -9,64 +9,6 @@
 namespace fuzzygait::body {
 namespace {
 
-#if defined(__GNUC__)
-// Two lanes of doubles and of their bits (GCC and clang vector extensions: SSE2 on x86-64, NEON on ARM).
-using Lanes = double __attribute__((vector_size(16)));
-using LaneBits = std::uint64_t __attribute__((vector_size(16)));
-
-// Constants as whole vectors (a splat at run time would cost an instruction per constant per call): the
-// kernel's coefficients are sincos.hpp's (fdlibm's __kernel_sin and __kernel_cos).
-constexpr Lanes both(double v) { return Lanes{v, v}; }
-constexpr Lanes kShift = both(6755399441055744.0);
-constexpr Lanes kTwoOverPi = both(detail::kTwoOverPi);
-constexpr Lanes kPiOver2Hi = both(detail::kPiOver2Hi);
-constexpr Lanes kPiOver2Lo = both(detail::kPiOver2Lo);
-constexpr Lanes kOne = both(1.0);
-constexpr Lanes kHalf = both(0.5);
-constexpr Lanes S1 = both(-1.66666666666666324348e-01);
-constexpr Lanes S2 = both(8.33333333332248946124e-03);
-constexpr Lanes S3 = both(-1.98412698298579493134e-04);
-constexpr Lanes S4 = both(2.75573137070700676789e-06);
-constexpr Lanes S5 = both(-2.50507602534068634195e-08);
-constexpr Lanes S6 = both(1.58969099521155010221e-10);
-constexpr Lanes C1 = both(4.16666666666666019037e-02);
-constexpr Lanes C2 = both(-1.38888888888741095749e-03);
-constexpr Lanes C3 = both(2.48015872894767294178e-05);
-constexpr Lanes C4 = both(-2.75573143513906633035e-07);
-constexpr Lanes C5 = both(2.08757232129817482790e-09);
-constexpr Lanes C6 = both(-1.13596475577881948265e-11);
-LaneBits bits_of(Lanes v) {
-  LaneBits b;
-  std::memcpy(&b, &v, sizeof b);
-  return b;
-}
-Lanes lanes_of(LaneBits b) {
-  Lanes v;
-  std::memcpy(&v, &b, sizeof v);
-  return v;
-}
-
-// fuzzygait::sincos (math/sincos.hpp) on two angles at once: the same range reduction, the same kernel
-// polynomials (its coefficients) and the same quadrant choice, lane by lane the same IEEE operations in
-// the same order, so each lane is bit for bit what sincos gives (tests/body/sincos_pair_test.cpp).
-inline std::array<SinCos, 2> sincos_lanes(double a, double b) noexcept {
-  const Lanes x{a, b};
-  const Lanes shifted = x * kTwoOverPi + kShift;
-  const Lanes k = shifted - kShift;
-  const LaneBits quadrant = bits_of(shifted);
-  const Lanes r = (x - k * kPiOver2Hi) - k * kPiOver2Lo;
-  const Lanes z = r * r;
-  const Lanes sin_r = r + r * z * (S1 + z * (S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)))));
-  const Lanes cos_r = kOne - (kHalf * z - z * z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6))))));
-  const LaneBits odd = -(quadrant & 1u);  // all ones in an odd quadrant
-  const LaneBits sin_sign = (quadrant & 2u) << 62, cos_sign = ((quadrant + 1u) & 2u) << 62;
-  const LaneBits s_bits = bits_of(sin_r), c_bits = bits_of(cos_r);
-  const Lanes sin_x = lanes_of(((odd & c_bits) | (~odd & s_bits)) ^ sin_sign);
-  const Lanes cos_x = lanes_of(((odd & s_bits) | (~odd & c_bits)) ^ cos_sign);
-  return {SinCos{sin_x[0], cos_x[0]}, SinCos{sin_x[1], cos_x[1]}};
-}
-#endif
-
 // The sole's forward direction and its upward normal from its pitch's sine and cosine.
 struct SoleFrame {
   Vec2 forward, normal;
@@ -85,19 +27,7 @@ double law_of_cosines(double a, double b, double c) {
   return std::acos(std::clamp(cosine, -1.0, 1.0));
 }
 
-inline std::array<SinCos, 2> sincos_pair_here(double a, double b) noexcept {
-#if defined(__GNUC__)
-  // sincos's own limit: huge or non-finite angles take the library's path there.
-  if (std::abs(a) < 1048576.0 && std::abs(b) < 1048576.0) [[likely]] return sincos_lanes(a, b);
-#endif
-  return {sincos(a), sincos(b)};
-}
-
 }  // namespace
-
-std::array<SinCos, 2> sincos_pair(double a, double b) noexcept {
-  return sincos_pair_here(a, b);
-}
 
 LegPoints leg_points(const SegmentLengths& s, Vec2 hip, double trunk_pitch_rad, const LegAngles& a) {
   const double t_thigh = thigh_angle(trunk_pitch_rad, a);
@@ -105,8 +35,8 @@ LegPoints leg_points(const SegmentLengths& s, Vec2 hip, double trunk_pitch_rad, 
   const double phi = t_shank + a.ankle;
   LegPoints p;
   // The four angles' sines and cosines in two pairs (what direction_at and sole_frame take one by one).
-  const auto [thigh, shank] = sincos_pair_here(t_thigh, t_shank);
-  const auto [sole_v, toes_v] = sincos_pair_here(phi, phi + a.ball);
+  const auto [thigh, shank] = sincos_pair(t_thigh, t_shank);
+  const auto [sole_v, toes_v] = sincos_pair(phi, phi + a.ball);
   p.hip = hip;
   p.knee = hip + direction_of(thigh) * s.thigh_m;
   p.ankle = p.knee + direction_of(shank) * s.shank_m;

@@ -16,6 +16,7 @@
 #include "fuzzygait/body/segments.hpp"
 #include "fuzzygait/math/atan2.hpp"
 #include "fuzzygait/math/sincos.hpp"
+#include "fuzzygait/math/sincos_pair.hpp"
 #include "fuzzygait/math/vec2.hpp"
 
 namespace fuzzygait::body {
@@ -42,9 +43,8 @@ inline Vec2 direction_of(SinCos v) {
 inline Vec2 direction_at(double t_rad) {
   return direction_of(sincos(t_rad));
 }
-// sincos(a) and sincos(b), bit for bit, computed together (two-wide SIMD where the compiler has vector
-// extensions): a leg's joints turn in pairs, and one pair costs little more than one angle.
-std::array<SinCos, 2> sincos_pair(double a, double b) noexcept;
+// sincos(a) and sincos(b), bit for bit, computed together (math/sincos_pair.hpp).
+using fuzzygait::sincos_pair;
 // Inverse of direction_at for any non-zero vector: the angle in (-pi, pi].
 inline double angle_of_direction(Vec2 v) {
   return fuzzygait::atan2(v.x, -v.y);
