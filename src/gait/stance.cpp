@@ -45,8 +45,9 @@ double Gait::resting_pitch_on(std::size_t i, Vec2 ball, double surface) const no
 
 namespace {
 
-// Where ankle_for_hip_x's bisection will end up, and how far from there its comparison is certain.
-struct ShankRoot {
+// Where a bisection will end up (ankle_for_hip_x's shank angle, heel_up_for_pace's sole pitch), and how far
+// from there its comparison is certain.
+struct KnownRoot {
   double t = std::numeric_limits<double>::quiet_NaN();  // NaN: not known, every comparison is made
   double margin = 0.0;
 };
@@ -59,9 +60,9 @@ struct ShankRoot {
 // and of this root) moves the crossing by less than 1e-12 (1 + |x|) radians for legs of 1 cm or more;
 // the margin takes 1e-9 (1 + |x|). Else (no root there, an unusual knee) NaN: the bisection compares as it
 // always did.
-ShankRoot shank_root(const body::SegmentLengths& body, double ankle_x, double knee, double hip_x, double lo,
+KnownRoot shank_root(const body::SegmentLengths& body, double ankle_x, double knee, double hip_x, double lo,
                      double hi) {
-  ShankRoot root;
+  KnownRoot root;
   if (!(knee >= 0.0 && knee <= 2.5 && body.thigh_m > 0.0 && body.shank_m > 0.0)) return root;
   const SinCos k = sincos(knee);
   const double a = body.shank_m + body.thigh_m * k.cos, b = body.thigh_m * k.sin;
@@ -71,6 +72,31 @@ ShankRoot shank_root(const body::SegmentLengths& body, double ankle_x, double kn
   if (!(t >= lo && t <= hi)) return root;
   root.t = t;
   root.margin = 1e-9 * (1.0 + std::abs(ankle_x) + std::abs(hip_x));
+  return root;
+}
+
+// Where heel_up_for_pace's bisection will end up (the sole pitch that puts the hip at hip_x), and how far
+// from there its comparison is certain. With the ankle at `ankle_max` and the knee held at `knee`, foot and
+// leg turn about the ball as one body: the hip, at v from the ball at pitch 0, is at R(pitch) v, so
+// hip x = ball x + |v| cos(pitch + theta) (theta the angle of v), which falls as the pitch grows while the
+// hip is above the ball; the root is acos((hip_x - ball x) / |v|) - theta. Hip x changes by the hip's height
+// over the ball per radian: with the hip at least 0.2 m up there, rounding (a few ulps of |x| + 1 m in hip
+// x, 1e-15 in the root) moves the crossing by far less than the margin, 1e-9 (1 + |x|) rad. Else NaN.
+KnownRoot pitch_root(const body::SegmentLengths& body, Vec2 ball, double ankle_max, double knee, double hip_x,
+                     double lo, double hi) {
+  KnownRoot root;
+  const double t_shank = -ankle_max, t_thigh = knee - ankle_max;  // at pitch 0
+  const Vec2 v{-body.ball_forward_m - body.shank_m * std::sin(t_shank) - body.thigh_m * std::sin(t_thigh),
+               body.ankle_height_m + body.shank_m * std::cos(t_shank) + body.thigh_m * std::cos(t_thigh)};
+  const double reach = v.length();
+  const double along = (hip_x - ball.x) / reach;
+  if (!(reach > 0.0 && std::abs(along) < 1.0)) return root;
+  const double pitch = std::acos(along) - std::atan2(v.y, v.x);
+  if (!(pitch >= lo && pitch <= hi)) return root;
+  const double height = reach * std::sin(pitch + std::atan2(v.y, v.x));  // the hip over the ball there
+  if (!(height > 0.2)) return root;
+  root.t = pitch;
+  root.margin = 1e-9 * (1.0 + std::abs(ball.x) + std::abs(hip_x));
   return root;
 }
 
@@ -93,7 +119,7 @@ double Gait::ankle_for_hip_x(Vec2 ankle, double surface, double knee, double hip
   auto hip_x_at = [&](double t_shank) { return hip_x_over_ankle(body_, ankle.x, t_shank, knee); };
   // t_shank from the vertical, forward positive: the knee ahead of the ankle has a negative angle.
   double lo = degrees_to_radians(-75.0), hi = degrees_to_radians(75.0) - knee;
-  const ShankRoot root = shank_root(body_, ankle.x, knee, hip_x, lo, hi);
+  const KnownRoot root = shank_root(body_, ankle.x, knee, hip_x, lo, hi);
   for (int i = 0; i < 40; ++i) {
     const double mid = 0.5 * (lo + hi);
     const bool short_of_root = mid < root.t - root.margin, past_root = mid > root.t + root.margin;
@@ -231,14 +257,19 @@ double Gait::hip_x_at_pitch(const CharacterState& s, double pitch) const noexcep
 }
 
 // The sole pitch, between the current one and the style's highest heel rise, that puts the hip at the pace
-// (hip_x_at_pitch grows as the heel rises: the shank tilts forward over the ball), by bisection.
+// (hip_x_at_pitch grows as the heel rises: the shank tilts forward over the ball), by bisection. Its steps
+// compare hip x at the midpoint only where that is not already certain (pitch_root): the same midpoints, the
+// same answer, a few evaluations instead of 30.
 double Gait::heel_up_for_pace(const CharacterState& s, double surface) const noexcept {
   double flat = s.legs[s.lead].sole_pitch;  // the hip behind the pace
   double raised = surface - degrees_to_radians(style_.max_heel_rise_deg);
   if (!(raised < flat) || hip_x_at_pitch(s, raised) <= s.pace_x) return std::min(raised, flat);
+  const auto& leg = s.legs[s.lead];
+  const KnownRoot root = pitch_root(body_, leg.pivot, limits_.max.ankle, leg.angles.knee, s.pace_x, raised, flat);
   for (int i = 0; i < 30; ++i) {
     const double mid = 0.5 * (flat + raised);
-    if (hip_x_at_pitch(s, mid) < s.pace_x) {
+    const bool past_root = mid > root.t + root.margin, short_of_root = mid < root.t - root.margin;
+    if (past_root || (!short_of_root && hip_x_at_pitch(s, mid) < s.pace_x)) {
       flat = mid;
     } else {
       raised = mid;
