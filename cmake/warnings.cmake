@@ -31,4 +31,9 @@ function(fuzzygait_add_layer name)
     target_link_libraries(fuzzygait_${name} PUBLIC ${ARG_LIBS})
   endif()
   fuzzygait_target_defaults(fuzzygait_${name})
+  # The installed archives keep machine code beside GCC's LTO bytecode, so that a project built with another
+  # compiler (or without LTO) links them too.
+  if(CMAKE_INTERPROCEDURAL_OPTIMIZATION AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(fuzzygait_${name} PRIVATE -ffat-lto-objects)
+  endif()
 endfunction()

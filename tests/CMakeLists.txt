@@ -12,6 +12,9 @@ function(fuzzygait_add_test name)
     FUZZYGAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FUZZYGAIT_CLI="$<TARGET_FILE:fuzzygait>")
   fuzzygait_target_defaults(${name})
+  # The tests' own code gains nothing from link-time optimization, and GCC 12 reads false -Wstringop-overread
+  # into libstdc++'s string concatenation when it inlines them there. The libraries they test keep it.
+  set_target_properties(${name} PROPERTIES INTERPROCEDURAL_OPTIMIZATION OFF)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
