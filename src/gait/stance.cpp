@@ -265,7 +265,8 @@ double Gait::heel_up_for_pace(const CharacterState& s, double surface) const noe
   double raised = surface - degrees_to_radians(style_.max_heel_rise_deg);
   if (!(raised < flat) || hip_x_at_pitch(s, raised) <= s.pace_x) return std::min(raised, flat);
   const auto& leg = s.legs[s.lead];
-  const KnownRoot root = pitch_root(body_, leg.pivot, limits_.max.ankle, leg.angles.knee, s.pace_x, raised, flat);
+  const KnownRoot root =
+      pitch_root(body_, leg.pivot, limits_.max.ankle, leg.angles.knee, s.pace_x, raised, flat);
   for (int i = 0; i < 30; ++i) {
     const double mid = 0.5 * (flat + raised);
     const bool past_root = mid > root.t + root.margin, short_of_root = mid < root.t - root.margin;
@@ -326,8 +327,8 @@ constexpr double kTrailReachShare = 0.9998;
 // leaves it be). Squared distances: no square root on the common path.
 double Gait::trail_reach_sq(const CharacterState& s) const noexcept {
   const double t = body_.thigh_m, k = body_.shank_m;
-  const double reach_sq = s.trail_knee_aim > 0.0 ? t * t + k * k + 2.0 * t * k * sincos(s.trail_knee_aim).cos
-                                                 : (t + k) * (t + k);
+  const double reach_sq =
+      s.trail_knee_aim > 0.0 ? t * t + k * k + 2.0 * t * k * sincos(s.trail_knee_aim).cos : (t + k) * (t + k);
   return reach_sq * kTrailReachShare;
 }
 

@@ -6,18 +6,17 @@
 #include <limits>
 #include <random>
 
+#include "support/ulps.hpp"
+
 namespace fuzzygait {
 namespace {
 
-// Distance of `actual` from the library's (correctly rounded in practice) value, in units in the last place.
-double ulps(double actual, double expected) {
-  const double spacing = std::nextafter(std::abs(expected), std::numeric_limits<double>::infinity()) - std::abs(expected);
-  return std::abs(actual - expected) / spacing;
-}
+using test::ulps;
 
 void expect_close_to_library(double y, double x) {
   const double mine = fuzzygait::atan2(y, x), library = std::atan2(y, x);
-  EXPECT_LE(ulps(mine, library), 2.0) << "atan2(" << y << ", " << x << ") = " << mine << ", library " << library;
+  EXPECT_LE(ulps(mine, library), 2.0)
+      << "atan2(" << y << ", " << x << ") = " << mine << ", library " << library;
 }
 
 TEST(Atan2, WithinTwoUlpsOfTheLibraryInEveryQuadrant) {

@@ -7,15 +7,12 @@
 #include <random>
 
 #include "fuzzygait/math/vec2.hpp"
+#include "support/ulps.hpp"
 
 namespace fuzzygait {
 namespace {
 
-// Distance of `actual` from the library's (correctly rounded in practice) value, in units in the last place.
-double ulps(double actual, double expected) {
-  const double spacing = std::nextafter(std::abs(expected), std::numeric_limits<double>::infinity()) - std::abs(expected);
-  return std::abs(actual - expected) / spacing;
-}
+using test::ulps;
 
 // Within 2 ulp, or (next to a zero of sine or cosine away from 0, where the two-part pi/2 of the range
 // reduction leaves ~1e-26 absolute) within 1e-24.

@@ -56,7 +56,8 @@ inline double atan2(double y, double x) noexcept {
   const double ay = std::abs(y), ax = std::abs(x);
   // Zeros, infinities, NaN, and magnitudes whose ratio could overflow or underflow.
   constexpr double kLow = 1e-150, kHigh = 1e150;
-  if (!(ay > kLow && ay < kHigh && ax > kLow && ax < kHigh)) [[unlikely]] return std::atan2(y, x);
+  if (!(ay > kLow && ay < kHigh && ax > kLow && ax < kHigh)) [[unlikely]]
+    return std::atan2(y, x);
   const double z = detail::atan_of_ratio(ay, ax);
   if (x > 0.0) return y < 0.0 ? -z : z;
   const double turned = kPiHi - (z - kPiLo);

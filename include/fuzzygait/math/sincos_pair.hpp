@@ -20,7 +20,9 @@ using LaneBits = std::uint64_t __attribute__((vector_size(16)));
 
 // Constants as whole vectors (a splat at run time would cost an instruction per constant per call): the
 // kernel's coefficients are sincos.hpp's (fdlibm's __kernel_sin and __kernel_cos).
-inline constexpr Lanes both(double v) noexcept { return Lanes{v, v}; }
+inline constexpr Lanes both(double v) noexcept {
+  return Lanes{v, v};
+}
 inline constexpr Lanes kShift = both(6755399441055744.0);
 inline constexpr Lanes kTwoOverPi = both(detail::kTwoOverPi);
 inline constexpr Lanes kPiOver2Hi = both(detail::kPiOver2Hi);
@@ -76,7 +78,8 @@ inline std::array<SinCos, 2> sincos_lanes(double a, double b) noexcept {
 inline std::array<SinCos, 2> sincos_pair(double a, double b) noexcept {
 #if defined(__GNUC__)
   // sincos's own limit: huge or non-finite angles take the library's path there.
-  if (std::abs(a) < 1048576.0 && std::abs(b) < 1048576.0) [[likely]] return detail::lanes::sincos_lanes(a, b);
+  if (std::abs(a) < 1048576.0 && std::abs(b) < 1048576.0) [[likely]]
+    return detail::lanes::sincos_lanes(a, b);
 #endif
   return {sincos(a), sincos(b)};
 }
