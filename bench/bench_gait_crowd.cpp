@@ -5,6 +5,7 @@
 //   crowd_internal_step/10000  one internal step (frame time = the gait's time step), one core
 //   crowd_step_states_only/10000  crowd_step without writing the pose arrays
 //   crowd_step_dt60/10000      crowd_step with the gaits' internal step at 1/60 s: one step per frame
+//   crowd_step_threads_dt60/10000  crowd_step_threads at that internal step (wall time)
 // Counters: ns per character per call, and bytes per character (stepped state, pose output).
 #include <benchmark/benchmark.h>
 
@@ -73,19 +74,28 @@ void crowd_step_dt60(benchmark::State& state) {
 }
 BENCHMARK(crowd_step_dt60)->Arg(10000)->Unit(benchmark::kMillisecond);
 
-void crowd_step_threads(benchmark::State& state) {
-  const auto n = static_cast<std::size_t>(state.range(0));
-  auto crowd = make_crowd(n, 1.0 / 60.0);
+void run_frames_threaded(benchmark::State& state, gait::Crowd& crowd) {
   gait::CrowdThreads threads(0);
   for (int k = 0; k < 30; ++k) crowd.step_frame(threads);
   for (auto _ : state) {
     crowd.step_frame(threads);
     benchmark::ClobberMemory();
   }
-  report(state, n);
+  report(state, crowd.size());
   state.counters["threads"] = threads.workers();
 }
+
+void crowd_step_threads(benchmark::State& state) {
+  auto crowd = make_crowd(static_cast<std::size_t>(state.range(0)), 1.0 / 60.0);
+  run_frames_threaded(state, crowd);
+}
 BENCHMARK(crowd_step_threads)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void crowd_step_threads_dt60(benchmark::State& state) {
+  auto crowd = make_crowd(static_cast<std::size_t>(state.range(0)), 1.0 / 60.0, true, 1.0 / 60.0);
+  run_frames_threaded(state, crowd);
+}
+BENCHMARK(crowd_step_threads_dt60)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void crowd_internal_step(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
