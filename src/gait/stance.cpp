@@ -77,24 +77,23 @@ KnownRoot shank_root(const body::SegmentLengths& body, double ankle_x, double kn
 
 // Where heel_up_for_pace's bisection will end up (the sole pitch that puts the hip at hip_x), and how far
 // from there its comparison is certain. With the ankle at `ankle_max` and the knee held at `knee`, foot and
-// leg turn about the ball as one body: the hip, at v from the ball at pitch 0, is at R(pitch) v, so
-// hip x = ball x + |v| cos(pitch + theta) (theta the angle of v), which falls as the pitch grows while the
-// hip is above the ball; the root is acos((hip_x - ball x) / |v|) - theta. Hip x changes by the hip's height
-// over the ball per radian: with the hip at least 0.2 m up there, rounding (a few ulps of |x| + 1 m in hip
-// x, 1e-15 in the root) moves the crossing by far less than the margin, 1e-9 (1 + |x|) rad. Else NaN.
+// leg turn about the ball as one body: the hip, at v from the ball at pitch 0 (place_pelvis's geometry), is
+// at R(pitch) v, so hip x = ball x + |v| cos(pitch + theta) (theta the angle of v), which falls as the pitch
+// grows while the hip is above the ball; the root is acos((hip_x - ball x) / |v|) - theta, and the hip is
+// |v| sqrt(1 - cos^2) over the ball there. Hip x changes by that height per radian: with the hip at least
+// 0.2 m up, rounding (a few ulps of |x| + 1 m in hip x, 1e-15 in the root) moves the crossing by far less
+// than the margin, 1e-9 (1 + |x|) rad. Else NaN.
 KnownRoot pitch_root(const body::SegmentLengths& body, Vec2 ball, double ankle_max, double knee, double hip_x,
                      double lo, double hi) {
   KnownRoot root;
   const double t_shank = -ankle_max, t_thigh = knee - ankle_max;  // at pitch 0
-  const Vec2 v{-body.ball_forward_m - body.shank_m * std::sin(t_shank) - body.thigh_m * std::sin(t_thigh),
-               body.ankle_height_m + body.shank_m * std::cos(t_shank) + body.thigh_m * std::cos(t_thigh)};
+  const Vec2 v = body::ankle_from_ball(body, {0.0, 0.0}, 0.0) - body::direction_at(t_shank) * body.shank_m -
+                 body::direction_at(t_thigh) * body.thigh_m;
   const double reach = v.length();
   const double along = (hip_x - ball.x) / reach;
   if (!(reach > 0.0 && std::abs(along) < 1.0)) return root;
-  const double pitch = std::acos(along) - std::atan2(v.y, v.x);
-  if (!(pitch >= lo && pitch <= hi)) return root;
-  const double height = reach * std::sin(pitch + std::atan2(v.y, v.x));  // the hip over the ball there
-  if (!(height > 0.2)) return root;
+  const double pitch = std::acos(along) - fuzzygait::atan2(v.y, v.x);
+  if (!(pitch >= lo && pitch <= hi) || !(reach * std::sqrt(1.0 - along * along) > 0.2)) return root;
   root.t = pitch;
   root.margin = 1e-9 * (1.0 + std::abs(ball.x) + std::abs(hip_x));
   return root;

@@ -10,7 +10,6 @@
 //   toe = ball + toe_m * (cos(phi + ball_extension), sin(phi + ball_extension)).
 // Standing straight with the foot flat (all angles 0), the hip is leg_length_m() above the sole.
 // Everything here is radians, allocation-free and exception-free: it runs twice per character per frame.
-#include <array>
 #include <cmath>
 
 #include "fuzzygait/body/segments.hpp"
