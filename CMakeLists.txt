@@ -35,7 +35,7 @@ include(cmake/warnings.cmake)
 set(FUZZYGAIT_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The shared data folder beside the checkout")
 
 # One library per layer (DESIGN.md); a layer joins the build when its folder has a CMakeLists.txt.
-set(FUZZYGAIT_LAYERS fuzzy body world gait motion learn render capi)
+set(FUZZYGAIT_LAYERS fuzzy body world gait motion learn training render capi)
 foreach(layer IN LISTS FUZZYGAIT_LAYERS)
   if(EXISTS "${CMAKE_SOURCE_DIR}/src/${layer}/CMakeLists.txt")
     add_subdirectory(src/${layer})

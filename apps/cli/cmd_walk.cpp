@@ -33,7 +33,7 @@ struct WalkOptions {
   std::string terrain = "flat";
   std::string scene;
   std::optional<double> height, thigh, shank, foot;
-  std::optional<double> step, tempo, knee_lift, toe_clearance;
+  std::optional<double> speed, step, tempo, knee_lift, toe_clearance;
   int steps = 12;
   double fps = 60.0;
   std::string controllers = "default";
@@ -113,8 +113,12 @@ void run_walk(const WalkOptions& o, bool terrain_given) {
   require_positive(o.thigh, "--thigh");
   require_positive(o.shank, "--shank");
   require_positive(o.foot, "--foot");
+  require_positive(o.speed, "--speed");
   require_positive(o.step, "--step");
   require_positive(o.tempo, "--tempo");
+  if (o.speed && o.step && o.tempo) throw UsageError("--speed, --step, --tempo: give at most two (the third follows)");
+  if (o.speed && (*o.speed < 0.1 || *o.speed > 3.0))
+    throw UsageError("--speed: expected 0.1 to 3 m/s, got " + std::to_string(*o.speed));
   require_positive(o.knee_lift, "--knee-lift");
   require_positive(o.toe_clearance, "--toe-clearance");
   if (o.steps <= 0 || o.steps > 100000) throw UsageError("--steps: expected 1 to 100000, got " + std::to_string(o.steps));
@@ -133,6 +137,7 @@ void run_walk(const WalkOptions& o, bool terrain_given) {
   gait::WalkSettings settings;
   if (o.time_step) settings.time_step_s = *o.time_step;
   settings.body = body_from(o);
+  settings.speed_m_per_s = o.speed.value_or(0.0);
   settings.step_length_m = o.step.value_or(0.0);
   settings.tempo_steps_per_min = o.tempo.value_or(0.0);
   settings.knee_lift = o.knee_lift.value_or(0.0);
@@ -152,6 +157,13 @@ void run_walk(const WalkOptions& o, bool terrain_given) {
   const auto controllers = controllers_from(o.controllers);
   auto gait = gait::Gait::build(settings, terrain.value(), controllers);
   if (!gait) throw UsageError(to_string(gait.errors()));
+  if (o.speed) {  // the step length or tempo that followed from the speed, in the ranges given ones must keep
+    const double step = gait->step_length_m(), tempo = 60.0 / gait->step_period_s();
+    if (step > 1.5 * settings.body.leg_length_m() || step > 3.0 || tempo < 20.0 || tempo > 250.0)
+      throw UsageError("--speed " + std::to_string(*o.speed) + " m/s needs a step of " + std::to_string(step) +
+                       " m at " + std::to_string(tempo) +
+                       " steps/min for this body: beyond 1.5 leg lengths or 20-250 steps/min");
+  }
 
   // A walk is kept in memory and written out whole: refuse one that would not fit.
   const double frames = static_cast<double>(o.steps) * gait->step_period_s() * o.fps * 1.1 + 10.0;
@@ -176,6 +188,10 @@ void run_walk(const WalkOptions& o, bool terrain_given) {
   write_or_fail(motion::write_gltf(out / "motion.glb", walk.clip));
   const motion::TerrainPolyline polyline(vertices);
   write_or_fail(motion::write_metrics_json(out / "metrics.json", motion::make_walk_report(walk.clip, &polyline)));
+  if (o.speed)
+    std::cout << "at " << *o.speed << " m/s: step " << gait->step_length_m() << " m, "
+              << 60.0 / gait->step_period_s() << " steps/min (v / sqrt(g L) = " << gait->dimensionless_speed()
+              << ")\n";
   std::cout << "walked " << walk.steps_taken << " steps in " << walk.clip.frames.size() << " frames; wrote "
             << out.string() << "/{motion.csv,terrain.csv,body.json,motion.bvh,motion.glb,metrics.json}\n";
   if (walk.stalled) std::cerr << "fuzzygait: warning: a swing foot never found the ground and was put down\n";
@@ -196,7 +212,10 @@ void add_walk_commands(CLI::App& app) {
   walk->add_option("--thigh", options->thigh, "thigh length (hip to knee), metres");
   walk->add_option("--shank", options->shank, "shank length (knee to ankle), metres");
   walk->add_option("--foot", options->foot, "foot length (heel to toe tip), metres");
-  walk->add_option("--step", options->step, "step length, metres (default: the style's, 0.76 leg lengths)");
+  walk->add_option("--speed", options->speed,
+                   "walking speed, m/s: the set picks the step length and cadence people choose at it (with --step "
+                   "or --tempo, the other follows)");
+  walk->add_option("--step", options->step, "step length, metres (default: the style's, 0.70 leg lengths)");
   walk->add_option("--tempo", options->tempo, "cadence, steps per minute (default: the style's, 110)");
   walk->add_option("--knee-lift", options->knee_lift, "scales the swing knee's peak flexion (default 1)");
   walk->add_option("--toe-clearance", options->toe_clearance, "lowest foot point in mid swing, metres");

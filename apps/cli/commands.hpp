@@ -10,6 +10,7 @@ void add_plot_commands(CLI::App& app);
 void add_render_commands(CLI::App& app);
 void add_learn_commands(CLI::App& app);
 void add_train_commands(CLI::App& app);
+void add_fit_style_commands(CLI::App& app);
 void add_analyze_commands(CLI::App& app);
 
 }  // namespace fuzzygait::cli

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   add_render_commands(app);
   add_learn_commands(app);
   add_train_commands(app);
+  add_fit_style_commands(app);
   add_analyze_commands(app);
   try {
     app.parse(argc, argv);

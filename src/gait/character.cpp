@@ -80,34 +80,52 @@ Result<Gait> Gait::build(const WalkSettings& settings, const world::Terrain& ter
   Diagnostics problems;
   auto limits = body::build_joint_limits(settings.limits);
   if (!limits) problems.insert(problems.end(), limits.errors().begin(), limits.errors().end());
-  const auto& style = controllers.style();
   Gait gait;
   gait.body_ = settings.body;
   gait.terrain_ = &terrain;
   gait.controllers_ = &controllers;
-  gait.style_ = style;
   // Zero means the style's default; anything else must be a positive number.
   auto pick = [](double given, double fallback) { return given == 0.0 ? fallback : given; };
-  gait.step_length_ = pick(settings.step_length_m, style.step_length_leg_lengths * settings.body.leg_length_m());
-  const double tempo = pick(settings.tempo_steps_per_min, style.tempo_steps_per_min);
-  gait.knee_lift_ = pick(settings.knee_lift, style.knee_lift);
-  gait.toe_clearance_ = pick(settings.toe_clearance_m, style.toe_clearance_m);
-  gait.dt_ = settings.time_step_s;
   auto positive = [&](double v, const char* what) {
     if (!(std::isfinite(v) && v > 0.0)) problems.push_back({"", 0, 0, std::string(what) + ": expected a positive number"});
   };
+  const double leg = settings.body.leg_length_m();
+  const double speed = settings.speed_m_per_s;
+  double step = settings.step_length_m, tempo = settings.tempo_steps_per_min;
+  if (speed != 0.0) {
+    positive(speed, "speed");
+    if (step != 0.0 && tempo != 0.0)
+      problems.push_back({"", 0, 0, "speed, step length and tempo: give at most two (the third follows)"});
+    if (!problems.empty()) return problems;
+    if (step == 0.0 && tempo == 0.0)
+      step = controllers.style_at(gait::dimensionless_speed(speed, leg)).step_length_leg_lengths * leg;
+    if (step == 0.0) step = speed * 60.0 / tempo;
+    if (tempo == 0.0) tempo = speed * 60.0 / step;
+  }
+  const auto& defaults = controllers.style();
+  gait.step_length_ = pick(step, defaults.step_length_leg_lengths * leg);
+  tempo = pick(tempo, defaults.tempo_steps_per_min);
+  gait.dt_ = settings.time_step_s;
   positive(gait.step_length_, "step length");
   positive(tempo, "tempo");
+  positive(gait.dt_, "time step");
+  if (!problems.empty()) return problems;
+  gait.speed_ = gait::dimensionless_speed(gait.step_length_ * tempo / 60.0, leg);
+  const Style style = controllers.style_at(gait.speed_);
+  gait.style_ = style;
+  gait.knee_lift_ = pick(settings.knee_lift, style.knee_lift);
+  gait.toe_clearance_ = pick(settings.toe_clearance_m, style.toe_clearance_m);
   positive(gait.knee_lift_, "knee lift");
   positive(gait.toe_clearance_, "toe clearance");
-  positive(gait.dt_, "time step");
   if (!problems.empty()) return problems;
   gait.limits_ = limits.value();
   gait.step_period_ = 60.0 / tempo;
-  // Double support shrinks as the walk gets faster: stance 62 % of the stride slow, 56 % very fast
-  // (Schwartz 2008); the style's share holds at the style's tempo.
-  gait.style_.double_support_share =
-      std::clamp(style.double_support_share * style.tempo_steps_per_min / tempo, 0.1, 0.36);
+  // Without a style controller that sets it, double support shrinks as the walk gets faster: stance 62 %
+  // of the stride slow, 56 % very fast (Schwartz 2008); the style's share holds at the style's tempo.
+  const auto* by_speed = controllers.style_controller();
+  if (by_speed == nullptr || !by_speed->sets("double_support_share"))
+    gait.style_.double_support_share =
+        std::clamp(style.double_support_share * style.tempo_steps_per_min / tempo, 0.1, 0.36);
   return gait;
 }
 

@@ -63,8 +63,20 @@ Result<ControllerSet> ControllerSet::load_with(FileReader read, const void* cont
       style = parsed.value();
     }
   }
+  std::optional<StyleController> style_controller;
+  if (const auto text = read(context, "style.fll")) {
+    const std::string file = label + "/style.fll";
+    auto engine = fuzzy::read_fll(*text, file);
+    if (!engine) {
+      problems.insert(problems.end(), engine.errors().begin(), engine.errors().end());
+    } else if (auto built = StyleController::build(*engine, file); !built) {
+      problems.insert(problems.end(), built.errors().begin(), built.errors().end());
+    } else {
+      style_controller.emplace(std::move(built).value());
+    }
+  }
   if (!problems.empty()) return problems;
-  return build(engines, style, label);
+  return build(engines, style, label, std::move(style_controller));
 }
 
 Result<ControllerSet> ControllerSet::load(const std::filesystem::path& directory) {
@@ -104,9 +116,11 @@ Result<ControllerSet> ControllerSet::load_builtin(std::string_view name) {
 }
 
 Result<ControllerSet> ControllerSet::build(const std::array<fuzzy::Engine, kControllerCount>& engines,
-                                           const Style& style, std::string_view file_label) {
+                                           const Style& style, std::string_view file_label,
+                                           std::optional<StyleController> style_controller) {
   ControllerSet set;
   set.style_ = style;
+  set.style_controller_ = std::move(style_controller);
   Diagnostics problems;
   for (std::size_t k = 0; k < kControllerCount; ++k) {
     const auto& info = kControllers[k];

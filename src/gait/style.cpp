@@ -13,11 +13,7 @@
 namespace fuzzygait::gait {
 namespace {
 
-struct StyleKey {
-  const char* name;
-  double Style::*member;
-  double min, max;  // accepted range, inclusive
-};
+using StyleKey = StyleMember;
 
 constexpr std::array kStyleKeys{
     StyleKey{"tempo_steps_per_min", &Style::tempo_steps_per_min, 20.0, 250.0},
@@ -62,6 +58,15 @@ std::string format_double(double v) {
 
 }  // namespace
 
+std::span<const StyleMember> style_members() { return kStyleKeys; }
+
+const StyleMember* find_style_member(std::string_view name) {
+  for (const auto& k : kStyleKeys) {
+    if (name == k.name) return &k;
+  }
+  return nullptr;
+}
+
 Result<Style> read_style_json(std::string_view text, const std::string& file_name, const Style& defaults) {
   nlohmann::json root;
   try {
@@ -76,10 +81,7 @@ Result<Style> read_style_json(std::string_view text, const std::string& file_nam
   Style style = defaults;
   Diagnostics problems;
   for (const auto& [key, value] : root.items()) {
-    const StyleKey* known = nullptr;
-    for (const auto& k : kStyleKeys) {
-      if (key == k.name) known = &k;
-    }
+    const StyleKey* known = find_style_member(key);
     const auto where = key_offset(text, key);
     if (known == nullptr) {
       problems.push_back(diagnostic_at(file_name, text, where, "unknown style parameter \"" + key + "\""));

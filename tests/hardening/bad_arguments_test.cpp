@@ -71,7 +71,15 @@ const BadArguments kBadArguments[] = {
     {"missing_fll_learn", "learn --fll no_such.fll --train no_such.fld --out OUT/t.fll", "no_such.fll"},
     {"learn_zero_epochs", "learn --fll FLL --train FLD --epochs 0 --out OUT/t.fll", "--epochs"},
     {"unknown_command", "sprint --out OUT", "subcommand"},
-    {"unknown_option", "walk --speed 3 --out OUT", "--speed"},
+    {"unknown_option", "walk --sprint 3 --out OUT", "--sprint"},
+    {"speed_negative", "walk --speed -1 --out OUT", "--speed"},
+    {"speed_too_fast", "walk --speed 5 --out OUT", "--speed"},
+    {"speed_step_and_tempo", "walk --speed 1.2 --step 0.6 --tempo 110 --out OUT", "at most two"},
+    {"speed_beyond_the_body", "walk --speed 2.9 --height 0.8 --out OUT", "--speed"},
+    {"fit_style_missing_groups", "fit-style --groups no_such.csv --out OUT", "no_such.csv"},
+    {"fit_style_zero_rounds", "fit-style --groups GROUPS --rounds 0 --out OUT", "--rounds"},
+    {"fit_style_height_nonsense", "fit-style --groups GROUPS --heights 0.1 --out OUT", "--heights"},
+    {"fit_style_missing_set", "fit-style --groups GROUPS --from no_such_set --out OUT", "no_such_set"},
 };
 
 std::string bad_arguments_name(const ::testing::TestParamInfo<BadArguments>& info) { return info.param.name; }
@@ -91,6 +99,7 @@ TEST_P(BadArgumentsTest, ExitsTwoWithAMessage) {
   arguments = substituted(arguments, "FLL", (source_dir() / "data/learn/sinc.fll").string());
   arguments = substituted(arguments, "FLD", (source_dir() / "data/learn/sinc_training.fld").string());
   arguments = substituted(arguments, "BVH", (shared_dir() / "mocap/cmu_02_01_walk.bvh").string());
+  arguments = substituted(arguments, "GROUPS", (shared_dir() / "reference/schwartz2008_all_planes.csv").string());
   // Relative names resolve inside the scratch folder, where nothing else exists.
   const auto result = run_command("cd " + quoted(dir.path()) + " && timeout 120 " + cli_path() + " " + arguments);
   EXPECT_FALSE(looks_like_a_crash(result)) << result.err;

@@ -42,6 +42,10 @@ struct WalkSettings {
   body::SegmentLengths body;
   double step_length_m = 0.0;
   double tempo_steps_per_min = 0.0;
+  // The walking speed asked for: the set's style controller chooses the step length people take at it for
+  // this leg length (Schwartz 2008), the tempo follows (v = step x cadence). With a step length or a tempo
+  // given as well, the other follows from the speed; all three at once is an error.
+  double speed_m_per_s = 0.0;
   double knee_lift = 0.0;        // scales the swing knee's peak flexion (1 = the style's)
   double toe_clearance_m = 0.0;  // lowest foot point above the ground in mid swing
   double time_step_s = 1.0 / 480.0;  // internal fixed step, independent of the output frame rate
@@ -167,6 +171,9 @@ class Gait {
 
   const body::SegmentLengths& body() const { return body_; }
   double step_period_s() const { return step_period_; }
+  // v / sqrt(g L) of the step length and tempo: the speed the style's key poses were chosen for.
+  double dimensionless_speed() const { return speed_; }
+  const Style& style() const { return style_; }
   double time_step_s() const { return dt_; }
   double step_length_m() const { return step_length_; }
   const world::Terrain& terrain() const { return *terrain_; }
@@ -266,6 +273,7 @@ class Gait {
   double step_period_ = 0.5;
   double knee_lift_ = 1.0;
   double toe_clearance_ = 0.02;
+  double speed_ = 0.0;
   double dt_ = 1.0 / 480.0;
 };
 

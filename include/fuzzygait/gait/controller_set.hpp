@@ -20,6 +20,7 @@
 #include "fuzzygait/fuzzy/engine.hpp"
 #include "fuzzygait/gait/speed_curve.hpp"
 #include "fuzzygait/gait/style.hpp"
+#include "fuzzygait/gait/style_controller.hpp"
 
 namespace fuzzygait::gait {
 
@@ -66,7 +67,7 @@ class ControllerSet {
     void* source_context_ = nullptr;
   };
 
-  // Reads every controller's FLL file and the optional style.json from `directory`, compiles them in the
+  // Reads every controller's FLL file, the optional style.json and the optional style.fll from `directory`, compiles them in the
   // exact closed form and checks that each gives a positive, finite speed over its whole metric.
   static Result<ControllerSet> load(const std::filesystem::path& directory);
   // One of the shipped sets by name ("default", "light", "heavy"), compiled into the library.
@@ -74,7 +75,8 @@ class ControllerSet {
   static bool is_builtin(std::string_view name);
   // The same from descriptions already read (file_label names them in messages).
   static Result<ControllerSet> build(const std::array<fuzzy::Engine, kControllerCount>& engines,
-                                     const Style& style, std::string_view file_label);
+                                     const Style& style, std::string_view file_label,
+                                     std::optional<StyleController> style_controller = std::nullopt);
 
   Workspace make_workspace() const;
 
@@ -87,7 +89,15 @@ class ControllerSet {
   // of the metric takes at unit rate per unit metric.
   double travel_time(ControllerId id, double a, double b) const noexcept;
 
+  // style.json's values (the artist defaults; the key poses at the default tempo and step when the set has
+  // no style controller).
   const Style& style() const { return style_; }
+  // The key poses and timing at a dimensionless speed v / sqrt(g L): style() with the style controller's
+  // outputs (style.fll) at that speed, or style() itself when the set has none.
+  Style style_at(double speed) const {
+    return style_controller_ ? style_controller_->style_at(style_, speed) : style_;
+  }
+  const StyleController* style_controller() const { return style_controller_ ? &*style_controller_ : nullptr; }
   const fuzzy::Controller& controller(ControllerId id) const { return controllers_[index(id)]; }
 
  private:
@@ -108,6 +118,7 @@ class ControllerSet {
   std::array<Calibration, kControllerCount> calibration_{};
   std::array<std::optional<SpeedCurve>, kControllerCount> curves_{};
   Style style_;
+  std::optional<StyleController> style_controller_;
 };
 
 }  // namespace fuzzygait::gait

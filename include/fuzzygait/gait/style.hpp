@@ -3,6 +3,7 @@
 // artist defaults (tempo, step length, knee lift, toe clearance) a walk uses unless told otherwise.
 // Each controller set folder may carry a style.json overriding any of these by name.
 #include <filesystem>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -48,6 +49,15 @@ struct Style {
   double trunk_pitch_per_grade = 0.3;    // extra lean per degree of uphill grade
   double stair_ascent_trunk_deg = 6.0;   // extra lean on stairs going up
 };
+
+// A member of Style by name, with the range style.json and style.fll accept for it (inclusive).
+struct StyleMember {
+  const char* name;
+  double Style::*member;
+  double min, max;
+};
+std::span<const StyleMember> style_members();
+const StyleMember* find_style_member(std::string_view name);  // null when no member has that name
 
 // Reads style.json: an object whose keys are the members above (each a finite number); unknown keys,
 // wrong types and values out of range are reported with file:line:column.

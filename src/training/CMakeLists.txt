@@ -1,0 +1,1 @@
+fuzzygait_add_layer(training DEPENDS gait motion learn)
