@@ -2,6 +2,7 @@
 // (style.fll) follows people's walk at several speeds. The starting set's joint controllers and style.json
 // are kept; the key poses and timing per speed group are found by walking the set (training/style_fit.hpp).
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -92,8 +93,12 @@ void run_fit_style(const FitStyleArguments& a) {
   if (!files) throw UsageError("--from " + to_string(files.errors()));
   auto engines = training::read_engines(*files);
   if (!engines) throw InputError(engines.errors());
-  auto base = training::read_style(*files);
+  std::vector<std::string> style_keys;
+  auto base = training::read_style(*files, &style_keys);
   if (!base) throw InputError(base.errors());
+  auto start = gait::ControllerSet::is_builtin(a.from) ? gait::ControllerSet::load_builtin(a.from)
+                                                       : gait::ControllerSet::load(a.from);
+  if (!start) throw InputError(start.errors());
   auto groups = motion::read_speed_groups(a.groups);
   if (!groups) throw InputError(groups.errors());
 
@@ -103,7 +108,7 @@ void run_fit_style(const FitStyleArguments& a) {
   options.steps = a.steps;
   ProgressLine line("fitting the style by walking");
   const std::size_t total = static_cast<std::size_t>(a.rounds + options.level_rounds) * groups->size();
-  auto fit = training::fit_style(*engines, *base, *groups, options, [&](int round, int, std::size_t g, double) {
+  auto fit = training::fit_style(*engines, *start, *groups, options, [&](int round, int, std::size_t g, double) {
     line.update(static_cast<std::size_t>(round - 1) * groups->size() + g + 1, total);
   });
   line.finish();
@@ -112,7 +117,13 @@ void run_fit_style(const FitStyleArguments& a) {
   const fs::path out(a.out);
   for (std::size_t k = 0; k < gait::kControllerCount; ++k)
     write(out / (std::string(gait::controller_info(static_cast<gait::ControllerId>(k)).file) + ".fll"), files->fll[k]);
-  if (files->style_json) write(out / "style.json", *files->style_json);
+  // style.json keeps the starting set's keys but those the style controller now sets (a key style.json names
+  // would override it); the tempo and step length stay the defaults of a walk asked for no speed.
+  std::erase_if(style_keys, [&](const std::string& key) {
+    return key != "step_length_leg_lengths" &&
+           std::find(fit->members.begin(), fit->members.end(), key) != fit->members.end();
+  });
+  write(out / "style.json", gait::write_style_json(*base, style_keys));
   write(out / "style.fll", fit->style_fll);
   // The set must load as the walk loads it.
   auto fitted = gait::ControllerSet::load(out);

@@ -122,8 +122,7 @@ Result<Gait> Gait::build(const WalkSettings& settings, const world::Terrain& ter
   gait.step_period_ = 60.0 / tempo;
   // Without a style controller that sets it, double support shrinks as the walk gets faster: stance 62 %
   // of the stride slow, 56 % very fast (Schwartz 2008); the style's share holds at the style's tempo.
-  const auto* by_speed = controllers.style_controller();
-  if (by_speed == nullptr || !by_speed->sets("double_support_share"))
+  if (!controllers.follows_speed("double_support_share"))
     gait.style_.double_support_share =
         std::clamp(style.double_support_share * style.tempo_steps_per_min / tempo, 0.1, 0.36);
   return gait;

@@ -55,8 +55,9 @@ Result<ControllerSet> ControllerSet::load_with(FileReader read, const void* cont
     engines[k] = std::move(engine).value();
   }
   Style style;
+  std::vector<std::string> style_keys;
   if (const auto text = read(context, "style.json")) {
-    auto parsed = read_style_json(*text, label + "/style.json");
+    auto parsed = read_style_json(*text, label + "/style.json", {}, &style_keys);
     if (!parsed) {
       problems.insert(problems.end(), parsed.errors().begin(), parsed.errors().end());
     } else {
@@ -76,7 +77,12 @@ Result<ControllerSet> ControllerSet::load_with(FileReader read, const void* cont
     }
   }
   if (!problems.empty()) return problems;
-  return build(engines, style, label, std::move(style_controller));
+  auto set = build(engines, style, label, std::move(style_controller));
+  if (set) {
+    std::erase(style_keys, "step_length_leg_lengths");
+    set->style_overrides_ = std::move(style_keys);
+  }
+  return set;
 }
 
 Result<ControllerSet> ControllerSet::load(const std::filesystem::path& directory) {

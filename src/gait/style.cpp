@@ -1,7 +1,9 @@
 // style.json: a flat object of named numbers overriding a Style's defaults.
 #include "fuzzygait/gait/style.hpp"
 
+#include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -67,7 +69,8 @@ const StyleMember* find_style_member(std::string_view name) {
   return nullptr;
 }
 
-Result<Style> read_style_json(std::string_view text, const std::string& file_name, const Style& defaults) {
+Result<Style> read_style_json(std::string_view text, const std::string& file_name, const Style& defaults,
+                              std::vector<std::string>* keys_given) {
   nlohmann::json root;
   try {
     root = nlohmann::json::parse(text);
@@ -99,18 +102,28 @@ Result<Style> read_style_json(std::string_view text, const std::string& file_nam
       continue;
     }
     style.*(known->member) = v;
+    if (keys_given != nullptr) keys_given->push_back(key);
   }
   if (!problems.empty()) return problems;
   return style;
 }
 
 std::string write_style_json(const Style& style) {
+  std::vector<std::string> every;
+  for (const auto& k : kStyleKeys) every.emplace_back(k.name);
+  return write_style_json(style, every);
+}
+
+std::string write_style_json(const Style& style, std::span<const std::string> keys) {
   std::ostringstream json;
   json.precision(17);
   json << "{";
   const char* separator = "\n";
   for (const auto& k : kStyleKeys) {
-    json << separator << "  \"" << k.name << "\": " << style.*(k.member);
+    if (std::find(keys.begin(), keys.end(), k.name) == keys.end()) continue;
+    std::array<char, 32> number{};
+    const auto end = std::to_chars(number.data(), number.data() + number.size(), style.*(k.member)).ptr;
+    json << separator << "  \"" << k.name << "\": " << std::string_view(number.data(), end - number.data());
     separator = ",\n";
   }
   json << "\n}\n";

@@ -99,13 +99,15 @@ Result<StyleController> StyleController::build(const fuzzy::Engine& engine, cons
   return style;
 }
 
-Style StyleController::style_at(const Style& base, double speed) const {
+Style StyleController::style_at(const Style& base, double speed, std::span<const std::string> keep) const {
   Style style = base;
   std::vector<double> in(controller_->input_count()), out(members_.size(), fuzzy::kNaN);
   in[speed_input_] = std::clamp(speed, speed_min_, speed_max_);
   auto ws = controller_->make_workspace();
   controller_->evaluate(in, out, ws);
-  for (std::size_t o = 0; o < members_.size(); ++o) style.*(members_[o]) = out[o];
+  for (std::size_t o = 0; o < members_.size(); ++o) {
+    if (std::find(keep.begin(), keep.end(), names_[o]) == keep.end()) style.*(members_[o]) = out[o];
+  }
   return style;
 }
 

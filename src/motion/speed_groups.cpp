@@ -117,8 +117,11 @@ Result<std::vector<SpeedGroup>> read_speed_groups(const std::filesystem::path& p
   if (!errors.empty()) return errors;
   std::vector<SpeedGroup> groups;
   for (std::size_t g = 0; g < kGroups.size(); ++g) {
-    SpeedGroup group{kGroups[g].name, kGroups[g].speed, kGroups[g].step_leg_lengths, kGroups[g].foot_off_percent,
-                     {}, {}};
+    SpeedGroup group;
+    group.name = kGroups[g].name;
+    group.speed = kGroups[g].speed;
+    group.step_leg_lengths = kGroups[g].step_leg_lengths;
+    group.foot_off_percent = kGroups[g].foot_off_percent;
     CycleCurve* means[] = {&group.mean.hip, &group.mean.knee, &group.mean.ankle};
     CycleCurve* sds[] = {&group.sd.hip, &group.sd.knee, &group.sd.ankle};
     for (std::size_t j = 0; j < 3; ++j) {

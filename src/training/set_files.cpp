@@ -72,9 +72,9 @@ Result<std::array<fuzzy::Engine, gait::kControllerCount>> read_engines(const Set
   return engines;
 }
 
-Result<gait::Style> read_style(const SetFiles& files) {
+Result<gait::Style> read_style(const SetFiles& files, std::vector<std::string>* keys_given) {
   if (!files.style_json) return gait::Style{};
-  return gait::read_style_json(*files.style_json, files.label + "/style.json");
+  return gait::read_style_json(*files.style_json, files.label + "/style.json", {}, keys_given);
 }
 
 }  // namespace fuzzygait::training

@@ -19,6 +19,10 @@ constexpr double kBroken = 1000.0;  // a walk that stalls or breaks a physical c
 // Over stair nosings and down steep slopes the toes may pass a little lower than on level ground (the probes
 // of tests/gait hold them to 5 mm).
 constexpr double kLeastProbeClearanceM = 0.006;
+// A walk beyond a smoothness limit (a snap, a jolt, a surge): this, and kBroken per share beyond.
+constexpr double kRough = 300.0;
+// Beyond a limit the starting set already passes by this share, a walk is held to the starting set's own.
+constexpr double kRoughTolerance = 0.02;
 
 double over(double x, double limit) { return std::max(0.0, x - limit); }
 
@@ -57,17 +61,32 @@ struct Search {
   std::vector<gait::Style> styles;
   world::Terrain level;
   std::vector<world::Terrain> probes;
+  std::vector<SmoothnessLimits> probe_limits;
   std::vector<double> group_score, midpoint_score;
 
   // kBroken for every probe the group's walk breaks a physical check on.
   bool with_probes = false;
-  double probe_penalty(const gait::ControllerSet& set, std::size_t g) const {
+  // Per group: the smoothness excess the starting set shows on each level walk (by body), each probe and the
+  // midpoint after it; a candidate may not be rougher than that (nothing the starting set does well is lost).
+  std::vector<std::vector<double>> level_allowance, probe_allowance;
+  std::vector<double> midpoint_allowance;
+  bool measuring_allowance = false;
+
+  double rough_penalty(const GroupWalk& w, const SmoothnessLimits& limits, double& allowance) const {
+    const double excess = smoothness_excess(w, limits);
+    if (measuring_allowance) allowance = excess;
+    return excess > allowance + kRoughTolerance ? kRough + kBroken * (excess - allowance) : 0.0;
+  }
+
+  double probe_penalty(const gait::ControllerSet& set, std::size_t g) {
     if (!with_probes) return 0.0;
     const double h = options.heights_m[options.heights_m.size() / 2];
     double penalty = 0.0;
-    for (const auto& ground : probes) {
+    for (std::size_t p = 0; p < probes.size(); ++p) {
+      const auto& ground = probes[p];
       const auto w = walk_group(set, ground, h, groups[g], options.steps);
       if (!w.walked || !physically_clean(w.checks, kLeastProbeClearanceM)) penalty += kBroken;
+      penalty += rough_penalty(w, probe_limits[p], probe_allowance[g][p]);
     }
     return penalty;
   }
@@ -81,17 +100,21 @@ struct Search {
     if (!set) return std::nullopt;
     return std::move(set).value();
   }
-  double score_group(const gait::ControllerSet& set, std::size_t g) const {
+  double score_group(const gait::ControllerSet& set, std::size_t g) {
     double loss = 0.0;
-    for (double h : options.heights_m) loss += group_loss(walk_group(set, level, h, groups[g], options.steps), groups[g]);
+    for (std::size_t b = 0; b < options.heights_m.size(); ++b) {
+      const auto w = walk_group(set, level, options.heights_m[b], groups[g], options.steps);
+      loss += group_loss(w, groups[g]) + rough_penalty(w, SmoothnessLimits{}, level_allowance[g][b]);
+    }
     return loss;
   }
   // Between groups g and g + 1 the controller interpolates; the walk there is judged against the groups'
   // mean, at the middle body, with the step the set chooses (half weight: it is not people's own figure).
-  double score_midpoint(const gait::ControllerSet& set, std::size_t g) const {
+  double score_midpoint(const gait::ControllerSet& set, std::size_t g) {
     const auto mid = between(groups[g], groups[g + 1]);
     const double h = options.heights_m[options.heights_m.size() / 2];
-    return 0.5 * group_loss(walk_group(set, level, h, mid, options.steps, true), mid);
+    const auto w = walk_group(set, level, h, mid, options.steps, true);
+    return 0.5 * group_loss(w, mid) + rough_penalty(w, SmoothnessLimits{}, midpoint_allowance[g]);
   }
   double roughness(const std::vector<gait::Style>& s, std::size_t k) const {
     const auto* member = gait::find_style_member(knobs[k].member);
@@ -198,9 +221,10 @@ std::string write_style_fll(const std::vector<motion::SpeedGroup>& groups, const
   return f.str();
 }
 
-Result<StyleFit> fit_style(const std::array<fuzzy::Engine, gait::kControllerCount>& engines, const gait::Style& base,
-                           const std::vector<motion::SpeedGroup>& groups, const StyleFitOptions& options,
-                           const StyleFitProgress& progress) {
+Result<StyleFit> fit_style(const std::array<fuzzy::Engine, gait::kControllerCount>& engines,
+                           const gait::ControllerSet& start_set, const std::vector<motion::SpeedGroup>& groups,
+                           const StyleFitOptions& options, const StyleFitProgress& progress) {
+  const gait::Style& base = start_set.style();
   Diagnostics problems;
   if (groups.size() < 2) problems.push_back({"", 0, 0, "the style fit needs at least two speed groups"});
   for (std::size_t g = 1; g < groups.size(); ++g)
@@ -212,21 +236,31 @@ Result<StyleFit> fit_style(const std::array<fuzzy::Engine, gait::kControllerCoun
     if (!(h >= 0.5 && h <= 3.0)) problems.push_back({"", 0, 0, "style fit: body heights from 0.5 to 3 m"});
   if (!problems.empty()) return problems;
 
-  Search s{engines, base, groups, options, default_style_knobs(), {}, std::vector<gait::Style>(groups.size(), base),
-           world::Terrain::build(world::parse_terrain_spec("flat").value()).value(), {}, {}, {}};
+  std::vector<gait::Style> starting;
+  for (const auto& group : groups) starting.push_back(start_set.style_at(group.speed));
+  Search s{engines, base, groups, options, default_style_knobs(), {}, starting,
+           world::Terrain::build(world::parse_terrain_spec("flat").value()).value(), {}, {}, {}, {}, false, {}, {}, {}, false};
   for (const auto& spec : options.probe_terrains) {
     auto scene = world::parse_terrain_spec(spec);
     if (!scene) return scene.errors();
     auto ground = world::Terrain::build(*scene);
     if (!ground) return ground.errors();
     s.probes.push_back(std::move(ground).value());
+    s.probe_limits.push_back(smoothness_limits_for(spec));
   }
   for (const auto& k : s.knobs) s.members.push_back(k.member);
   const auto start = s.set_of(s.styles);
   if (!start) return Diagnostics{{"", 0, 0, "the starting set does not load with a style controller"}};
-  for (std::size_t g = 0; g < groups.size(); ++g)
-    s.group_score.push_back(s.score_group(*start, g) + s.probe_penalty(*start, g));
+  s.level_allowance.assign(groups.size(), std::vector<double>(options.heights_m.size(), 0.0));
+  s.probe_allowance.assign(groups.size(), std::vector<double>(s.probes.size(), 0.0));
+  s.midpoint_allowance.assign(groups.size(), 0.0);
+  s.measuring_allowance = true;
+  s.with_probes = true;
+  for (std::size_t g = 0; g < groups.size(); ++g) s.probe_penalty(*start, g);
+  s.with_probes = false;
+  for (std::size_t g = 0; g < groups.size(); ++g) s.group_score.push_back(s.score_group(*start, g));
   for (std::size_t g = 0; g + 1 < groups.size(); ++g) s.midpoint_score.push_back(s.score_midpoint(*start, g));
+  s.measuring_allowance = false;
 
   const int rounds = options.level_rounds + options.rounds;
   for (int round = 1; round <= rounds; ++round) {

@@ -6,6 +6,7 @@
 // The fuzzy output shapes the timing and spacing (ease in and out); the tempo sets the time. For that,
 // the set precomputes, per controller, the integral of 1 / speed over its metric, which says how long a
 // move takes at unit rate; the character scales its rate so that each move arrives at its key time.
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -94,8 +95,15 @@ class ControllerSet {
   const Style& style() const { return style_; }
   // The key poses and timing at a dimensionless speed v / sqrt(g L): style() with the style controller's
   // outputs (style.fll) at that speed, or style() itself when the set has none.
+  // A key style.json names stays style.json's (the set's own override), but for the step length: style.json's
+  // is the step of a walk asked for no speed, the controller's the step at a speed.
   Style style_at(double speed) const {
-    return style_controller_ ? style_controller_->style_at(style_, speed) : style_;
+    return style_controller_ ? style_controller_->style_at(style_, speed, style_overrides_) : style_;
+  }
+  // Whether a Style member follows the speed in this set (the style controller sets it, style.json does not).
+  bool follows_speed(std::string_view member) const {
+    return style_controller_ && style_controller_->sets(member) &&
+           std::find(style_overrides_.begin(), style_overrides_.end(), member) == style_overrides_.end();
   }
   const StyleController* style_controller() const { return style_controller_ ? &*style_controller_ : nullptr; }
   const fuzzy::Controller& controller(ControllerId id) const { return controllers_[index(id)]; }
@@ -119,6 +127,7 @@ class ControllerSet {
   std::array<std::optional<SpeedCurve>, kControllerCount> curves_{};
   Style style_;
   std::optional<StyleController> style_controller_;
+  std::vector<std::string> style_overrides_;  // the keys style.json names, but for step_length_leg_lengths
 };
 
 }  // namespace fuzzygait::gait

@@ -6,6 +6,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "fuzzygait/diagnostics.hpp"
 
@@ -61,10 +62,14 @@ const StyleMember* find_style_member(std::string_view name);  // null when no me
 
 // Reads style.json: an object whose keys are the members above (each a finite number); unknown keys,
 // wrong types and values out of range are reported with file:line:column.
-Result<Style> read_style_json(std::string_view text, const std::string& file_name, const Style& defaults = {});
+// keys_given (when not null) receives the keys the file names, in its order.
+Result<Style> read_style_json(std::string_view text, const std::string& file_name, const Style& defaults = {},
+                              std::vector<std::string>* keys_given = nullptr);
 Result<Style> read_style_file(const std::filesystem::path& path, const Style& defaults = {});
 
 // style.json with every member above, in that order, each to full precision (reads back bit for bit).
 std::string write_style_json(const Style& style);
+// The same with only these members (style.json keys), in Style's order.
+std::string write_style_json(const Style& style, std::span<const std::string> keys);
 
 }  // namespace fuzzygait::gait

@@ -4,9 +4,11 @@
 // A controller set's optional style.fll: one input `speed`, the dimensionless walking speed v / sqrt(g L)
 // (L the leg length; Schwartz et al. 2008 give people's walk by it, 0.17 very slow to 0.69 very fast), and
 // outputs named after Style's members (style.hpp), each a Takagi-Sugeno weighted average, so the engine
-// evaluates it exactly and `learn` can fit it. An output the file does not name keeps style.json's value.
+// evaluates it exactly and `learn` can fit it. A key style.json names keeps style.json's value (a set's own
+// override), and so does one the file does not name; step_length_leg_lengths is the step at an asked speed.
 #include <cstddef>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -28,8 +30,9 @@ class StyleController {
   // inside that member's range over the whole input range) and compiles it. file names it in messages.
   static Result<StyleController> build(const fuzzy::Engine& engine, const std::string& file);
 
-  // `base` with every output of the controller at this dimensionless speed (clamped into the input's range).
-  Style style_at(const Style& base, double speed) const;
+  // `base` with every output of the controller at this dimensionless speed (clamped into the input's range),
+  // but for the members named in `keep` (style.json's own keys), which stay base's.
+  Style style_at(const Style& base, double speed, std::span<const std::string> keep = {}) const;
   bool sets(std::string_view member) const;  // whether an output names this Style member
   double speed_min() const { return speed_min_; }
   double speed_max() const { return speed_max_; }

@@ -16,7 +16,12 @@ struct GroupWalk {
   double stance_percent = 0.0;    // median of both legs' stance shares
   double pelvis_excursion_m = 0.0;
   double leg_length_m = 0.0;
+  // How smoothly it moves (what tests/gait holds the shipped sets to), after the start from standing:
   double fastest_knee_fold_deg_per_s = 0.0;  // from toe off to the swing knee's peak, over the strides
+  double knee_drop_deg = 0.0;        // the knee's largest fall from pre-swing to its swing peak
+  double hip_vy_jump_m_per_s = 0.0;  // the hip's vertical velocity, largest change between internal steps
+  double pace_spread = 0.0;          // the hip's forward speed between frames: largest |v / mean - 1|
+  double cadence_error = 0.0;        // median time between landings against the tempo's: |ratio - 1|
   double step_m = 0.0, tempo_steps_per_min = 0.0, speed_m_per_s = 0.0;
   motion::GroupComparison curves;
   motion::PhysicalChecks checks;
@@ -25,6 +30,21 @@ struct GroupWalk {
 // The walk's physical checks (tests/gait), with margins: rigid segments, no foot point more than 3 mm in the
 // ground, a supporting foot within 7 mm of it, planted feet still to 3.5 mm, the toes this high in swing.
 bool physically_clean(const motion::PhysicalChecks& checks, double least_clearance_m = 0.007);
+
+// How smoothly a walk must move: each figure of GroupWalk at most this (NaN: not judged). The defaults are
+// level ground's, within what tests/gait holds the shipped sets to (800 deg/s, 0.5 deg, 0.15 m/s, 12 %, 2.5 %).
+struct SmoothnessLimits {
+  double knee_fold_deg_per_s = 760.0;
+  double knee_drop_deg = 0.4;
+  double hip_vy_jump_m_per_s = 0.13;
+  double pace_spread = 0.10;
+  double cadence_error = 0.02;
+};
+// Ground a walk is judged on: slopes and stairs have their own limits (steeper ground folds the knee faster,
+// a landing on a stair joins two legs' courses in one step; the pace changes where the flight begins).
+SmoothnessLimits smoothness_limits_for(const std::string& terrain_spec);
+// The share by which the walk exceeds its limits, summed over the figures (0: within every one).
+double smoothness_excess(const GroupWalk& walk, const SmoothnessLimits& limits);
 
 // Walks `steps` steps of a `height_m` body (anthropometry) on `terrain` at the group's v / sqrt(g L) and s / L
 // (or, with use_set_step, at the group speed with the step the set's style controller chooses), from

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "fuzzygait/diagnostics.hpp"
 #include "fuzzygait/fuzzy/engine.hpp"
@@ -21,6 +22,7 @@ struct SetFiles {
 // A shipped set (default, light, heavy) or a folder holding one.
 Result<SetFiles> read_set_files(std::string_view from);
 Result<std::array<fuzzy::Engine, gait::kControllerCount>> read_engines(const SetFiles& files);
-Result<gait::Style> read_style(const SetFiles& files);  // style.json over Style's defaults
+// style.json over Style's defaults; keys_given (when not null) receives the keys it names.
+Result<gait::Style> read_style(const SetFiles& files, std::vector<std::string>* keys_given = nullptr);
 
 }  // namespace fuzzygait::training

@@ -32,7 +32,8 @@ struct StyleFitOptions {
   double smoothness = 40.0;  // loss per squared second difference of a knob across groups (share of its span)
   // Ground every group's style must also walk cleanly (physically_clean), by the middle body: a candidate
   // that breaks a check there costs 1000 a walk, however close it brings the level walk to people's.
-  std::vector<std::string> probe_terrains{"slope:8", "slope:-12", "stairs:0.17:0.28:6", "stairs:-0.17:0.28:6",
+  std::vector<std::string> probe_terrains{"slope:8",           "slope:-12",           "slope:15",
+                                          "slope:-15",         "stairs:0.17:0.28:6",  "stairs:-0.17:0.28:6",
                                           "stairs:0.15:0.32:6", "stairs:-0.18:0.26:6"};
   // The first rounds search on level ground alone (closer to people, quickly), the rest with the probes.
   int level_rounds = 3;
@@ -40,7 +41,8 @@ struct StyleFitOptions {
 
 // How far a walk is from its group: RMSE of hip (offset removed), knee and ankle, the share of the cycle out
 // of the 1 SD band, correlation under 0.96 (ankle 0.85), stance, swing knee peak and loading peak beyond
-// 1.5 points, 3 and 4 deg, the pelvis's excursion out of people's where it is known; a walk that stalls or breaks a physical check costs 1000. Lower is closer.
+// 1.5 points, 3 and 4 deg, the pelvis's excursion out of people's where it is known; a walk beyond a
+// smoothness limit (SmoothnessLimits) costs 300 and 1000 per share beyond; a walk that stalls or breaks a physical check costs 1000. Lower is closer.
 double group_loss(const GroupWalk& walk, const motion::SpeedGroup& group);
 
 struct StyleFit {
@@ -54,9 +56,11 @@ struct StyleFit {
 // round (1-based), rounds, group index, the group's loss now.
 using StyleFitProgress = std::function<void(int, int, std::size_t, double)>;
 
-Result<StyleFit> fit_style(const std::array<fuzzy::Engine, gait::kControllerCount>& engines, const gait::Style& base,
-                           const std::vector<motion::SpeedGroup>& groups, const StyleFitOptions& options = {},
-                           const StyleFitProgress& progress = {});
+// Starts each group from `start`'s style at the group's speed (style.json, and its style controller if any);
+// the joint controllers are start's, given as `engines` (the same files).
+Result<StyleFit> fit_style(const std::array<fuzzy::Engine, gait::kControllerCount>& engines,
+                           const gait::ControllerSet& start, const std::vector<motion::SpeedGroup>& groups,
+                           const StyleFitOptions& options = {}, const StyleFitProgress& progress = {});
 
 // The style controller's FLL for per-group values of `members` (and the groups' step lengths).
 std::string write_style_fll(const std::vector<motion::SpeedGroup>& groups, const std::vector<gait::Style>& styles,
