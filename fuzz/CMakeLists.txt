@@ -25,11 +25,12 @@ function(fuzzygait_add_fuzzer name)
   fuzzygait_target_defaults(${name})
 endfunction()
 
-fuzzygait_add_fuzzer(fuzz_fll LIBS fuzzygait_fuzzy)
+fuzzygait_add_fuzzer(fuzz_fll LIBS fuzzygait_fuzzy fuzzygait_gait)
 fuzzygait_add_fuzzer(fuzz_expression LIBS fuzzygait_fuzzy)
 # The expression compiler is private to the fuzzy layer (src/fuzzy/expression.hpp).
 target_include_directories(fuzz_expression PRIVATE ${PROJECT_SOURCE_DIR}/src/fuzzy)
 fuzzygait_add_fuzzer(fuzz_bvh LIBS fuzzygait_motion)
 fuzzygait_add_fuzzer(fuzz_scene LIBS fuzzygait_world)
+fuzzygait_add_fuzzer(fuzz_speed_groups LIBS fuzzygait_motion)
 
-add_custom_target(fuzzers DEPENDS fuzz_fll fuzz_expression fuzz_bvh fuzz_scene)
+add_custom_target(fuzzers DEPENDS fuzz_fll fuzz_expression fuzz_bvh fuzz_scene fuzz_speed_groups)

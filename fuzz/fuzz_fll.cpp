@@ -1,6 +1,7 @@
 // Fuzzes the FLL reader. Invariants beyond "no crash, no leak, no undefined behaviour": a failure has
 // at least one diagnostic naming the file; an accepted engine writes canonical FLL that reads back and
-// writes the same text again; a small accepted engine builds and evaluates without trouble.
+// writes the same text again; a small accepted engine builds and evaluates without trouble, and as a walk's
+// style controller (style.fll) it is either refused with a diagnostic naming the file or gives in-range keys.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -10,6 +11,7 @@
 #include "fuzz_support.hpp"
 #include "fuzzygait/fuzzy/controller.hpp"
 #include "fuzzygait/fuzzy/fll.hpp"
+#include "fuzzygait/gait/style_controller.hpp"
 
 namespace {
 
@@ -37,6 +39,22 @@ void evaluate_at_mid_range(const fuzzy::Engine& engine) {
   controller->evaluate(inputs, outputs, workspace);
 }
 
+void build_as_style_controller(const fuzzy::Engine& engine) {
+  const auto style = gait::StyleController::build(engine, "style.fll");
+  if (!style) {
+    require(!style.errors().empty(), "a refused style controller has no diagnostic");
+    for (const auto& d : style.errors()) require(d.file == "style.fll", "a diagnostic does not name style.fll");
+    return;
+  }
+  for (double speed : {-1.0, 0.0, 0.3, 0.7, 5.0}) {
+    const auto at = style->style_at(gait::Style{}, speed);
+    for (const auto& member : gait::style_members()) {
+      const double v = at.*(member.member);
+      require(v >= member.min && v <= member.max, "a style controller's key is out of its range");
+    }
+  }
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -54,6 +72,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fuzzing::finding("the canonical FLL of an accepted engine does not read back");
   }
   require(fuzzy::write_fll(*again) == canonical, "canonical FLL is not a fixed point of read and write");
-  if (small_enough_to_build(*engine)) evaluate_at_mid_range(*engine);
+  if (small_enough_to_build(*engine)) {
+    evaluate_at_mid_range(*engine);
+    build_as_style_controller(*engine);
+  }
   return 0;
 }

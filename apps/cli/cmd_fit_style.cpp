@@ -28,7 +28,7 @@ namespace fs = std::filesystem;
 
 struct FitStyleArguments {
   std::string groups, from = "default", out;
-  int rounds = 4, steps = 14;
+  int rounds = 4, level_rounds = 3, steps = 14;
   std::vector<double> heights{1.55, 1.75, 1.95};
 };
 
@@ -84,6 +84,8 @@ void run_fit_style(const FitStyleArguments& a) {
   std::error_code ec;
   if (!fs::is_regular_file(a.groups, ec)) throw UsageError("--groups " + a.groups + ": no such file");
   if (a.rounds < 1 || a.rounds > 20) throw UsageError("--rounds: expected 1 to 20, got " + std::to_string(a.rounds));
+  if (a.level_rounds < 0 || a.level_rounds > 20)
+    throw UsageError("--level-rounds: expected 0 to 20, got " + std::to_string(a.level_rounds));
   if (a.steps < 6 || a.steps > 100) throw UsageError("--steps: expected 6 to 100, got " + std::to_string(a.steps));
   if (a.heights.empty()) throw UsageError("--heights: expected at least one body height");
   for (double h : a.heights)
@@ -105,6 +107,7 @@ void run_fit_style(const FitStyleArguments& a) {
   training::StyleFitOptions options;
   options.heights_m = a.heights;
   options.rounds = a.rounds;
+  options.level_rounds = a.level_rounds;
   options.steps = a.steps;
   ProgressLine line("fitting the style by walking");
   const std::size_t total = static_cast<std::size_t>(a.rounds + options.level_rounds) * groups->size();
@@ -144,8 +147,9 @@ void add_fit_style_commands(CLI::App& app) {
       ->required();
   cmd->add_option("--from", args->from, "Starting set: default, light, heavy or a folder (default: default)");
   cmd->add_option("--rounds", args->rounds,
-                  "Passes of the search over every group and key with the slope and stairs probes, after three on "
-                  "level ground alone (default 4)");
+                  "Passes of the search over every group and key with the slope and stairs probes (default 4)");
+  cmd->add_option("--level-rounds", args->level_rounds,
+                  "Passes before those on level ground alone, quicker and closer to people (default 3)");
   cmd->add_option("--steps", args->steps, "Steps per walk (default 14)");
   cmd->add_option("--heights", args->heights, "Body heights every group is walked with (default 1.55 1.75 1.95)");
   cmd->add_option("--out", args->out, "Folder for the set (FLL files, style.json, style.fll, report.txt)")->required();

@@ -55,7 +55,10 @@ GroupFit fit(CycleCurve walk, const CycleCurve& mean, const CycleCurve& sd, bool
 Result<std::vector<SpeedGroup>> read_speed_groups(const std::filesystem::path& path) {
   auto text = read_text_file(path);
   if (!text) return text.errors();
-  const std::string file = path.string();
+  return parse_speed_groups(*text, path.string());
+}
+
+Result<std::vector<SpeedGroup>> parse_speed_groups(std::string_view text, const std::string& file) {
   Diagnostics errors;
   // Per group, per joint: the percentages and the mean and sd there.
   struct Table {
@@ -63,7 +66,7 @@ Result<std::vector<SpeedGroup>> read_speed_groups(const std::filesystem::path& p
   };
   std::array<std::array<Table, 3>, kGroups.size()> tables;
   bool header_seen = false;
-  for (const auto& line : detail::split_lines(*text)) {
+  for (const auto& line : detail::split_lines(text)) {
     if (line.text.empty() || line.text.front() == '#') continue;
     const auto fields = detail::split_commas(line.text);
     if (!header_seen) {

@@ -60,19 +60,46 @@ double smoothness_excess(const GroupWalk& w, const SmoothnessLimits& limits) {
          excess(w.cadence_error, limits.cadence_error);
 }
 
+namespace {
+
+GroupWalk walk_with(const gait::ControllerSet& set, const world::Terrain& terrain, const gait::WalkSettings& settings,
+                    const motion::SpeedGroup& group, int steps);
+
+}  // namespace
+
 GroupWalk walk_group(const gait::ControllerSet& set, const world::Terrain& terrain, double height_m,
                      const motion::SpeedGroup& group, int steps, bool use_set_step) {
-  GroupWalk judged;
   gait::WalkSettings settings;
   settings.body = body::from_height(height_m);
   const double leg = settings.body.leg_length_m();
-  judged.leg_length_m = leg;
-  judged.speed_m_per_s = group.speed * std::sqrt(gait::kGravityM_S2 * leg);
-  settings.speed_m_per_s = judged.speed_m_per_s;
+  settings.speed_m_per_s = group.speed * std::sqrt(gait::kGravityM_S2 * leg);
   if (!use_set_step) settings.step_length_m = group.step_leg_lengths * leg;
+  return walk_with(set, terrain, settings, group, steps);
+}
+
+GroupWalk walk_default(const gait::ControllerSet& set, const world::Terrain& terrain, double height_m,
+                       const motion::SpeedGroup& group, int steps) {
+  gait::WalkSettings settings;
+  settings.body = body::from_height(height_m);
+  return walk_with(set, terrain, settings, group, steps);
+}
+
+bool keeps_winter(const GroupWalk& w) {
+  const auto& c = w.winter;
+  return w.walked && c.hip.rmse_deg <= 7.5 && c.knee.rmse_deg <= 9.5 && c.ankle.rmse_deg <= 7.5 && c.hip.r >= 0.92 &&
+         c.knee.r >= 0.92 && c.ankle.r >= 0.65 && w.stance_percent >= 56.0 && w.stance_percent <= 67.0;
+}
+
+namespace {
+
+GroupWalk walk_with(const gait::ControllerSet& set, const world::Terrain& terrain, const gait::WalkSettings& settings,
+                    const motion::SpeedGroup& group, int steps) {
+  GroupWalk judged;
+  judged.leg_length_m = settings.body.leg_length_m();
   auto gait = gait::Gait::build(settings, terrain, set);
   if (!gait) return judged;
   judged.step_m = gait->step_length_m();
+  judged.speed_m_per_s = judged.step_m / gait->step_period_s();
   judged.tempo_steps_per_min = 60.0 / gait->step_period_s();
   // The walk stepped here rather than by simulate_walk: the hip's vertical velocity and the landings are
   // judged per internal step, the clip sampled as simulate_walk samples it.
@@ -129,6 +156,7 @@ GroupWalk walk_group(const gait::ControllerSet& set, const world::Terrain& terra
   judged.stance_percent = 50.0 * (metrics.stance_fraction[0] + metrics.stance_fraction[1]);
   judged.pelvis_excursion_m = metrics.pelvis_vertical_excursion_m;
   judged.curves = motion::compare_with_group(curves, group);
+  judged.winter = motion::compare_joint_curves(curves, motion::winter2009_stride());
   for (int side = 0; side < 2; ++side) {
     const auto knee = motion::joint_series(walk.clip, side, motion::Joint::kKnee);
     const auto& frames = walk.clip.frames;
@@ -153,4 +181,5 @@ GroupWalk walk_group(const gait::ControllerSet& set, const world::Terrain& terra
   return judged;
 }
 
+}  // namespace
 }  // namespace fuzzygait::training

@@ -78,6 +78,12 @@ struct Search {
     return excess > allowance + kRoughTolerance ? kRough + kBroken * (excess - allowance) : 0.0;
   }
 
+  // The walk asked for no speed (style.json's step and tempo) keeps Winter's limits: kBroken if not.
+  double default_penalty(const gait::ControllerSet& set) const {
+    const double h = options.heights_m[options.heights_m.size() / 2];
+    return keeps_winter(walk_default(set, level, h, groups[groups.size() / 2], options.steps)) ? 0.0 : kBroken;
+  }
+
   double probe_penalty(const gait::ControllerSet& set, std::size_t g) {
     if (!with_probes) return 0.0;
     const double h = options.heights_m[options.heights_m.size() / 2];
@@ -283,7 +289,7 @@ Result<StyleFit> fit_style(const std::array<fuzzy::Engine, gait::kControllerCoun
           // The group's level walks first: a candidate already worse there needs no other walk.
           double own = s.score_group(*set, g);
           if (own + s.roughness(tried, k) >= now) continue;
-          own += s.probe_penalty(*set, g);
+          own += s.probe_penalty(*set, g) + s.default_penalty(*set);
           if (own + s.roughness(tried, k) >= now) continue;
           const double before = g > 0 ? s.score_midpoint(*set, g - 1) : 0.0;
           const double after = g + 1 < groups.size() ? s.score_midpoint(*set, g) : 0.0;

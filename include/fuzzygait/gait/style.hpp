@@ -62,7 +62,7 @@ const StyleMember* find_style_member(std::string_view name);  // null when no me
 
 // Reads style.json: an object whose keys are the members above (each a finite number); unknown keys,
 // wrong types and values out of range are reported with file:line:column.
-// keys_given (when not null) receives the keys the file names, in its order.
+// keys_given (when not null) receives the keys the file names (in alphabetical order).
 Result<Style> read_style_json(std::string_view text, const std::string& file_name, const Style& defaults = {},
                               std::vector<std::string>* keys_given = nullptr);
 Result<Style> read_style_file(const std::filesystem::path& path, const Style& defaults = {});

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <limits>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "fuzzygait/diagnostics.hpp"
@@ -29,6 +30,8 @@ struct SpeedGroup {
 // of schwartz2008_all_planes.csv (angle,percent_cycle, then mean and sd per group; hip_flexion,
 // knee_flexion and ankle_dorsiflexion rows are used, '#' comment lines allowed).
 Result<std::vector<SpeedGroup>> read_speed_groups(const std::filesystem::path& path);
+// The same from the table's text (file names it in messages).
+Result<std::vector<SpeedGroup>> parse_speed_groups(std::string_view text, const std::string& file);
 
 struct GroupFit {
   double rmse_deg = 0.0, r = 0.0;

@@ -6,6 +6,7 @@
 
 #include "fuzzygait/gait/controller_set.hpp"
 #include "fuzzygait/motion/physical_checks.hpp"
+#include "fuzzygait/motion/reference_curves.hpp"
 #include "fuzzygait/motion/speed_groups.hpp"
 #include "fuzzygait/world/terrain.hpp"
 
@@ -24,6 +25,7 @@ struct GroupWalk {
   double cadence_error = 0.0;        // median time between landings against the tempo's: |ratio - 1|
   double step_m = 0.0, tempo_steps_per_min = 0.0, speed_m_per_s = 0.0;
   motion::GroupComparison curves;
+  motion::CurveComparison winter;  // the same curves against Winter's (2009) stride
   motion::PhysicalChecks checks;
 };
 
@@ -51,5 +53,11 @@ double smoothness_excess(const GroupWalk& walk, const SmoothnessLimits& limits);
 // standing, and judges the steady strides against the group's curves.
 GroupWalk walk_group(const gait::ControllerSet& set, const world::Terrain& terrain, double height_m,
                      const motion::SpeedGroup& group, int steps = 14, bool use_set_step = false);
+// The walk a set makes when asked for no speed (style.json's step length and tempo), judged the same way.
+GroupWalk walk_default(const gait::ControllerSet& set, const world::Terrain& terrain, double height_m,
+                       const motion::SpeedGroup& group, int steps = 14);
+// Winter's limits on that walk (tests/gait/winter_support.hpp), with margins: hip RMSE 7.5 deg, knee 9.5,
+// ankle 7.5; r 0.92, 0.92, 0.65; stance 56-67 %.
+bool keeps_winter(const GroupWalk& walk);
 
 }  // namespace fuzzygait::training
