@@ -30,6 +30,7 @@ struct FitStyleArguments {
   std::string groups, from = "default", out;
   int rounds = 4, level_rounds = 3, steps = 14;
   std::vector<double> heights{1.55, 1.75, 1.95};
+  std::vector<std::string> keys;
 };
 
 void write(const fs::path& path, const std::string& text) {
@@ -108,6 +109,7 @@ void run_fit_style(const FitStyleArguments& a) {
   options.heights_m = a.heights;
   options.rounds = a.rounds;
   options.level_rounds = a.level_rounds;
+  options.keys = a.keys;
   options.steps = a.steps;
   ProgressLine line("fitting the style by walking");
   const std::size_t total = static_cast<std::size_t>(a.rounds + options.level_rounds) * groups->size();
@@ -115,7 +117,7 @@ void run_fit_style(const FitStyleArguments& a) {
     line.update(static_cast<std::size_t>(round - 1) * groups->size() + g + 1, total);
   });
   line.finish();
-  if (!fit) throw InputError(fit.errors());
+  if (!fit) throw UsageError(to_string(fit.errors()));
 
   const fs::path out(a.out);
   for (std::size_t k = 0; k < gait::kControllerCount; ++k)
@@ -152,6 +154,9 @@ void add_fit_style_commands(CLI::App& app) {
                   "Passes before those on level ground alone, quicker and closer to people (default 3)");
   cmd->add_option("--steps", args->steps, "Steps per walk (default 14)");
   cmd->add_option("--heights", args->heights, "Body heights every group is walked with (default 1.55 1.75 1.95)");
+  cmd->add_option("--keys", args->keys,
+                  "Only these style keys follow the speed (default: every key the fit moves), e.g. "
+                  "--keys double_support_share knee_loading_deg");
   cmd->add_option("--out", args->out, "Folder for the set (FLL files, style.json, style.fll, report.txt)")->required();
   cmd->callback([args] { run_fit_style(*args); });
 }

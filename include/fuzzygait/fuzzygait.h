@@ -82,6 +82,9 @@ typedef struct fg_walk_settings {
   double start_x_m; /* where along the terrain the walk starts (0: at its start, x = 0): the feet stand just
                      * behind it on the ground there, moved back off a riser, a stair's edge or a change of
                      * slope; from 0 to the end of the terrain's last segment (10 km on level ground) */
+  double speed_m_per_s; /* 0: from the step length and tempo; else the walking speed (0.1 .. 3 m/s): the set's
+                         * style chooses the step people take at it (and, with step_length_m or
+                         * tempo_steps_per_min given, the other follows; all three is an error) */
 } fg_walk_settings;
 FG_API fg_walk_settings fg_default_walk_settings(void);
 

@@ -15,7 +15,7 @@ constexpr unsigned kMaxThreads = 256;
 constexpr double kMaxFrameTimeS = 1.0;
 
 // Members walk the same Gait when their set, terrain and every walk setting but the start are equal.
-using GaitKey = std::tuple<const void*, const void*, std::array<double, 9>>;
+using GaitKey = std::tuple<const void*, const void*, std::array<double, 10>>;
 
 // Only for settings walk_settings() accepted (all finite), so the map's ordering is a strict weak one.
 GaitKey key_of(const fg_crowd_member& m) {
@@ -24,7 +24,7 @@ GaitKey key_of(const fg_crowd_member& m) {
   return {m.set,
           m.terrain,
           {measured ? 0.0 : w.body_height_m, w.thigh_m, w.shank_m, w.foot_m, w.step_length_m,
-           w.tempo_steps_per_min, w.knee_lift, w.toe_clearance_m, w.time_step_s}};
+           w.tempo_steps_per_min, w.knee_lift, w.toe_clearance_m, w.time_step_s, w.speed_m_per_s}};
 }
 
 void add_problems(Diagnostics& all, const Diagnostics& found, std::size_t member) {

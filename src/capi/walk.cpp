@@ -35,6 +35,11 @@ Result<gait::WalkSettings> walk_settings(const fg_walk_settings& in) {
   }
   optional_positive(in.step_length_m, "step_length_m", problems);
   optional_positive(in.tempo_steps_per_min, "tempo_steps_per_min", problems);
+  if (in.speed_m_per_s != 0.0 && !(in.speed_m_per_s >= 0.1 && in.speed_m_per_s <= 3.0))
+    problems.push_back({"", 0, 0, "speed_m_per_s: expected 0 (from step and tempo) or 0.1 to 3 m/s, got " +
+                                      std::to_string(in.speed_m_per_s)});
+  if (in.speed_m_per_s != 0.0 && in.step_length_m != 0.0 && in.tempo_steps_per_min != 0.0)
+    problems.push_back({"", 0, 0, "speed_m_per_s, step_length_m, tempo_steps_per_min: give at most two"});
   optional_positive(in.knee_lift, "knee_lift", problems);
   optional_positive(in.toe_clearance_m, "toe_clearance_m", problems);
   if (!(in.time_step_s >= kMinTimeStepS && in.time_step_s <= kMaxTimeStepS)) {
@@ -44,6 +49,7 @@ Result<gait::WalkSettings> walk_settings(const fg_walk_settings& in) {
   if (!problems.empty()) return problems;
   out.step_length_m = in.step_length_m;
   out.tempo_steps_per_min = in.tempo_steps_per_min;
+  out.speed_m_per_s = in.speed_m_per_s;
   out.knee_lift = in.knee_lift;
   out.toe_clearance_m = in.toe_clearance_m;
   out.time_step_s = in.time_step_s;

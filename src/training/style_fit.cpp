@@ -240,11 +240,23 @@ Result<StyleFit> fit_style(const std::array<fuzzy::Engine, gait::kControllerCoun
     problems.push_back({"", 0, 0, "style fit: expected a body height, a round and at least 6 steps"});
   for (double h : options.heights_m)
     if (!(h >= 0.5 && h <= 3.0)) problems.push_back({"", 0, 0, "style fit: body heights from 0.5 to 3 m"});
+  auto knobs = default_style_knobs();
+  for (const auto& key : options.keys) {
+    if (std::none_of(knobs.begin(), knobs.end(), [&](const StyleKnob& k) { return key == k.member; })) {
+      std::string known;
+      for (const auto& k : knobs) known += std::string(known.empty() ? "" : ", ") + k.member;
+      problems.push_back({"", 0, 0, "style fit: " + key + " is not a key the fit moves (" + known + ")"});
+    }
+  }
+  if (!options.keys.empty())
+    std::erase_if(knobs, [&](const StyleKnob& k) {
+      return std::find(options.keys.begin(), options.keys.end(), k.member) == options.keys.end();
+    });
   if (!problems.empty()) return problems;
 
   std::vector<gait::Style> starting;
   for (const auto& group : groups) starting.push_back(start_set.style_at(group.speed));
-  Search s{engines, base, groups, options, default_style_knobs(), {}, starting,
+  Search s{engines, base, groups, options, knobs, {}, starting,
            world::Terrain::build(world::parse_terrain_spec("flat").value()).value(), {}, {}, {}, {}, false, {}, {}, {}, false};
   for (const auto& spec : options.probe_terrains) {
     auto scene = world::parse_terrain_spec(spec);

@@ -37,6 +37,8 @@ struct StyleFitOptions {
                                           "stairs:0.15:0.32:6", "stairs:-0.18:0.26:6"};
   // The first rounds search on level ground alone (closer to people, quickly), the rest with the probes.
   int level_rounds = 3;
+  // The style keys to fit, from default_style_knobs() (empty: all of them).
+  std::vector<std::string> keys;
 };
 
 // How far a walk is from its group: RMSE of hip (offset removed), knee and ankle, the share of the cycle out
