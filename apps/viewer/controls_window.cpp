@@ -1,4 +1,4 @@
-// Terrain, body, step length and tempo; playback (play, pause, step, scrub); the controller set; saving.
+// Terrain, body, step length, tempo and speed; playback (play, pause, step, scrub); the controller set; saving.
 #include <string>
 
 #include "ui.hpp"
@@ -53,6 +53,12 @@ bool walk_settings(WalkChoice& walk) {
   }
   if (ImGui::SliderFloat("tempo (steps/min, 0 = style)", &tempo, 0.0f, 150.0f, "%.0f")) {
     walk.tempo_steps_per_min = tempo;
+    changed = true;
+  }
+  float speed = static_cast<float>(walk.speed_m_per_s);
+  if (ImGui::SliderFloat("speed (m/s, 0 = step x tempo)", &speed, 0.0f, 2.5f, "%.2f")) {
+    // Below 0.1 m/s no walk is asked for a speed: the step and tempo decide.
+    walk.speed_m_per_s = speed < 0.1f ? 0.0 : speed;
     changed = true;
   }
   if (ImGui::SliderFloat("knee lift (0 = style)", &lift, 0.0f, 1.5f, "%.2f")) {

@@ -26,6 +26,7 @@ struct Options {
   double height_m = 1.75;
   double step_m = 0.0;
   double tempo = 0.0;
+  double speed = 0.0;
   int steps = 10;
   std::string screenshot;
   int frames = 60;
@@ -124,6 +125,8 @@ int main(int argc, char** argv) {
   app.add_option("--height", o.height_m, "Body height in metres")->check(CLI::Range(1.0, 2.5));
   app.add_option("--step", o.step_m, "Step length in metres (0: the style's)")->check(CLI::Range(0.0, 1.5));
   app.add_option("--tempo", o.tempo, "Steps per minute (0: the style's)")->check(CLI::Range(0.0, 250.0));
+  app.add_option("--speed", o.speed, "Walking speed in m/s (0: from step and tempo); the set chooses the step")
+      ->check(CLI::Number & CLI::Range(0.0, 3.0));
   app.add_option("--steps", o.steps, "Steps to simulate and loop")->check(CLI::Range(2, 200));
   app.add_option("--screenshot", o.screenshot, "Draw --frames frames offscreen, save the last as FILE.png, exit");
   app.add_option("--frames", o.frames, "Frames to draw before the screenshot")->check(CLI::Range(1, 100000));
@@ -153,6 +156,7 @@ int main(int argc, char** argv) {
   walk.height_m = o.height_m;
   walk.step_length_m = o.step_m;
   walk.tempo_steps_per_min = o.tempo;
+  walk.speed_m_per_s = o.speed;
   walk.steps = o.steps;
   auto model = viewer::ViewerModel::create(std::move(controllers).value(), walk);
   if (!model) {

@@ -68,12 +68,17 @@ Result<ControllerDescriptions> read_controller_descriptions(const std::string& s
   }
   if (const auto text = read("style.json")) {
     descriptions.style_json = *text;
-    auto style = gait::read_style_json(*text, descriptions.label + "/style.json");
+    auto style = gait::read_style_json(*text, descriptions.label + "/style.json", {}, &descriptions.style_json_keys);
     if (!style) {
       problems.insert(problems.end(), style.errors().begin(), style.errors().end());
     } else {
       descriptions.style = *style;
     }
+  }
+  if (const auto text = read("style.fll")) {
+    descriptions.style_fll = *text;
+    if (auto engine = fuzzy::read_fll(*text, descriptions.label + "/style.fll"); !engine)
+      problems.insert(problems.end(), engine.errors().begin(), engine.errors().end());
   }
   if (!problems.empty()) return problems;
   return descriptions;
@@ -89,7 +94,17 @@ Result<ViewerModel> ViewerModel::create(ControllerDescriptions controllers, cons
 }
 
 Diagnostics ViewerModel::rebuild() {
-  auto set = gait::ControllerSet::build(controllers_.engines, controllers_.style, controllers_.label);
+  std::optional<gait::StyleController> by_speed;
+  if (controllers_.style_fll) {
+    const std::string file = controllers_.label + "/style.fll";
+    auto engine = fuzzy::read_fll(*controllers_.style_fll, file);
+    if (!engine) return problems_ = engine.errors();
+    auto built = gait::StyleController::build(*engine, file);
+    if (!built) return problems_ = built.errors();
+    by_speed.emplace(std::move(built).value());
+  }
+  auto set = gait::ControllerSet::build(controllers_.engines, controllers_.style, controllers_.label,
+                                        std::move(by_speed), controllers_.style_json_keys);
   if (!set) return problems_ = set.errors();
   auto terrain = world::Terrain::build(scene_for(choice_.terrain));
   if (!terrain) return problems_ = terrain.errors();
@@ -105,6 +120,9 @@ Diagnostics ViewerModel::simulate(const gait::ControllerSet& set, const world::T
   settings.body = *body;
   settings.step_length_m = choice_.step_length_m;
   settings.tempo_steps_per_min = choice_.tempo_steps_per_min;
+  settings.speed_m_per_s = choice_.speed_m_per_s;
+  // A speed with both a step and a tempo: the speed wins, as the slider last moved would suggest.
+  if (settings.speed_m_per_s > 0.0 && settings.step_length_m > 0.0) settings.tempo_steps_per_min = 0.0;
   settings.knee_lift = choice_.knee_lift;
   settings.toe_clearance_m = choice_.toe_clearance_m;
   auto gait = gait::Gait::build(settings, terrain, set);
@@ -166,6 +184,10 @@ std::string ViewerModel::save_controllers(const fs::path& folder) const {
   for (std::size_t k = 0; k < gait::kControllerCount; ++k) {
     const std::string file = std::string(gait::controller_info(static_cast<gait::ControllerId>(k)).file) + ".fll";
     const std::string error = io::write_file_atomically(folder / file, fuzzy::write_fll(controllers_.engines[k]));
+    if (!error.empty()) return error;
+  }
+  if (controllers_.style_fll) {
+    const std::string error = io::write_file_atomically(folder / "style.fll", *controllers_.style_fll);
     if (!error.empty()) return error;
   }
   if (controllers_.style_json) return io::write_file_atomically(folder / "style.json", *controllers_.style_json);

@@ -33,6 +33,7 @@ struct WalkChoice {
   double height_m = 1.75;
   double step_length_m = 0.0;   // 0: the style's default
   double tempo_steps_per_min = 0.0;
+  double speed_m_per_s = 0.0;   // 0: from step and tempo; else the set's style chooses the step for it
   double knee_lift = 0.0;
   double toe_clearance_m = 0.0;
   int steps = 10;
@@ -44,6 +45,8 @@ struct ControllerDescriptions {
   std::array<fuzzy::Engine, gait::kControllerCount> engines;
   gait::Style style;
   std::optional<std::string> style_json;  // the set's style.json as read, saved back with the controllers
+  std::vector<std::string> style_json_keys;  // the keys it names
+  std::optional<std::string> style_fll;   // the set's style controller as read, saved back with them
   std::string label;  // where they came from, for messages
 };
 

@@ -77,12 +77,7 @@ Result<ControllerSet> ControllerSet::load_with(FileReader read, const void* cont
     }
   }
   if (!problems.empty()) return problems;
-  auto set = build(engines, style, label, std::move(style_controller));
-  if (set) {
-    std::erase(style_keys, "step_length_leg_lengths");
-    set->style_overrides_ = std::move(style_keys);
-  }
-  return set;
+  return build(engines, style, label, std::move(style_controller), std::move(style_keys));
 }
 
 Result<ControllerSet> ControllerSet::load(const std::filesystem::path& directory) {
@@ -123,10 +118,13 @@ Result<ControllerSet> ControllerSet::load_builtin(std::string_view name) {
 
 Result<ControllerSet> ControllerSet::build(const std::array<fuzzy::Engine, kControllerCount>& engines,
                                            const Style& style, std::string_view file_label,
-                                           std::optional<StyleController> style_controller) {
+                                           std::optional<StyleController> style_controller,
+                                           std::vector<std::string> style_json_keys) {
   ControllerSet set;
   set.style_ = style;
   set.style_controller_ = std::move(style_controller);
+  std::erase(style_json_keys, "step_length_leg_lengths");
+  set.style_overrides_ = std::move(style_json_keys);
   Diagnostics problems;
   for (std::size_t k = 0; k < kControllerCount; ++k) {
     const auto& info = kControllers[k];

@@ -156,6 +156,18 @@ TEST(ViewerModel, TerrainAndBodyChoicesReachTheWalk) {
   EXPECT_NEAR(model.clip().body.leg_length_m(), 1.5 * 0.53, 0.05);
 }
 
+// A speed asked for in the viewer reaches the walk: faster, longer steps (the set's style chooses them).
+TEST(ViewerModel, TheSpeedChoiceReachesTheWalk) {
+  WalkChoice slow, fast;
+  slow.speed_m_per_s = 0.7;
+  fast.speed_m_per_s = 1.6;
+  const auto a = default_model(slow), b = default_model(fast);
+  const auto progress = [](const motion::Clip& c) { return c.frames.back().root.x - c.frames.front().root.x; };
+  const auto duration = [](const motion::Clip& c) { return c.frames.back().time_s - c.frames.front().time_s; };
+  EXPECT_GT(progress(b.clip()) / duration(b.clip()), 1.6 * progress(a.clip()) / duration(a.clip()));
+  EXPECT_GT(progress(b.clip()), progress(a.clip()));  // the same six steps, each longer
+}
+
 TEST(ViewerModel, PlaybackLoopsStepsAndSeeks) {
   auto model = default_model();
   const double duration = model.clip().frames.back().time_s;

@@ -74,10 +74,12 @@ class ControllerSet {
   // One of the shipped sets by name ("default", "light", "heavy"), compiled into the library.
   static Result<ControllerSet> load_builtin(std::string_view name);
   static bool is_builtin(std::string_view name);
-  // The same from descriptions already read (file_label names them in messages).
+  // The same from descriptions already read (file_label names them in messages); style_json_keys: the keys
+  // style.json names, which the style controller leaves to it (but for the step length).
   static Result<ControllerSet> build(const std::array<fuzzy::Engine, kControllerCount>& engines,
                                      const Style& style, std::string_view file_label,
-                                     std::optional<StyleController> style_controller = std::nullopt);
+                                     std::optional<StyleController> style_controller = std::nullopt,
+                                     std::vector<std::string> style_json_keys = {});
 
   Workspace make_workspace() const;
 
