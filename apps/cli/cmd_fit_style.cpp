@@ -31,6 +31,7 @@ struct FitStyleArguments {
   int rounds = 4, level_rounds = 3, steps = 14;
   std::vector<double> heights{1.55, 1.75, 1.95};
   std::vector<std::string> keys;
+  bool hold_smoothness = false;
 };
 
 void write(const fs::path& path, const std::string& text) {
@@ -110,6 +111,7 @@ void run_fit_style(const FitStyleArguments& a) {
   options.rounds = a.rounds;
   options.level_rounds = a.level_rounds;
   options.keys = a.keys;
+  options.hold_smoothness = a.hold_smoothness;
   options.steps = a.steps;
   ProgressLine line("fitting the style by walking");
   const std::size_t total = static_cast<std::size_t>(a.rounds + options.level_rounds) * groups->size();
@@ -157,6 +159,9 @@ void add_fit_style_commands(CLI::App& app) {
   cmd->add_option("--keys", args->keys,
                   "Only these style keys follow the speed (default: every key the fit moves), e.g. "
                   "--keys double_support_share knee_loading_deg");
+  cmd->add_flag("--hold-smoothness", args->hold_smoothness,
+               "Keep every walk as smooth as the starting set's (the knee's fold after toe off, the hip's jolts, "
+               "the pace, the cadence) and the walk asked for no speed within Winter's limits");
   cmd->add_option("--out", args->out, "Folder for the set (FLL files, style.json, style.fll, report.txt)")->required();
   cmd->callback([args] { run_fit_style(*args); });
 }

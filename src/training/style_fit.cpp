@@ -73,6 +73,7 @@ struct Search {
   bool measuring_allowance = false;
 
   double rough_penalty(const GroupWalk& w, const SmoothnessLimits& limits, double& allowance) const {
+    if (!options.hold_smoothness) return 0.0;
     const double excess = smoothness_excess(w, limits);
     if (measuring_allowance) allowance = excess;
     return excess > allowance + kRoughTolerance ? kRough + kBroken * (excess - allowance) : 0.0;
@@ -80,6 +81,7 @@ struct Search {
 
   // The walk asked for no speed (style.json's step and tempo) keeps Winter's limits: kBroken if not.
   double default_penalty(const gait::ControllerSet& set) const {
+    if (!options.hold_smoothness) return 0.0;
     const double h = options.heights_m[options.heights_m.size() / 2];
     return keeps_winter(walk_default(set, level, h, groups[groups.size() / 2], options.steps)) ? 0.0 : kBroken;
   }

@@ -37,14 +37,17 @@ struct StyleFitOptions {
                                           "stairs:0.15:0.32:6", "stairs:-0.18:0.26:6"};
   // The first rounds search on level ground alone (closer to people, quickly), the rest with the probes.
   int level_rounds = 3;
+  // Hold every walk to the starting set's smoothness where it exceeds SmoothnessLimits (the knee's fold, the
+  // hip's jolts, the pace, the cadence; level ground, probes and midpoints), and the walk asked for no speed
+  // to Winter's limits: the fit then keeps what tests/gait holds the shipped sets to, and comes less close.
+  bool hold_smoothness = false;
   // The style keys to fit, from default_style_knobs() (empty: all of them).
   std::vector<std::string> keys;
 };
 
 // How far a walk is from its group: RMSE of hip (offset removed), knee and ankle, the share of the cycle out
 // of the 1 SD band, correlation under 0.96 (ankle 0.85), stance, swing knee peak and loading peak beyond
-// 1.5 points, 3 and 4 deg, the pelvis's excursion out of people's where it is known; a walk beyond a
-// smoothness limit (SmoothnessLimits) costs 300 and 1000 per share beyond; a walk that stalls or breaks a physical check costs 1000. Lower is closer.
+// 1.5 points, 3 and 4 deg, the pelvis's excursion out of people's where it is known; a walk that stalls or breaks a physical check costs 1000. Lower is closer.
 double group_loss(const GroupWalk& walk, const motion::SpeedGroup& group);
 
 struct StyleFit {
