@@ -1,42 +1,19 @@
-// `fuzzygait train --bvh FILE.bvh [--from SET] --out DIR`: from a capture to a controller set. The style
-// (tempo, step length relative to leg length, stance share, the knee's key poses and its swing peak's
-// timing) is measured on the capture's steady strides; the swing controllers are fitted by hybrid learning
-// to the normalized speed profile of what they drive in the walk, read with the walk's own metric
-// (move_metric): knee_lift and knee_reach to the swing foot's lift above the straight path from lift-off
-// to touchdown (here: the ankle's), hip_swing to the ankle's progress along it. Then the walk calibration
-// (train_calibration.hpp) walks the set and picks the parameters that act through the whole walk, and
-// whether the fitted hip_swing or the starting set's makes the walk follow the capture closer.
-// `--curves TABLE.csv` instead of a capture measures the style on a reference stride (Winter's).
-// The glue needs gait, motion and learn, so it lives here (learn must not depend on gait).
+// `fuzzygait train --bvh FILE.bvh [--from SET] --out DIR`: from a capture to a controller set, by the
+// training layer (training/capture_training.hpp: the style measured, the swing controllers fitted, the walk
+// calibrated). `--curves TABLE.csv` instead of a capture measures the style on a reference stride (Winter's).
 #include <CLI/CLI.hpp>
-#include <algorithm>
-#include <array>
-#include <cmath>
 #include <filesystem>
 #include <iostream>
-#include <limits>
 #include <memory>
-#include <sstream>
 
 #include "cli_errors.hpp"
 #include "commands.hpp"
-#include "fuzzygait/fuzzy/fll.hpp"
-#include "fuzzygait/gait/builtin_controllers.hpp"
-#include "fuzzygait/gait/character.hpp"
 #include "fuzzygait/gait/controller_set.hpp"
-#include "fuzzygait/gait/walk.hpp"
 #include "fuzzygait/io/atomic_file.hpp"
-#include "fuzzygait/learn/engine_network.hpp"
-#include "fuzzygait/learn/training.hpp"
-#include "fuzzygait/math/vec2.hpp"
 #include "fuzzygait/motion/bvh_reader.hpp"
 #include "fuzzygait/motion/capture_extraction.hpp"
-#include "fuzzygait/motion/curves_csv.hpp"
-#include "fuzzygait/motion/gait_events.hpp"
-#include "fuzzygait/motion/text_file.hpp"
-#include "fuzzygait/world/terrain.hpp"
-#include "fuzzygait/world/terrain_spec.hpp"
-#include "train_calibration.hpp"
+#include "fuzzygait/training/capture_training.hpp"
+#include "fuzzygait/training/set_files.hpp"
 
 namespace fuzzygait::cli {
 namespace {
@@ -47,245 +24,8 @@ struct TrainArguments {
   std::string bvh, curves, from = "default", out;
   std::size_t epochs = 50;
   double step_size = 0.01;
-  // A reference curve table carries no timing of its own: Winter's (winter2009_stride.csv's header).
-  double toe_off_percent = 61.0, stride_s = 0.987, stride_length_m = 1.414, leg_length_m = 0.80;
+  training::StrideTiming timing;
 };
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? std::nan("") : v[v.size() / 2];
-}
-
-// The FLL text of one controller of the starting set: a shipped set by name, or a folder.
-std::string controller_text(const std::string& from, const std::string& stem) {
-  if (gait::ControllerSet::is_builtin(from)) {
-    for (const auto& f : gait::builtin_controller_files())
-      if (f.path == from + "/" + stem + ".fll") return std::string(f.text);
-    throw UsageError("set `" + from + "` has no " + stem + ".fll");
-  }
-  auto text = motion::read_text_file(fs::path(from) / (stem + ".fll"));
-  if (!text) throw UsageError(text.errors().front().to_string());
-  return std::move(text).value();
-}
-
-// One move from frame `begin` to frame `end` of a quantity in the walk's units (metres for the lift), as
-// (metric, normalized speed) samples: the metric is the walk's (gait::move_metric), the speed the rate of
-// change over the mean rate of the move. Then the integral of 1 / speed over the metric is 1, and the
-// walk's rate for the move is its mean rate (ControllerSet calibrates with that integral).
-void add_move(learn::Dataset& data, gait::ControllerId id, std::span<const double> value, std::size_t begin,
-              std::size_t end, double fps, double smallest_travel) {
-  if (end <= begin + 2 || begin == 0 || end + 1 >= value.size()) return;
-  const double travel = value[end] - value[begin];
-  if (std::abs(travel) < smallest_travel) return;  // too small a move to show a profile
-  gait::Move move;
-  move.controller = id;
-  move.from = value[begin];
-  move.to = value[end];
-  move.split =
-      std::nan("");  // the swing progress is a move without a split (linear delta), as the walk makes it
-  const double mean_rate = travel * fps / static_cast<double>(end - begin);
-  for (std::size_t f = begin; f <= end; ++f) {
-    const double speed = 0.5 * (value[f + 1] - value[f - 1]) * fps / mean_rate;
-    const double metric = gait::move_metric(move, value[f]);
-    const auto& domain = gait::controller_info(id);
-    if (!std::isfinite(speed) || !(speed > 0.0) ||
-        !(metric >= domain.metric_min && metric <= domain.metric_max))
-      continue;
-    const double x[] = {metric};
-    data.add_row(x, speed);
-  }
-}
-
-// The swing ankle's height above the straight line from where it left the ground to where it lands.
-std::vector<double> swing_lift(const motion::Clip& clip, int side, const motion::Stride& s) {
-  std::vector<double> lift(clip.frames.size(), 0.0);
-  const Vec2 a = clip.frames[s.toe_off_frame].legs[side].ankle;
-  const Vec2 b = clip.frames[s.end_frame].legs[side].ankle;
-  const double dx = b.x - a.x, dy = b.y - a.y, length = std::hypot(dx, dy);
-  if (!(length > 0.0)) return lift;
-  for (std::size_t f = 0; f < lift.size(); ++f) {
-    const Vec2 p = clip.frames[f].legs[side].ankle;
-    lift[f] = (dx * (p.y - a.y) - dy * (p.x - a.x)) / length;
-  }
-  return lift;
-}
-
-// The swing ankle's progress from where it left the ground (0) to where it lands (1), horizontally: what
-// the walk's swing progress (the hip_swing controller's move) measures.
-std::vector<double> swing_progress(const motion::Clip& clip, int side, const motion::Stride& s) {
-  std::vector<double> progress(clip.frames.size(), 0.0);
-  const double a = clip.frames[s.toe_off_frame].legs[side].ankle.x;
-  const double run = clip.frames[s.end_frame].legs[side].ankle.x - a;
-  if (!(std::abs(run) > 0.0)) return progress;
-  for (std::size_t f = 0; f < progress.size(); ++f)
-    progress[f] = (clip.frames[f].legs[side].ankle.x - a) / run;
-  return progress;
-}
-
-struct CaptureFacts {
-  gait::Style style;
-  learn::Dataset knee_lift, knee_reach, hip_swing;
-  std::size_t strides = 0;
-};
-
-CaptureFacts measure(const motion::Clip& clip, gait::Style style) {
-  CaptureFacts facts;
-  facts.knee_lift.input_count = facts.knee_reach.input_count = 1;
-  facts.knee_lift.names = facts.knee_reach.names = {"alpha", "velocity"};
-  facts.hip_swing.input_count = 1;
-  facts.hip_swing.names = {"delta", "velocity"};
-  const auto events = motion::events_from_contacts(clip);
-  std::vector<double> durations, lengths, stance, peaks, peak_shares, loading, midstance, contact, trailing,
-      toe_off_knee;
-  for (int side : {motion::kLeft, motion::kRight}) {
-    std::vector<double> knee(clip.frames.size());
-    for (std::size_t f = 0; f < knee.size(); ++f) knee[f] = clip.frames[f].legs[side].knee_deg;
-    for (const auto& s : motion::steady_strides(motion::strides_of(events.legs[side], side))) {
-      const double frames = static_cast<double>(s.end_frame - s.begin_frame);
-      durations.push_back(frames / clip.fps);
-      lengths.push_back(clip.frames[s.end_frame].root.x - clip.frames[s.begin_frame].root.x);
-      stance.push_back(static_cast<double>(s.toe_off_frame - s.begin_frame) / frames);
-      const auto peak = static_cast<std::size_t>(
-          std::max_element(knee.begin() + static_cast<std::ptrdiff_t>(s.toe_off_frame),
-                           knee.begin() + static_cast<std::ptrdiff_t>(s.end_frame)) -
-          knee.begin());
-      peaks.push_back(knee[peak]);
-      peak_shares.push_back(static_cast<double>(peak - s.toe_off_frame) /
-                            static_cast<double>(s.end_frame - s.toe_off_frame));
-      // Stance key poses at their usual places in the stride (gait_facts.md): contact at 0 %, the
-      // loading peak within the first quarter, mid stance between 20 and 50 %, the other foot's contact at 50
-      // %.
-      const auto at = [&](double share) { return s.begin_frame + static_cast<std::size_t>(share * frames); };
-      const auto first = knee.begin() + static_cast<std::ptrdiff_t>(s.begin_frame);
-      contact.push_back(knee[s.begin_frame]);
-      loading.push_back(*std::max_element(first, knee.begin() + static_cast<std::ptrdiff_t>(at(0.25))));
-      midstance.push_back(*std::min_element(knee.begin() + static_cast<std::ptrdiff_t>(at(0.2)),
-                                            knee.begin() + static_cast<std::ptrdiff_t>(at(0.5))));
-      trailing.push_back(knee[at(0.5)]);
-      toe_off_knee.push_back(knee[s.toe_off_frame]);
-      const auto lift = swing_lift(clip, side, s);
-      const auto top = static_cast<std::size_t>(
-          std::max_element(lift.begin() + static_cast<std::ptrdiff_t>(s.toe_off_frame),
-                           lift.begin() + static_cast<std::ptrdiff_t>(s.end_frame)) -
-          lift.begin());
-      add_move(facts.knee_lift, gait::ControllerId::kKneeLift, lift, s.toe_off_frame, top, clip.fps, 0.01);
-      add_move(facts.knee_reach, gait::ControllerId::kKneeReach, lift, top, s.end_frame, clip.fps, 0.01);
-      add_move(facts.hip_swing, gait::ControllerId::kHipSwing, swing_progress(clip, side, s), s.toe_off_frame,
-               s.end_frame, clip.fps, 0.5);
-      ++facts.strides;
-    }
-  }
-  if (facts.strides == 0)
-    throw InputError("the capture has no steady stride (heel strike, toe off, heel strike)");
-  // A stride is two steps; stance = two double supports + one single support, so each double support
-  // is (stance - 1/2) of the stride, and the style counts double support per step: 2 stance - 1.
-  style.tempo_steps_per_min = std::clamp(120.0 / median(durations), 20.0, 250.0);
-  style.step_length_leg_lengths =
-      std::clamp(0.5 * std::abs(median(lengths)) / clip.body.leg_length_m(), 0.2, 1.5);
-  style.double_support_share = std::clamp(2.0 * median(stance) - 1.0, 0.05, 0.45);
-  style.knee_swing_peak_deg = std::clamp(median(peaks), 20.0, 110.0);
-  style.knee_peak_share = std::clamp(median(peak_shares), 0.1, 0.6);
-  style.lead_knee_contact_deg = std::clamp(median(contact), 0.0, 30.0);
-  style.heel_strike_knee_deg = style.lead_knee_contact_deg;  // the heel strikes with the capture's knee
-  style.knee_loading_deg = std::clamp(median(loading), 0.0, 45.0);
-  style.knee_midstance_deg = std::clamp(median(midstance), 0.0, 30.0);
-  style.trail_knee_contact_deg = std::clamp(median(trailing), 0.0, 40.0);
-  style.toe_off_knee_deg = std::clamp(median(toe_off_knee), 0.0, 70.0);
-  facts.style = style;
-  return facts;
-}
-
-// A reference stride table (`percent_stride` and `knee_flexion_deg` columns, `#` comments) as a clip of
-// identical strides: the right leg as tabulated, the left half a stride later, contact until toe off,
-// the root moving at the stride's speed. No positions: the style is measured, the swing fit needs a capture.
-motion::Clip clip_from_curves(const std::string& path, const TrainArguments& a) {
-  auto text = motion::read_text_file(path);
-  if (!text) throw UsageError(text.errors().front().to_string());
-  std::istringstream in(*text);
-  std::vector<double> percent, knee;
-  std::ptrdiff_t percent_column = -1, knee_column = -1;
-  Diagnostics problems;
-  std::size_t number = 0;
-  for (std::string line; std::getline(in, line);) {
-    ++number;
-    if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> cells;
-    std::istringstream row(line);
-    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
-    if (percent_column < 0) {
-      const auto find = [&](const char* name) {
-        return std::find(cells.begin(), cells.end(), name) - cells.begin();
-      };
-      percent_column = find("percent_stride");
-      knee_column = find("knee_flexion_deg");
-      if (percent_column == static_cast<std::ptrdiff_t>(cells.size()) ||
-          knee_column == static_cast<std::ptrdiff_t>(cells.size()))
-        throw InputError(
-            Diagnostics{{path, number, 1, "expected a header with percent_stride and knee_flexion_deg"}});
-      continue;
-    }
-    try {
-      percent.push_back(std::stod(cells.at(static_cast<std::size_t>(percent_column))));
-      knee.push_back(std::stod(cells.at(static_cast<std::size_t>(knee_column))));
-    } catch (const std::exception&) {
-      problems.push_back(
-          {path, number, 1, "expected numbers in the percent_stride and knee_flexion_deg columns"});
-    }
-  }
-  if (!problems.empty()) throw InputError(problems);
-  if (percent.size() < 4)
-    throw InputError(Diagnostics{{path, 0, 0, "expected at least 4 rows of the stride"}});
-  motion::Clip clip;
-  clip.fps = 100.0 / a.stride_s;  // one frame per percent of the stride
-  const double scale = a.leg_length_m / clip.body.leg_length_m();
-  clip.body.thigh_m *= scale, clip.body.shank_m *= scale, clip.body.ankle_height_m *= scale;
-  const auto knee_at = [&](double p) {
-    const auto upper = std::upper_bound(percent.begin(), percent.end(), p) - percent.begin();
-    if (upper == 0) return knee.front();
-    if (upper == static_cast<std::ptrdiff_t>(percent.size())) return knee.back();
-    const auto i = static_cast<std::size_t>(upper - 1);
-    return knee[i] + (knee[i + 1] - knee[i]) * (p - percent[i]) / (percent[i + 1] - percent[i]);
-  };
-  for (std::size_t i = 0; i < 800; ++i) {  // 8 strides
-    motion::Frame frame;
-    frame.time_s = static_cast<double>(i) / clip.fps;
-    frame.root.x = a.stride_length_m * static_cast<double>(i) / 100.0;
-    for (int side : {motion::kRight, motion::kLeft}) {
-      const double p = std::fmod(static_cast<double>(i) + (side == motion::kLeft ? 50.0 : 0.0), 100.0);
-      frame.legs[side].knee_deg = knee_at(p);
-      frame.legs[side].contact = p < a.toe_off_percent;
-    }
-    clip.frames.push_back(frame);
-  }
-  return clip;
-}
-
-struct Fit {
-  std::string fll;
-  std::size_t samples = 0;
-  double before = 0.0, after = 0.0;
-};
-
-Fit fit_controller(const std::string& text, const std::string& label, const learn::Dataset& data,
-                   const TrainArguments& a) {
-  auto engine = fuzzy::read_fll(text, label);
-  if (!engine) throw InputError(engine.errors());
-  Fit fit{text, data.rows(), std::nan(""), std::nan("")};
-  if (data.rows() < 8) return fit;  // too little to learn from: keep the controller
-  auto description = learn::network_from_engine(*engine, label);
-  if (!description) throw InputError(description.errors());
-  auto network = learn::Network::build(*description).value();
-  fit.before = learn::root_mean_square_error(learn::predict(network, data), data.targets);
-  learn::TrainingOptions options;
-  options.epochs = a.epochs;
-  options.step_size = a.step_size;
-  auto summary = learn::train(network, data, nullptr, options);
-  if (!summary) throw InputError(summary.errors());
-  fit.after = summary->best_training_rmse;
-  learn::write_parameters(network, engine.value());
-  fit.fll = fuzzy::write_fll(*engine);
-  return fit;
-}
 
 void write(const fs::path& path, const std::string& text) {
   if (const auto problem = io::write_file_atomically(path, text); !problem.empty()) throw UsageError(problem);
@@ -309,86 +49,43 @@ void run_train(const TrainArguments& a) {
     if (!capture) throw InputError(capture.errors());
     clip = std::move(capture->clip);
   } else {
-    clip = clip_from_curves(a.curves, a);
+    auto table = training::clip_from_stride_table(a.curves, a.timing);
+    if (!table) throw InputError(table.errors());
+    clip = std::move(table).value();
   }
-  auto start = gait::ControllerSet::is_builtin(a.from) ? gait::ControllerSet::load_builtin(a.from)
-                                                       : gait::ControllerSet::load(a.from);
-  if (!start) throw InputError(start.errors());
-  const auto facts = measure(clip, start->style());
+  auto from = training::read_set_files(a.from);
+  if (!from) throw InputError(from.errors());
+  // The starting set must load as a walk loads it.
+  if (auto start = gait::ControllerSet::is_builtin(a.from) ? gait::ControllerSet::load_builtin(a.from)
+                                                           : gait::ControllerSet::load(a.from);
+      !start)
+    throw InputError(start.errors());
+  training::CaptureTrainingOptions options;
+  options.epochs = a.epochs;
+  options.step_size = a.step_size;
+  options.calibrate = !a.bvh.empty();
+  auto trained = training::train_from_clip(clip, *from, options);
+  if (!trained) throw InputError(trained.errors());
 
-  std::ostringstream report;
-  report << source << ": " << facts.strides << " steady strides\n"
-         << "style: tempo " << facts.style.tempo_steps_per_min << " steps/min, step length "
-         << facts.style.step_length_leg_lengths << " leg lengths, stance "
-         << 50.0 * (1.0 + facts.style.double_support_share) << " % of the stride, swing knee peak "
-         << facts.style.knee_swing_peak_deg << " deg at " << 100.0 * facts.style.knee_peak_share
-         << " % of the swing; stance knee " << facts.style.lead_knee_contact_deg << " deg at contact, "
-         << facts.style.knee_loading_deg << " loading, " << facts.style.knee_midstance_deg << " mid stance, "
-         << facts.style.trail_knee_contact_deg << " trailing, " << facts.style.toe_off_knee_deg
-         << " at toe off\n";
   const fs::path out(a.out);
-  // Two candidate sets: the swing progress (hip_swing) as the starting set has it, or fitted to the
-  // capture's ankle progress too; the walk calibration keeps the one whose walk follows the capture better.
-  std::array<std::string, gait::kControllerCount> kept, fitted;
-  for (std::size_t k = 0; k < gait::kControllerCount; ++k) {
-    const auto id = static_cast<gait::ControllerId>(k);
-    const std::string stem = gait::controller_info(id).file;
-    kept[k] = fitted[k] = controller_text(a.from, stem);
-    const learn::Dataset* data = id == gait::ControllerId::kKneeLift    ? &facts.knee_lift
-                                 : id == gait::ControllerId::kKneeReach ? &facts.knee_reach
-                                 : id == gait::ControllerId::kHipSwing  ? &facts.hip_swing
-                                                                        : nullptr;
-    if (!data) continue;
-    const auto fit = fit_controller(kept[k], stem + ".fll", *data, a);
-    fitted[k] = fit.fll;
-    if (id != gait::ControllerId::kHipSwing) kept[k] = fit.fll;
-    if (std::isnan(fit.after))
-      report << stem << ": kept as it was (" << fit.samples
-             << " samples: the source has no swing foot path)\n";
-    else
-      report << stem << ": " << fit.samples << " samples, normalized speed RMSE " << fit.before << " before, "
-             << fit.after << " after\n";
-  }
-  const auto engines_of = [](const std::array<std::string, gait::kControllerCount>& texts) {
-    std::array<fuzzy::Engine, gait::kControllerCount> engines;
-    for (std::size_t k = 0; k < gait::kControllerCount; ++k) {
-      const std::string stem = gait::controller_info(static_cast<gait::ControllerId>(k)).file;
-      auto engine = fuzzy::read_fll(texts[k], stem + ".fll");
-      if (!engine) throw InputError(engine.errors());
-      engines[k] = std::move(engine).value();
-    }
-    return engines;
-  };
-  gait::Style style = facts.style;
-  const auto* chosen = &kept;
-  int broken_limits = 0;
-  if (!a.bvh.empty()) {
-    std::ostringstream kept_report, fitted_report;
-    const auto with_kept = calibrate_style(engines_of(kept), facts.style, clip, kept_report);
-    const auto with_fitted = calibrate_style(engines_of(fitted), facts.style, clip, fitted_report);
-    const bool fit_progress = with_fitted.score.better_than(with_kept.score);
-    chosen = fit_progress ? &fitted : &kept;
-    style = fit_progress ? with_fitted.style : with_kept.style;
-    broken_limits = (fit_progress ? with_fitted : with_kept).score.broken_limits;
-    report << "hip_swing: "
-           << (fit_progress ? "fitted to the capture's ankle progress" : "kept from the starting set")
-           << " (the walk then follows the capture closer)\n"
-           << (fit_progress ? fitted_report : kept_report).str();
-  }
+  const std::string report = source + ": " + std::to_string(trained->strides) + " steady strides\n" + trained->report;
   for (std::size_t k = 0; k < gait::kControllerCount; ++k)
     write(out / (std::string(gait::controller_info(static_cast<gait::ControllerId>(k)).file) + ".fll"),
-          (*chosen)[k]);
-  write(out / "style.json", gait::write_style_json(style));
-  write(out / "report.txt", report.str());
+          trained->fll[k]);
+  write(out / "style.json", gait::write_style_json(trained->style));
+  // The starting set's style controller goes with it: style.json names every key, so the controller gives
+  // only the step at an asked speed (`walk --speed`).
+  if (trained->style_fll) write(out / "style.fll", *trained->style_fll);
+  write(out / "report.txt", report);
   // The set must load as the walk loads it (positive, finite speeds over every metric).
-  if (auto trained = gait::ControllerSet::load(out); !trained) throw InputError(trained.errors());
-  std::cout << report.str() << "wrote " << out.string() << "\n";
+  if (auto loaded = gait::ControllerSet::load(out); !loaded) throw InputError(loaded.errors());
+  std::cout << report << "wrote " << out.string() << "\n";
   // Still written (it is the closest walk found), but the animator should know it is not a faithful one.
-  if (broken_limits > 0)
+  if (trained->broken_limits > 0)
     std::cerr
         << "warning: no calibrated walk kept every limit (knee r, stance share, swing knee peak, physical "
            "checks, with margins): the written set breaks "
-        << broken_limits << "; see " << (out / "report.txt").string() << "\n";
+        << trained->broken_limits << "; see " << (out / "report.txt").string() << "\n";
 }
 
 }  // namespace
@@ -401,12 +98,12 @@ void add_train_commands(CLI::App& app) {
   train->add_option(
       "--curves", args->curves,
       "Instead of a capture, a stride table (CSV: percent_stride, knee_flexion_deg), e.g. Winter's");
-  train->add_option("--toe-off-percent", args->toe_off_percent,
+  train->add_option("--toe-off-percent", args->timing.toe_off_percent,
                     "With --curves: toe off (default 61, Winter)");
-  train->add_option("--stride-s", args->stride_s, "With --curves: stride duration (default 0.987 s, Winter)");
-  train->add_option("--stride-length-m", args->stride_length_m,
+  train->add_option("--stride-s", args->timing.stride_s, "With --curves: stride duration (default 0.987 s, Winter)");
+  train->add_option("--stride-length-m", args->timing.stride_length_m,
                     "With --curves: stride length (default 1.414 m)");
-  train->add_option("--leg-length-m", args->leg_length_m,
+  train->add_option("--leg-length-m", args->timing.leg_length_m,
                     "With --curves: the subject's leg length (default 0.80 m)");
   train->add_option("--from", args->from,
                     "Starting set: default, light, heavy or a folder (default: default)");

@@ -1,8 +1,8 @@
 #pragma once
-// `train`'s calibration by walking: the style parameters whose effect on the knee curve goes through the
-// whole walk (the pelvis at contact, the knee the plan lands with, the lift's timing and clearance) are
-// chosen by walking the trained set and comparing its knee curve with the capture's, within the limits of
-// issue 4 (stance share, swing knee peak) and the walk's physical checks. Nothing is fitted by hand to a
+// Training's calibration by walking (train_from_clip): the style parameters whose effect on the knee curve
+// goes through the whole walk (the pelvis at contact, the knee the plan lands with, the lift's timing and
+// clearance) are chosen by walking the trained set and comparing its knee curve with the capture's, within
+// the limits on trained walks (stance share, swing knee peak) and the walk's physical checks. Nothing is fitted by hand to a
 // clip: every capture picks its own values from the same candidates.
 #include <array>
 #include <iosfwd>
@@ -13,10 +13,10 @@
 #include "fuzzygait/motion/clip.hpp"
 #include "fuzzygait/motion/knee_figures.hpp"
 
-namespace fuzzygait::cli {
+namespace fuzzygait::training {
 
 // How a candidate style walks, judged against the capture: the RMSE (mean over the bodies walked), and
-// how many of the limits it breaks (0: a walk the issue accepts, with a margin).
+// how many of the limits it breaks (0: a walk within them, with a margin).
 struct WalkScore {
   double rmse_deg = 0.0;
   int broken_limits = 0;
@@ -43,4 +43,4 @@ struct Calibrated {
 Calibrated calibrate_style(const std::array<fuzzy::Engine, gait::kControllerCount>& engines,
                            const gait::Style& measured, const motion::Clip& capture, std::ostream& report);
 
-}  // namespace fuzzygait::cli
+}  // namespace fuzzygait::training

@@ -1,5 +1,5 @@
-// train's calibration by walking the trained set (train_calibration.hpp).
-#include "train_calibration.hpp"
+// Training's calibration by walking the trained set (train_calibration.hpp).
+#include "fuzzygait/training/train_calibration.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -19,20 +19,20 @@
 #include "fuzzygait/world/terrain.hpp"
 #include "fuzzygait/world/terrain_spec.hpp"
 
-namespace fuzzygait::cli {
+namespace fuzzygait::training {
 namespace {
 
-// Issue 4's limits, each with a margin so that what the calibration accepts still passes once written
+// The limits on trained walks, each with a margin so that what the calibration accepts still passes once written
 // to motion.csv and read back (rounding), and on a body a little different from the one it walked.
-constexpr double kStanceMarginPoints = 3.5;  // issue: 5 points of the stride
-constexpr double kPeakMarginDeg = 6.0;       // issue: 8 deg
-constexpr double kLeastCorrelation = 0.92;   // issue: 0.9
+constexpr double kStanceMarginPoints = 3.5;  // the limit: 5 points of the stride
+constexpr double kPeakMarginDeg = 6.0;       // the limit: 8 deg
+constexpr double kLeastCorrelation = 0.92;   // the limit: 0.9
 // The walk's physical checks (tests/gait), with margins.
 constexpr double kMostSegmentDriftM = 0.0005, kMostPenetrationM = 0.003, kMostFloatM = 0.007,
                  kMostSlideM = 0.0035, kLeastClearanceM = 0.007;
 
 // The walk as `analyze` sees its motion.bvh (contacts from the feet, as in a capture) counts too, as much
-// as the two walks' mean, with the issue's own limits less a little: the two ways of finding the events
+// as the two walks' mean, with the limits themselves less a little: the two ways of finding the events
 // differ by a few points of stance, and a walk judged either way should pass.
 constexpr double kAnalyzedWeight = 1.0, kAnalyzedStanceMarginPoints = 4.5, kAnalyzedLeastCorrelation = 0.9;
 
@@ -183,4 +183,4 @@ Calibrated calibrate_style(const std::array<fuzzy::Engine, gait::kControllerCoun
   return {best, best_score};
 }
 
-}  // namespace fuzzygait::cli
+}  // namespace fuzzygait::training
