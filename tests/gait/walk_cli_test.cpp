@@ -107,5 +107,35 @@ TEST(WalkCli, MalformedControllerExitsOneNamingFileAndLine) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(WalkCli, MalformedStyleControllerExitsOneNamingFileAndLine) {
+  const auto dir = out_dir("style");
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy(source_dir() / "data/controllers/default", dir / "set");
+  std::ofstream(dir / "set" / "style.fll") << "Engine: style\nInputVariable: pace\n  range: 0 1\n"
+                                              "OutputVariable: knee_loading_deg\n  range: 0 45\n";
+  const auto r = run_cli("walk --controllers " + (dir / "set").string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("style.fll"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("named speed"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  std::filesystem::remove_all(dir);
+}
+
+// Asked for a speed, the walk says the step and cadence it chose and walks at about that speed.
+TEST(WalkCli, ASpeedChoosesTheStepAndTheCadence) {
+  const auto dir = out_dir("speed");
+  const auto r = run_cli("walk --speed 1.4 --steps 12 --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("at 1.4 m/s: step "), std::string::npos) << r.out;
+  auto clip = motion::read_motion_csv(dir / "motion.csv");
+  ASSERT_TRUE(clip.ok());
+  // Over the last six steps, past the start from standing.
+  const auto& frames = clip->frames;
+  const auto& a = frames[frames.size() / 2];
+  const auto& b = frames.back();
+  EXPECT_NEAR((b.root.x - a.root.x) / (b.time_s - a.time_s), 1.4, 0.06);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace fuzzygait::testing
