@@ -433,7 +433,9 @@ CharacterState Gait::start(const StartPose& pose) const {
       leg.angles.ankle = std::clamp(leg.angles.ankle + standable - pitch, limits_.min.ankle, limits_.max.ankle);
       const double rest = standable - body::sole_pitch(s.trunk_pitch, leg.angles);  // what the ankle could not turn
       leg.angles.knee = std::clamp(leg.angles.knee - rest, limits_.min.knee, limits_.max.knee);
-      leg.angles.ball = std::clamp(std::max(leg.angles.ball, -body::sole_pitch(s.trunk_pitch, leg.angles)),
+      // Nor bent down below the sole: the stance rolls the supporting foot flat, and toes bent down would
+      // dig into the ground as it does.
+      leg.angles.ball = std::clamp(std::max({leg.angles.ball, -body::sole_pitch(s.trunk_pitch, leg.angles), 0.0}),
                                    limits_.min.ball, limits_.max.ball);
     }
   }

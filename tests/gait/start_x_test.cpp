@@ -173,9 +173,8 @@ TEST(StartX, TheCrowdRejectsAStartOffTheTerrain) {
 class RandomStartX : public ::testing::TestWithParam<int> {};
 
 TEST_P(RandomStartX, StandsOnTheGroundThereAndWalksOn) {
-  // Known: seed 35 at 4.05 m on the stairs starts right (heel on the tread) but its first stance rolls the
-  // foot 7.4 mm below the tread (the stance roll, not the start); reported, not hidden.
-  if (GetParam() == 35) GTEST_SKIP() << "seed 35: the first stance rolls 7.4 mm into the tread";
+  // Seed 35 at 4.05 m on the stairs stands on its heel with the toes bent down: they no longer are (a random
+  // pose's toes never bend below the sole), else the stance that rolls the foot flat dug them 8.5 mm in.
   const char* terrains[] = {"flat", "slope:6", "stairs:0.15:0.30:8"};
   const char* terrain_spec = terrains[GetParam() % 3];
   WalkCase c{terrain_spec, body::from_height(1.75), spec(terrain_spec)};
