@@ -144,4 +144,57 @@ std::string write_fll(const Engine& engine) {
   return out;
 }
 
+std::string write_fll_over(std::string_view original, const Engine& engine) {
+  const std::string canonical = write_fll(engine);
+  std::string out;
+  const Variable* variable = nullptr;
+  std::size_t replaced = 0, terms = 0;
+  for (const auto& v : engine.inputs) terms += v.terms.size();
+  for (const auto& v : engine.outputs) terms += v.terms.size();
+  const auto find_variable = [&](std::string_view name, bool input) -> const Variable* {
+    if (input) {
+      for (const auto& v : engine.inputs) if (v.name == name) return &v;
+    } else {
+      for (const auto& v : engine.outputs) if (v.name == name) return &v;
+    }
+    return nullptr;
+  };
+  const auto trimmed = [](std::string_view t) {
+    const auto b = t.find_first_not_of(" \t\r");
+    if (b == std::string_view::npos) return std::string_view{};
+    const auto e = t.find_last_not_of(" \t\r");
+    return t.substr(b, e - b + 1);
+  };
+  std::size_t at = 0;
+  while (at < original.size()) {
+    const auto end = original.find('\n', at);
+    const std::string_view text = original.substr(at, end == std::string_view::npos ? std::string_view::npos : end - at);
+    at = end == std::string_view::npos ? original.size() : end + 1;
+    const std::string_view body = trimmed(text.substr(0, text.find('#')));
+    std::string line(text);
+    for (const auto& [key, input] : {std::pair{"InputVariable:", true}, std::pair{"OutputVariable:", false}}) {
+      if (body.rfind(key, 0) == 0) variable = find_variable(trimmed(body.substr(std::string_view(key).size())), input);
+    }
+    if (body.rfind("RuleBlock:", 0) == 0 || body.rfind("Engine:", 0) == 0) variable = nullptr;
+    if (body.rfind("term:", 0) == 0 && variable != nullptr) {
+      const std::string_view rest = trimmed(body.substr(5));
+      const std::string_view name = rest.substr(0, rest.find_first_of(" \t"));
+      for (const auto& term : variable->terms) {
+        if (term.name != name) continue;
+        const auto comment = text.find('#');
+        line = std::string(text.substr(0, text.find_first_not_of(" \t"))) + "term: " + term_text(term) +
+               (comment == std::string_view::npos ? "" : " " + std::string(text.substr(comment)));
+        ++replaced;
+        break;
+      }
+    }
+    out += line;
+    if (end != std::string_view::npos) out += '\n';
+  }
+  if (replaced != terms) return canonical;
+  const auto again = read_fll(out, "trained");
+  if (!again || write_fll(*again) != canonical) return canonical;
+  return out;
+}
+
 }  // namespace fuzzygait::fuzzy

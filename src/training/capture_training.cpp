@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -156,13 +157,65 @@ struct Fit {
   std::string fll;
   std::size_t samples = 0;
   double before = 0.0, after = 0.0;
+  std::string changes;  // in words, a line per term that moved
 };
+
+// Where a term's membership is highest: a triangle's vertex, a trapezoid's plateau middle, a bell's centre.
+std::optional<double> peak_of(const fuzzy::Term& t) {
+  using fuzzy::TermType;
+  if (t.type == TermType::Triangle && t.parameters.size() == 3) return t.parameters[1];
+  if (t.type == TermType::Trapezoid && t.parameters.size() == 4) return 0.5 * (t.parameters[1] + t.parameters[2]);
+  if ((t.type == TermType::Bell || t.type == TermType::Gaussian) && !t.parameters.empty()) return t.parameters[0];
+  if (t.type == TermType::Constant && t.parameters.size() == 1) return t.parameters[0];
+  return std::nullopt;
+}
+
+// What training changed, in words: per term that moved, where it now peaks (for an output: the speed it
+// stands for, faster or slower), and the shape's numbers before and after.
+std::string describe_changes(const fuzzy::Engine& before, const fuzzy::Engine& after) {
+  std::ostringstream words;
+  words.precision(3);
+  const auto variables = [](const fuzzy::Engine& e) {
+    std::vector<std::pair<const fuzzy::Variable*, bool>> all;
+    for (const auto& v : e.inputs) all.emplace_back(&v, true);
+    for (const auto& v : e.outputs) all.emplace_back(&v, false);
+    return all;
+  };
+  const auto a = variables(before), b = variables(after);
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) {
+    const auto& [old_variable, input] = a[i];
+    const auto& new_variable = *b[i].first;
+    for (std::size_t t = 0; t < old_variable->terms.size() && t < new_variable.terms.size(); ++t) {
+      const auto& was = old_variable->terms[t];
+      const auto& now = new_variable.terms[t];
+      if (was.parameters == now.parameters) continue;
+      words << "  " << old_variable->name << " is " << was.name << ": ";
+      const auto p0 = peak_of(was), p1 = peak_of(now);
+      if (p0 && p1) {
+        // delta runs from -1 at the move's start to +1 at arrival; alpha and sole_to_surface from 1 to 0.
+        const bool later = old_variable->name == "delta" ? *p1 > *p0 : *p1 < *p0;
+        if (input)
+          words << "highest at " << *p0 << " -> " << *p1 << " (" << (later ? "later" : "earlier") << " in the move)";
+        else
+          words << "stands for " << *p0 << " -> " << *p1 << " (" << (*p1 > *p0 ? "faster" : "slower") << ")";
+      } else {
+        words << "reshaped";
+      }
+      words << "; " << fuzzy::to_string(was.type) << " ";
+      for (double v : was.parameters) words << v << " ";
+      words << "->";
+      for (double v : now.parameters) words << " " << v;
+      words << "\n";
+    }
+  }
+  return words.str();
+}
 
 Result<Fit> fit_controller(const std::string& text, const std::string& label, const learn::Dataset& data,
                            const CaptureTrainingOptions& a) {
   auto engine = fuzzy::read_fll(text, label);
   if (!engine) return engine.errors();
-  Fit fit{text, data.rows(), std::nan(""), std::nan("")};
+  Fit fit{text, data.rows(), std::nan(""), std::nan(""), {}};
   if (data.rows() < 8) return fit;  // too little to learn from: keep the controller
   auto description = learn::network_from_engine(*engine, label);
   if (!description) return description.errors();
@@ -174,8 +227,10 @@ Result<Fit> fit_controller(const std::string& text, const std::string& label, co
   auto summary = learn::train(network, data, nullptr, options);
   if (!summary) return summary.errors();
   fit.after = summary->best_training_rmse;
+  const fuzzy::Engine before_training = *engine;
   learn::write_parameters(network, engine.value());
-  fit.fll = fuzzy::write_fll(*engine);
+  fit.changes = describe_changes(before_training, *engine);
+  fit.fll = fuzzy::write_fll_over(text, *engine);  // the starting file's comments and layout kept
   return fit;
 }
 
@@ -286,7 +341,8 @@ Result<TrainedSet> train_from_clip(const motion::Clip& capture, const SetFiles& 
              << " samples: the source has no swing foot path)\n";
     else
       report << stem << ": " << fit->samples << " samples, normalized speed RMSE " << fit->before << " before, "
-             << fit->after << " after\n";
+             << fit->after << " after\n"
+             << fit->changes;
   }
   const auto engines_of =
       [](const std::array<std::string, gait::kControllerCount>& texts) -> Result<std::array<fuzzy::Engine, gait::kControllerCount>> {

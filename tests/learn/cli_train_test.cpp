@@ -55,6 +55,13 @@ TEST_F(TrainCommand, LearnsTheStyleAndTheSwingKneeFromACapture) {
                            "ankle_stance", "ball_swing", "foot_roll", "heel_rise"})
     EXPECT_TRUE(fs::exists(out / (std::string(stem) + ".fll"))) << stem;
   EXPECT_TRUE(fs::exists(out / "report.txt"));
+  // The trained files stay the starting set's: its comments and rules as written, the terms reshaped; the
+  // report says in words how (where a term now peaks); the style controller goes along.
+  const std::string knee_lift = read_text(out / "knee_lift.fll");
+  EXPECT_EQ(knee_lift.rfind("# Knee, initial swing: the knee folds to its peak flexion", 0), 0u) << knee_lift;
+  EXPECT_NE(knee_lift.find("  # fold quickly to lift the foot clear\n"), std::string::npos) << knee_lift;
+  EXPECT_NE(run.out.find("  alpha is center: highest at 0.5 -> "), std::string::npos) << run.out;
+  EXPECT_TRUE(fs::exists(out / "style.fll"));
 
   // The capture's style (fuzzygait analyze on the same file: 94.7 steps/min, 0.69 leg lengths, stance
   // 59-60 %, swing knee peak 66.5-67.6 deg).

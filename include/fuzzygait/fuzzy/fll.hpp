@@ -17,6 +17,12 @@ Result<Engine> read_fll_file(const std::filesystem::path& path);
 // Canonical FLL: fixed key order, every key written, numbers in their shortest round-trip form.
 std::string write_fll(const Engine& engine);
 
+// `original` (an FLL text) with each term line's shape replaced by `engine`'s term of the same variable
+// and name, and every other line (comments, rules, keys) kept as the author wrote it: a trained file stays
+// its animator's file. The canonical write_fll(engine) where the original does not have the engine's
+// variables and terms, or would not read back as the engine.
+std::string write_fll_over(std::string_view original, const Engine& engine);
+
 // Semantic problems of a description (unknown names in rules, wrong parameter counts, bad formulas,
 // missing operators a rule needs...). read_fll reports these too; Controller::build refuses them.
 Diagnostics check_engine(const Engine& engine, std::string_view file_name);
