@@ -72,6 +72,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fuzzing::finding("the canonical FLL of an accepted engine does not read back");
   }
   require(fuzzy::write_fll(*again) == canonical, "canonical FLL is not a fixed point of read and write");
+  // Written over its own text (as training writes a fitted controller), it reads back as the same engine.
+  const auto over = fuzzy::read_fll(fuzzy::write_fll_over(text, *engine), "over.fll");
+  require(over.ok() && fuzzy::write_fll(*over) == canonical, "an engine written over its text reads back differently");
   if (small_enough_to_build(*engine)) {
     evaluate_at_mid_range(*engine);
     build_as_style_controller(*engine);

@@ -3,7 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
+
+#include "fuzzygait/fuzzy/fll.hpp"
 
 namespace fuzzygait::gait {
 namespace {
@@ -11,12 +12,6 @@ namespace {
 constexpr const char* kSpeedInput = "speed";
 // Checked at this many points over the input's range: a value out of a member's range anywhere fails the set.
 constexpr int kCheckSamples = 256;
-
-std::string fmt(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
 
 }  // namespace
 
@@ -88,9 +83,9 @@ Result<StyleController> StyleController::build(const fuzzy::Engine& engine, cons
       style.controller_->evaluate(in, out, ws);
       if (!(std::isfinite(out[o]) && out[o] >= member->min && out[o] <= member->max)) {
         problems.push_back({file, engine.outputs[o].line, 1,
-                            "output " + style.names_[o] + ": expected " + fmt(member->min) + " to " +
-                                fmt(member->max) + " at every speed; at speed " + fmt(in[0]) + " it is " +
-                                fmt(out[o]) + (std::isfinite(out[o]) ? "" : " (no rule fires there)")});
+                            "output " + style.names_[o] + ": expected " + fuzzy::format_number(member->min) + " to " +
+                                fuzzy::format_number(member->max) + " at every speed; at speed " + fuzzy::format_number(in[0]) + " it is " +
+                                fuzzy::format_number(out[o]) + (std::isfinite(out[o]) ? "" : " (no rule fires there)")});
         break;
       }
     }
