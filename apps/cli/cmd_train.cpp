@@ -1,10 +1,12 @@
-// `fuzzygait train --bvh FILE.bvh [--from SET] --out DIR`: from a capture to a controller set, by the
-// training layer (training/capture_training.hpp: the style measured, the swing controllers fitted, the walk
-// calibrated). `--curves TABLE.csv` instead of a capture measures the style on a reference stride (Winter's).
+// `fuzzygait train --bvh FILE.bvh [--bvh ...] [--from SET] --out DIR`: from captures to a controller set, by
+// the training layer (training/capture_training.hpp: the style measured, the swing controllers fitted, the
+// walk calibrated; several captures at different speeds give a style controller over their speeds).
+// `--curves TABLE.csv` instead of a capture measures the style on a reference stride (Winter's).
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <vector>
 
 #include "cli_errors.hpp"
 #include "commands.hpp"
@@ -21,7 +23,8 @@ namespace {
 namespace fs = std::filesystem;
 
 struct TrainArguments {
-  std::string bvh, curves, from = "default", out;
+  std::vector<std::string> bvh;
+  std::string curves, from = "default", out;
   std::size_t epochs = 50;
   double step_size = 0.01;
   training::StrideTiming timing;
@@ -34,24 +37,26 @@ void write(const fs::path& path, const std::string& text) {
 void run_train(const TrainArguments& a) {
   std::error_code ec;
   if (a.bvh.empty() == a.curves.empty())
-    throw UsageError("give one of --bvh (a capture) or --curves (a stride table)");
-  const std::string& source = a.bvh.empty() ? a.curves : a.bvh;
-  if (!fs::is_regular_file(source, ec)) throw UsageError(source + ": no such file");
+    throw UsageError("give --bvh (one capture or several) or --curves (a stride table)");
+  std::vector<std::string> sources = a.bvh.empty() ? std::vector<std::string>{a.curves} : a.bvh;
+  for (const auto& source : sources)
+    if (!fs::is_regular_file(source, ec)) throw UsageError(source + ": no such file");
   if (!gait::ControllerSet::is_builtin(a.from) && !fs::is_directory(a.from, ec))
     throw UsageError("--from " + a.from + ": neither a shipped set (default, light, heavy) nor a folder");
   if (a.epochs == 0 || !(a.step_size > 0.0))
     throw UsageError("--epochs must be at least 1, --step-size positive");
-  motion::Clip clip;
-  if (!a.bvh.empty()) {
-    auto bvh = motion::read_bvh(a.bvh);
+  std::vector<motion::Clip> clips;
+  for (const auto& source : a.bvh) {
+    auto bvh = motion::read_bvh(source);
     if (!bvh) throw InputError(bvh.errors());
     auto capture = motion::extract_sagittal(*bvh);
     if (!capture) throw InputError(capture.errors());
-    clip = std::move(capture->clip);
-  } else {
+    clips.push_back(std::move(capture->clip));
+  }
+  if (a.bvh.empty()) {
     auto table = training::clip_from_stride_table(a.curves, a.timing);
     if (!table) throw InputError(table.errors());
-    clip = std::move(table).value();
+    clips.push_back(std::move(table).value());
   }
   auto from = training::read_set_files(a.from);
   if (!from) throw InputError(from.errors());
@@ -64,17 +69,23 @@ void run_train(const TrainArguments& a) {
   options.epochs = a.epochs;
   options.step_size = a.step_size;
   options.calibrate = !a.bvh.empty();
-  auto trained = training::train_from_clip(clip, *from, options);
+  std::vector<training::NamedCapture> captures;
+  for (std::size_t i = 0; i < clips.size(); ++i) captures.push_back({fs::path(sources[i]).stem().string(), &clips[i]});
+  auto trained = training::train_from_clips(captures, *from, options);
   if (!trained) throw InputError(trained.errors());
+  const std::string source = sources.size() == 1 ? sources.front() : std::to_string(sources.size()) + " captures";
 
   const fs::path out(a.out);
   const std::string report = source + ": " + std::to_string(trained->strides) + " steady strides\n" + trained->report;
   for (std::size_t k = 0; k < gait::kControllerCount; ++k)
     write(out / (std::string(gait::controller_info(static_cast<gait::ControllerId>(k)).file) + ".fll"),
           trained->fll[k]);
-  write(out / "style.json", gait::write_style_json(trained->style));
-  // The starting set's style controller goes with it: style.json names every key, so the controller gives
-  // only the step at an asked speed (`walk --speed`).
+  // One capture: style.json names every key, and the starting set's style controller, which goes with it,
+  // gives only the step at an asked speed (`walk --speed`). Several: the trained style controller gives every
+  // key by speed, and style.json only the tempo and step of a walk asked for no speed.
+  const std::vector<std::string> defaults{"tempo_steps_per_min", "step_length_leg_lengths"};
+  write(out / "style.json", trained->follows_speed ? gait::write_style_json(trained->style, defaults)
+                                                   : gait::write_style_json(trained->style));
   if (trained->style_fll) write(out / "style.fll", *trained->style_fll);
   write(out / "report.txt", report);
   // The set must load as the walk loads it (positive, finite speeds over every metric).
@@ -94,7 +105,9 @@ void add_train_commands(CLI::App& app) {
   auto args = std::make_shared<TrainArguments>();
   auto* train =
       app.add_subcommand("train", "Learn a controller set (style and swing knee timing) from a capture");
-  train->add_option("--bvh", args->bvh, "The capture (BVH) of a walk");
+  train->add_option("--bvh", args->bvh,
+                    "The capture (BVH) of a walk; several (--bvh A --bvh B ...) of one walker at different speeds "
+                    "give a set whose style follows the speed");
   train->add_option(
       "--curves", args->curves,
       "Instead of a capture, a stride table (CSV: percent_stride, knee_flexion_deg), e.g. Winter's");

@@ -48,6 +48,7 @@ Result<StyleController> StyleController::build(const fuzzy::Engine& engine, cons
       continue;
     }
     style.members_.push_back(member->member);
+    style.ranges_.push_back({member->min, member->max});
     style.names_.push_back(output.name);
   }
   if (!problems.empty()) return problems;
@@ -81,7 +82,10 @@ Result<StyleController> StyleController::build(const fuzzy::Engine& engine, cons
       in[0] = input.minimum + (input.maximum - input.minimum) * i / kCheckSamples;
       std::fill(out.begin(), out.end(), fuzzy::kNaN);
       style.controller_->evaluate(in, out, ws);
-      if (!(std::isfinite(out[o]) && out[o] >= member->min && out[o] <= member->max)) {
+      // Between two values at a range's end, the weighted average may round an ulp past it: allowed, and
+      // clamped in style_at.
+      const double slack = 1e-9 * (std::abs(member->min) + std::abs(member->max));
+      if (!(std::isfinite(out[o]) && out[o] >= member->min - slack && out[o] <= member->max + slack)) {
         problems.push_back({file, engine.outputs[o].line, 1,
                             "output " + style.names_[o] + ": expected " + fuzzy::format_number(member->min) + " to " +
                                 fuzzy::format_number(member->max) + " at every speed; at speed " + fuzzy::format_number(in[0]) + " it is " +
@@ -101,7 +105,8 @@ Style StyleController::style_at(const Style& base, double speed, std::span<const
   auto ws = controller_->make_workspace();
   controller_->evaluate(in, out, ws);
   for (std::size_t o = 0; o < members_.size(); ++o) {
-    if (std::find(keep.begin(), keep.end(), names_[o]) == keep.end()) style.*(members_[o]) = out[o];
+    if (std::find(keep.begin(), keep.end(), names_[o]) == keep.end())
+      style.*(members_[o]) = std::clamp(out[o], ranges_[o].first, ranges_[o].second);
   }
   return style;
 }

@@ -2,6 +2,7 @@
 #include "fuzzygait/training/capture_training.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -16,6 +17,7 @@
 #include "fuzzygait/math/vec2.hpp"
 #include "fuzzygait/motion/gait_events.hpp"
 #include "fuzzygait/motion/text_file.hpp"
+#include "fuzzygait/training/style_fit.hpp"
 #include "fuzzygait/training/train_calibration.hpp"
 
 namespace fuzzygait::training {
@@ -300,26 +302,73 @@ Result<motion::Clip> clip_from_stride_table(const std::filesystem::path& table, 
 
 Result<TrainedSet> train_from_clip(const motion::Clip& capture, const SetFiles& from,
                                    const CaptureTrainingOptions& options) {
+  return train_from_clips({{"capture", &capture}}, from, options);
+}
+
+namespace {
+
+void add_rows(learn::Dataset& into, const learn::Dataset& rows) {
+  for (std::size_t r = 0; r < rows.rows(); ++r) into.add_row(rows.input_row(r), rows.targets[r]);
+}
+
+// A capture's walk as a point on the speed axis: v / sqrt(g L) = (s / L) f sqrt(L / g), from its measured
+// step (in leg lengths) and cadence (steps per second) and its leg length.
+double speed_of(const gait::Style& style, double leg_length_m) {
+  return gait::dimensionless_speed(style.step_length_leg_lengths * leg_length_m * style.tempo_steps_per_min / 60.0,
+                                   leg_length_m);
+}
+
+std::string term_name(const std::string& name, std::size_t k) {
+  std::string id;
+  for (char c : name) id += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  if (id.empty() || !std::isalpha(static_cast<unsigned char>(id.front()))) id = "capture_" + id;
+  return id + "_" + std::to_string(k + 1);
+}
+
+}  // namespace
+
+Result<TrainedSet> train_from_clips(const std::vector<NamedCapture>& captures, const SetFiles& from,
+                                    const CaptureTrainingOptions& options) {
   if (options.epochs == 0 || !(options.step_size > 0.0))
     return Diagnostics{{"", 0, 0, "training: expected at least one epoch and a positive step size"}};
+  if (captures.empty()) return Diagnostics{{"", 0, 0, "training: expected at least one capture"}};
   auto start_style = read_style(from);
   if (!start_style) return start_style.errors();
-  auto measured = measure(capture, *start_style);
-  if (!measured) return measured.errors();
-  const CaptureFacts& facts = *measured;
+  std::vector<CaptureFacts> all;
+  for (const auto& c : captures) {
+    auto measured = measure(*c.clip, *start_style);
+    if (!measured) {
+      auto errors = measured.errors();
+      if (captures.size() > 1)
+        for (auto& e : errors) e.message = c.name + ": " + e.message;
+      return errors;
+    }
+    all.push_back(std::move(measured).value());
+  }
+  // The swing controllers learn from every capture's swings at once: one set for all the speeds.
+  CaptureFacts pooled = all.front();
+  for (std::size_t i = 1; i < all.size(); ++i) {
+    add_rows(pooled.knee_lift, all[i].knee_lift);
+    add_rows(pooled.knee_reach, all[i].knee_reach);
+    add_rows(pooled.hip_swing, all[i].hip_swing);
+    pooled.strides += all[i].strides;
+  }
 
   TrainedSet trained;
-  trained.strides = facts.strides;
+  trained.strides = pooled.strides;
   trained.style_fll = from.style_fll;
   std::ostringstream report;
-  report << "style: tempo " << facts.style.tempo_steps_per_min << " steps/min, step length "
-         << facts.style.step_length_leg_lengths << " leg lengths, stance "
-         << 50.0 * (1.0 + facts.style.double_support_share) << " % of the stride, swing knee peak "
-         << facts.style.knee_swing_peak_deg << " deg at " << 100.0 * facts.style.knee_peak_share
-         << " % of the swing; stance knee " << facts.style.lead_knee_contact_deg << " deg at contact, "
-         << facts.style.knee_loading_deg << " loading, " << facts.style.knee_midstance_deg << " mid stance, "
-         << facts.style.trail_knee_contact_deg << " trailing, " << facts.style.toe_off_knee_deg
-         << " at toe off\n";
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const auto& style = all[i].style;
+    if (captures.size() > 1) report << captures[i].name << ": " << all[i].strides << " steady strides, ";
+    report << "style: tempo " << style.tempo_steps_per_min << " steps/min, step length "
+           << style.step_length_leg_lengths << " leg lengths, stance " << 50.0 * (1.0 + style.double_support_share)
+           << " % of the stride, swing knee peak " << style.knee_swing_peak_deg << " deg at "
+           << 100.0 * style.knee_peak_share << " % of the swing; stance knee " << style.lead_knee_contact_deg
+           << " deg at contact, " << style.knee_loading_deg << " loading, " << style.knee_midstance_deg
+           << " mid stance, " << style.trail_knee_contact_deg << " trailing, " << style.toe_off_knee_deg
+           << " at toe off\n";
+  }
   // Two candidate sets: the swing progress (hip_swing) as the starting set has it, or fitted to the
   // capture's ankle progress too; the walk calibration keeps the one whose walk follows the capture better.
   std::array<std::string, gait::kControllerCount> kept, fitted;
@@ -327,9 +376,9 @@ Result<TrainedSet> train_from_clip(const motion::Clip& capture, const SetFiles& 
     const auto id = static_cast<gait::ControllerId>(k);
     const std::string stem = gait::controller_info(id).file;
     kept[k] = fitted[k] = from.fll[k];
-    const learn::Dataset* data = id == gait::ControllerId::kKneeLift    ? &facts.knee_lift
-                                 : id == gait::ControllerId::kKneeReach ? &facts.knee_reach
-                                 : id == gait::ControllerId::kHipSwing  ? &facts.hip_swing
+    const learn::Dataset* data = id == gait::ControllerId::kKneeLift    ? &pooled.knee_lift
+                                 : id == gait::ControllerId::kKneeReach ? &pooled.knee_reach
+                                 : id == gait::ControllerId::kHipSwing  ? &pooled.hip_swing
                                                                         : nullptr;
     if (!data) continue;
     const auto fit = fit_controller(kept[k], stem + ".fll", *data, options);
@@ -355,23 +404,74 @@ Result<TrainedSet> train_from_clip(const motion::Clip& capture, const SetFiles& 
     }
     return engines;
   };
-  trained.style = facts.style;
+  std::vector<gait::Style> styles;
+  for (const auto& f : all) styles.push_back(f.style);
   trained.fll = kept;
   if (options.calibrate) {
     auto kept_engines = engines_of(kept), fitted_engines = engines_of(fitted);
     if (!kept_engines) return kept_engines.errors();
     if (!fitted_engines) return fitted_engines.errors();
-    std::ostringstream kept_report, fitted_report;
-    const auto with_kept = calibrate_style(*kept_engines, facts.style, capture, kept_report);
-    const auto with_fitted = calibrate_style(*fitted_engines, facts.style, capture, fitted_report);
-    const bool fit_progress = with_fitted.score.better_than(with_kept.score);
+    // Each capture calibrates its own style with the same controllers; the fitted hip_swing is kept when the
+    // walks follow their captures closer with it, over all of them.
+    std::vector<Calibrated> with_kept, with_fitted;
+    std::vector<std::string> kept_reports, fitted_reports;
+    WalkScore kept_total, fitted_total;
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      std::ostringstream kept_report, fitted_report;
+      with_kept.push_back(calibrate_style(*kept_engines, all[i].style, *captures[i].clip, kept_report));
+      with_fitted.push_back(calibrate_style(*fitted_engines, all[i].style, *captures[i].clip, fitted_report));
+      kept_reports.push_back(kept_report.str());
+      fitted_reports.push_back(fitted_report.str());
+      for (auto [total, c] : {std::pair{&kept_total, &with_kept.back()}, std::pair{&fitted_total, &with_fitted.back()}}) {
+        total->rmse_deg += c->score.rmse_deg;
+        total->broken_limits += c->score.broken_limits;
+      }
+    }
+    const bool fit_progress = fitted_total.better_than(kept_total);
     trained.fll = fit_progress ? fitted : kept;
-    trained.style = fit_progress ? with_fitted.style : with_kept.style;
-    trained.broken_limits = (fit_progress ? with_fitted : with_kept).score.broken_limits;
+    trained.broken_limits = (fit_progress ? fitted_total : kept_total).broken_limits;
     report << "hip_swing: "
            << (fit_progress ? "fitted to the capture's ankle progress" : "kept from the starting set")
-           << " (the walk then follows the capture closer)\n"
-           << (fit_progress ? fitted_report : kept_report).str();
+           << " (the walk then follows the capture closer)\n";
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      styles[i] = (fit_progress ? with_fitted : with_kept)[i].style;
+      if (captures.size() > 1) report << captures[i].name << ": ";
+      report << (fit_progress ? fitted_reports : kept_reports)[i];
+    }
+  }
+  trained.style = styles.front();
+  if (captures.size() > 1) {
+    // The style follows the speed: a style controller whose terms are the captures' speeds, every key but
+    // the tempo from that capture's calibrated style; style.json keeps the tempo and step of the capture in
+    // the middle of the speeds (a walk asked for no speed).
+    std::vector<std::size_t> order(all.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::vector<double> speed(all.size());
+    for (std::size_t i = 0; i < all.size(); ++i) speed[i] = speed_of(styles[i], captures[i].clip->body.leg_length_m());
+    std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return speed[x] < speed[y]; });
+    std::vector<motion::SpeedGroup> points;
+    std::vector<gait::Style> at;
+    for (std::size_t i : order) {
+      if (!points.empty() && !(speed[i] > points.back().speed + 0.005))
+        return Diagnostics{{"", 0, 0, "training: " + captures[i].name + " walks at the speed of another capture (v / sqrt(g L) " +
+                                          fuzzy::format_number(speed[i]) + "): give captures at different speeds"}};
+      motion::SpeedGroup point;
+      point.name = term_name(captures[i].name, points.size());
+      point.speed = speed[i];
+      point.step_leg_lengths = styles[i].step_length_leg_lengths;
+      points.push_back(std::move(point));
+      at.push_back(styles[i]);
+    }
+    std::vector<std::string> members;
+    for (const auto& m : gait::style_members())
+      if (std::string_view(m.name) != "tempo_steps_per_min" && std::string_view(m.name) != "step_length_leg_lengths")
+        members.emplace_back(m.name);
+    trained.style_fll = write_style_fll(points, at, members);
+    trained.style = styles[order[order.size() / 2]];
+    trained.follows_speed = true;
+    report << "style controller: the key poses at the captures' speeds (v / sqrt(g L)";
+    for (const auto& p : points) report << " " << p.name << " " << p.speed;
+    report << "), linear between\n";
   }
   trained.report = report.str();
   return trained;

@@ -120,7 +120,7 @@ TEST_F(TrainCommand, LearnsTheStyleOfAReferenceStrideTable) {
   EXPECT_EQ(walk.exit_code, 0) << walk.err;
   const auto both = run_cli("train --curves a.csv --bvh b.bvh --out " + out.string());
   EXPECT_EQ(both.exit_code, 2);
-  EXPECT_NE(both.err.find("give one of --bvh (a capture) or --curves (a stride table)"), std::string::npos)
+  EXPECT_NE(both.err.find("give --bvh (one capture or several) or --curves (a stride table)"), std::string::npos)
       << both.err;
 }
 

@@ -11,6 +11,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "fuzzygait/diagnostics.hpp"
@@ -42,6 +43,7 @@ class StyleController {
   std::size_t speed_input_ = 0;
   std::vector<double Style::*> members_;  // per output, the member it sets
   std::vector<std::string> names_;
+  std::vector<std::pair<double, double>> ranges_;  // per output, the member's range
   double speed_min_ = 0.0, speed_max_ = 0.0;
 };
 

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "fuzzygait/diagnostics.hpp"
 #include "fuzzygait/gait/controller_set.hpp"
@@ -42,10 +43,23 @@ struct TrainedSet {
   std::optional<std::string> style_fll;                  // the starting set's style controller, kept
   std::string report;                                    // report.txt
   std::size_t strides = 0;                               // steady strides measured
-  int broken_limits = 0;  // of the calibrated walk (0: within every limit, with margins)
+  int broken_limits = 0;  // of the calibrated walks (0: within every limit, with margins)
+  // Several captures: style_fll is the trained style controller (every key by speed) and style.json should
+  // carry only the tempo and step of a walk asked for no speed (style's), or it would override it.
+  bool follows_speed = false;
 };
 
 Result<TrainedSet> train_from_clip(const motion::Clip& capture, const SetFiles& from,
                                    const CaptureTrainingOptions& options = {});
+
+// Several captures of one walker at different speeds: the swing controllers learn from all their swings,
+// each capture calibrates its own style with them, and the style controller interpolates those styles by
+// speed (terms at the captures' v / sqrt(g L)). One capture: train_from_clip.
+struct NamedCapture {
+  std::string name;  // in messages and the report
+  const motion::Clip* clip = nullptr;
+};
+Result<TrainedSet> train_from_clips(const std::vector<NamedCapture>& captures, const SetFiles& from,
+                                    const CaptureTrainingOptions& options = {});
 
 }  // namespace fuzzygait::training
