@@ -393,16 +393,9 @@ Result<TrainedSet> train_from_clips(const std::vector<NamedCapture>& captures, c
              << fit->after << " after\n"
              << fit->changes;
   }
-  const auto engines_of =
-      [](const std::array<std::string, gait::kControllerCount>& texts) -> Result<std::array<fuzzy::Engine, gait::kControllerCount>> {
-    std::array<fuzzy::Engine, gait::kControllerCount> engines;
-    for (std::size_t k = 0; k < gait::kControllerCount; ++k) {
-      const std::string stem = gait::controller_info(static_cast<gait::ControllerId>(k)).file;
-      auto engine = fuzzy::read_fll(texts[k], stem + ".fll");
-      if (!engine) return engine.errors();
-      engines[k] = std::move(engine).value();
-    }
-    return engines;
+  // The candidate sets' engines, read as any set's files are (set_files.hpp).
+  const auto engines_of = [&](const std::array<std::string, gait::kControllerCount>& texts) {
+    return read_engines(SetFiles{"trained set", texts, std::nullopt, std::nullopt});
   };
   std::vector<gait::Style> styles;
   for (const auto& f : all) styles.push_back(f.style);

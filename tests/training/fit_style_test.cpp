@@ -6,12 +6,12 @@
 
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "fuzzygait/gait/style.hpp"
 #include "fuzzygait/training/style_fit.hpp"
 #include "fuzzygait/world/terrain_spec.hpp"
 #include "support/paths.hpp"
+#include "hardening/scratch_dir.hpp"
 #include "support/run_cli.hpp"
 
 namespace fuzzygait::training {
@@ -25,12 +25,7 @@ const auto kGroups = fuzzygait::testing::shared_dir() / "reference/schwartz2008_
 
 class FitStyle : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("fuzzygait_fit_style_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  fuzzygait::testing::ScratchDir dir_{"fit_style"};
 };
 
 double loss_over_groups(const gait::ControllerSet& set, const std::vector<motion::SpeedGroup>& groups) {

@@ -3,10 +3,10 @@
 
 #include <filesystem>
 #include <string>
-#include <unistd.h>
 
 #include "fuzzygait/gait/controller_set.hpp"
 #include "support/paths.hpp"
+#include "hardening/scratch_dir.hpp"
 #include "support/run_cli.hpp"
 
 namespace fuzzygait::training {
@@ -19,12 +19,7 @@ using fuzzygait::testing::shared_dir;
 
 class TrainCaptures : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("fuzzygait_train_captures_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  fuzzygait::testing::ScratchDir dir_{"train_captures"};
 };
 
 // Two captures of one walker at two speeds: one set, whose style controller gives each capture's stance at
