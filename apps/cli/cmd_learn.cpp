@@ -25,6 +25,7 @@ struct LearnArguments {
   double step_size = 0.01;
   double error_goal = 0.0;
   std::size_t every = 1;
+  bool free_terms = false;
 };
 
 // A missing file is a usage error (exit 2); motion::read_text_file does the bounded whole-file read.
@@ -75,6 +76,7 @@ void run_learn(const LearnArguments& a) {
   options.epochs = a.epochs;
   options.step_size = a.step_size;
   options.error_goal = a.error_goal;
+  options.term_bounds = a.free_terms ? learn::TermBounds::Free : learn::TermBounds::Range;
   const auto progress = [&](const learn::EpochReport& e) {
     if (e.epoch % a.every == 0 || e.epoch == 1 || e.epoch == a.epochs) print_epoch(e, a.epochs);
   };
@@ -134,6 +136,9 @@ void add_learn_commands(CLI::App& app) {
   learn->add_option("--epochs", args->epochs, "Epochs of training (default 100)");
   learn->add_option("--step-size", args->step_size, "Initial step size k of the input-term updates (default 0.01)");
   learn->add_option("--error-goal", args->error_goal, "Stop once the training RMSE is at most this (default 0)");
+  learn->add_flag("--free-terms", args->free_terms,
+                  "Let the input terms move past their variable's range, as MATLAB's anfis does (Jang's published "
+                  "results need it); by default they stay inside it");
   learn->add_option("--progress-every", args->every, "Print progress every N epochs (default 1)");
   learn->add_option("--out", args->out, "Where to write the trained controller (FLL)")->required();
   learn->callback([args] { run_learn(*args); });

@@ -56,7 +56,7 @@ void Network::constrain_term(std::size_t t) noexcept {
       break;
     default: break;
   }
-  set_position(shape, p, std::clamp(term_position(shape, p), low, high));
+  if (term_bounds_ == TermBounds::Range) set_position(shape, p, std::clamp(term_position(shape, p), low, high));
 }
 
 void Network::constrain_premise() noexcept {

@@ -127,6 +127,7 @@ TrainingSummary HybridTrainer::run(Network& network, const ProgressCallback& pro
   summary.epochs.reserve(s.options.epochs);
   s.errors.clear();
   StepSizeRule rule(s.options);
+  network.set_term_bounds(s.options.term_bounds);
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t epoch = 1; epoch <= s.options.epochs; ++epoch) {
     EpochReport report = s.forward(network, epoch, rule.step_size());

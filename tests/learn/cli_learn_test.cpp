@@ -1,6 +1,7 @@
 // `fuzzygait learn` and `fuzzygait learn-example` through the real binary, messages included.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -75,6 +76,25 @@ TEST_F(LearnCommand, TrainsJangsThreeInputExample) {
   EXPECT_LE(fuzzylite_ape(path("trained.fll"), (data / "three-input_checking.fld").string(), path("b.fld")), 1.1);
   const std::string trained = read_text(path("trained.fll"));
   EXPECT_NE(trained.find("if x is mf1 and y is mf1 and z is mf1 then output is r1"), std::string::npos);
+}
+
+// Jang's own setting (k = 0.1, 200 epochs) reaches Jang's figures when the terms may move past the range as
+// MATLAB's anfis lets them (a shoulder term's centre goes below 1).
+TEST_F(LearnCommand, JangsOwnStepSizeReachesJangsFiguresWithFreeTerms) {
+  const auto data = source_dir() / "data/learn";
+  const std::string base = "learn --fll " + (data / "three-input.fll").string() + " --train " +
+                           (data / "three-input_training.fld").string() + " --check " +
+                           (data / "three-input_checking.fld").string() + " --epochs 200 --step-size 0.1 ";
+  const auto free = run_cli(base + "--free-terms --out " + path("free.fll"));
+  ASSERT_EQ(free.exit_code, 0) << free.err;
+  EXPECT_LE(fuzzylite_ape(path("free.fll"), (data / "three-input_training.fld").string(), path("a.fld")), 0.05);
+  EXPECT_LE(fuzzylite_ape(path("free.fll"), (data / "three-input_checking.fld").string(), path("b.fld")), 1.1);
+  // The lowest centre of the terms named mf1 (the shoulders at the range's low end, 1).
+  const std::string trained = read_text(path("free.fll"));
+  double lowest = 1.0;
+  for (auto at = trained.find("mf1 Bell "); at != std::string::npos; at = trained.find("mf1 Bell ", at + 1))
+    lowest = std::min(lowest, std::stod(trained.substr(at + 9)));
+  EXPECT_LT(lowest, 1.0);
 }
 
 TEST_F(LearnCommand, MissingFilesAreUsageErrors) {

@@ -186,6 +186,27 @@ TEST(Network, ConstraintsKeepTermsOrderedInsideTheRangeWithPositiveWidths) {
   EXPECT_EQ(d.inputs[1].terms[1].parameters[0], 5.0);
 }
 
+// Free bounds (MATLAB's anfis) let a position past the range; order, widths and slopes are still kept.
+TEST(Network, FreeTermBoundsLetPositionsPastTheRangeButKeepOrderAndWidths) {
+  auto n = Network::build(mixed_network()).value();
+  EXPECT_EQ(n.term_bounds(), TermBounds::Range);
+  n.set_term_bounds(TermBounds::Free);
+  std::vector<double> p(n.parameters().begin(), n.parameters().end());
+  p[1] = -0.3;  // negative Bell width
+  p[12] = 9.0;  // second input's Bell centre beyond the range maximum 5
+  n.set_parameters(p);
+  auto d = n.describe();
+  EXPECT_EQ(d.inputs[1].terms[1].parameters[0], 9.0);
+  EXPECT_GT(d.inputs[0].terms[0].parameters[1], 0.0);
+  p[0] = 1.5;  // the Bell centre jumps past the Gaussian: the Gaussian still follows
+  n.set_parameters(p);
+  d = n.describe();
+  EXPECT_LE(d.inputs[0].terms[0].parameters[0], d.inputs[0].terms[1].parameters[0]);
+  n.set_term_bounds(TermBounds::Range);
+  n.set_parameters(p);
+  EXPECT_EQ(n.describe().inputs[1].terms[1].parameters[0], 5.0);
+}
+
 TEST(Network, FixedTermsStayAndLockRangeClampsTheInput) {
   NetworkDescription d;
   d.inputs.push_back({0.0, 1.0,

@@ -62,6 +62,9 @@ struct NetworkDescription {
   double default_output = std::numeric_limits<double>::quiet_NaN();  // when no rule fires
 };
 
+// Where training may move an input term's position (see Network::set_term_bounds()).
+enum class TermBounds { Range, Free };
+
 class Network {
  public:
   // Scratch for one evaluation, made once by make_workspace() and reused.
@@ -120,6 +123,11 @@ class Network {
   // their positions (centre, mean, peak) that they had when built (fixed terms do not move), positions stay inside the range, widths,
   // standard deviations and slopes stay positive, vertices stay ordered.
   void constrain_premise() noexcept;
+  // Whether the positions are held inside the range (the default, DESIGN.md's readable set) or may move
+  // past it, as MATLAB's anfis lets them: a shoulder term pushed beyond the edge still says what its name
+  // says there, and Jang's published results need that freedom. Order, widths and slopes are kept either way.
+  void set_term_bounds(TermBounds bounds) noexcept { term_bounds_ = bounds; }
+  TermBounds term_bounds() const noexcept { return term_bounds_; }
 
   double default_output() const { return default_output_; }
 
@@ -133,6 +141,7 @@ class Network {
   std::size_t input_count_ = 0;
   std::size_t premise_count_ = 0;
   double activation_threshold_ = 1e-6;
+  TermBounds term_bounds_ = TermBounds::Range;
   double default_output_ = 0.0;
   std::vector<double> parameters_;
   // per input

@@ -22,6 +22,7 @@ struct TrainingOptions {
   double step_increase_rate = 1.1;  // after 4 consecutive decreases of the training error
   double step_decrease_rate = 0.9;  // after two consecutive up-down alternations
   double error_goal = 0.0;          // stop once the training RMSE is at most this
+  TermBounds term_bounds = TermBounds::Range;  // the network keeps it after training
 };
 
 constexpr double kNoCheckingData = std::numeric_limits<double>::quiet_NaN();
