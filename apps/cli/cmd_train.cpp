@@ -11,7 +11,6 @@
 #include "cli_errors.hpp"
 #include "commands.hpp"
 #include "fuzzygait/gait/controller_set.hpp"
-#include "fuzzygait/io/atomic_file.hpp"
 #include "fuzzygait/motion/bvh_reader.hpp"
 #include "fuzzygait/motion/capture_extraction.hpp"
 #include "fuzzygait/training/capture_training.hpp"
@@ -29,10 +28,6 @@ struct TrainArguments {
   double step_size = 0.01;
   training::StrideTiming timing;
 };
-
-void write(const fs::path& path, const std::string& text) {
-  if (const auto problem = io::write_file_atomically(path, text); !problem.empty()) throw UsageError(problem);
-}
 
 void run_train(const TrainArguments& a) {
   std::error_code ec;
@@ -77,17 +72,8 @@ void run_train(const TrainArguments& a) {
 
   const fs::path out(a.out);
   const std::string report = source + ": " + std::to_string(trained->strides) + " steady strides\n" + trained->report;
-  for (std::size_t k = 0; k < gait::kControllerCount; ++k)
-    write(out / (std::string(gait::controller_info(static_cast<gait::ControllerId>(k)).file) + ".fll"),
-          trained->fll[k]);
-  // One capture: style.json names every key, and the starting set's style controller, which goes with it,
-  // gives only the step at an asked speed (`walk --speed`). Several: the trained style controller gives every
-  // key by speed, and style.json only the tempo and step of a walk asked for no speed.
-  const std::vector<std::string> defaults{"tempo_steps_per_min", "step_length_leg_lengths"};
-  write(out / "style.json", trained->follows_speed ? gait::write_style_json(trained->style, defaults)
-                                                   : gait::write_style_json(trained->style));
-  if (trained->style_fll) write(out / "style.fll", *trained->style_fll);
-  write(out / "report.txt", report);
+  if (const auto problem = training::write_trained_set(*trained, out, report); !problem.empty())
+    throw UsageError(problem);
   // The set must load as the walk loads it (positive, finite speeds over every metric).
   if (auto loaded = gait::ControllerSet::load(out); !loaded) throw InputError(loaded.errors());
   std::cout << report << "wrote " << out.string() << "\n";

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "cli_errors.hpp"
+#include "controller_sets.hpp"
 #include "commands.hpp"
 #include "fuzzygait/body/anthropometry.hpp"
 #include "fuzzygait/gait/walk.hpp"
@@ -75,21 +76,6 @@ world::SceneDescription scene_from(const WalkOptions& o, bool terrain_given) {
   auto scene = world::parse_terrain_spec(o.terrain);
   if (!scene) throw UsageError(scene.errors().front().message);
   return scene.value();
-}
-
-gait::ControllerSet controllers_from(const std::string& name) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(name, ec)) {
-    auto set = gait::ControllerSet::load(name);
-    if (!set) throw InputError(set.errors());
-    return std::move(set).value();
-  }
-  if (gait::ControllerSet::is_builtin(name)) {
-    auto set = gait::ControllerSet::load_builtin(name);
-    if (!set) throw InputError(set.errors());
-    return std::move(set).value();
-  }
-  throw UsageError("--controllers " + name + ": no such folder (or built-in set: default, light, heavy)");
 }
 
 gait::StartPose start_from(const std::string& spec) {

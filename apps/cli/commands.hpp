@@ -12,5 +12,6 @@ void add_learn_commands(CLI::App& app);
 void add_train_commands(CLI::App& app);
 void add_fit_style_commands(CLI::App& app);
 void add_analyze_commands(CLI::App& app);
+void add_compare_commands(CLI::App& app);
 
 }  // namespace fuzzygait::cli

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   add_train_commands(app);
   add_fit_style_commands(app);
   add_analyze_commands(app);
+  add_compare_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

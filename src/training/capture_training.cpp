@@ -12,6 +12,7 @@
 
 #include "fuzzygait/fuzzy/fll.hpp"
 #include "fuzzygait/gait/character.hpp"
+#include "fuzzygait/io/atomic_file.hpp"
 #include "fuzzygait/learn/engine_network.hpp"
 #include "fuzzygait/learn/training.hpp"
 #include "fuzzygait/math/vec2.hpp"
@@ -442,18 +443,33 @@ Result<TrainedSet> train_from_clips(const std::vector<NamedCapture>& captures, c
     std::vector<double> speed(all.size());
     for (std::size_t i = 0; i < all.size(); ++i) speed[i] = speed_of(styles[i], captures[i].clip->body.leg_length_m());
     std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return speed[x] < speed[y]; });
+    // Captures within 0.005 of one speed are one point of the style controller, the mean of their styles
+    // (one walker at one speed, two ways): its terms need distinct speeds.
+    std::vector<std::vector<std::size_t>> groups;
+    for (std::size_t i : order) {
+      if (groups.empty() || speed[i] > speed[groups.back().front()] + 0.005) groups.emplace_back();
+      groups.back().push_back(i);
+    }
+    if (groups.size() < 2)
+      return Diagnostics{{"", 0, 0, "training: the captures all walk at one speed (v / sqrt(g L) " +
+                                        fuzzy::format_number(speed[order.front()]) +
+                                        "): give captures at different speeds, or train on one"}};
     std::vector<motion::SpeedGroup> points;
     std::vector<gait::Style> at;
-    for (std::size_t i : order) {
-      if (!points.empty() && !(speed[i] > points.back().speed + 0.005))
-        return Diagnostics{{"", 0, 0, "training: " + captures[i].name + " walks at the speed of another capture (v / sqrt(g L) " +
-                                          fuzzy::format_number(speed[i]) + "): give captures at different speeds"}};
+    for (const auto& group : groups) {
       motion::SpeedGroup point;
-      point.name = term_name(captures[i].name, points.size());
-      point.speed = speed[i];
-      point.step_leg_lengths = styles[i].step_length_leg_lengths;
+      std::string name;
+      gait::Style mean = styles[group.front()];
+      for (const auto& m : gait::style_members()) mean.*m.member = 0.0;
+      for (std::size_t i : group) {
+        name += (name.empty() ? "" : "_") + captures[i].name;
+        point.speed += speed[i] / static_cast<double>(group.size());
+        for (const auto& m : gait::style_members()) mean.*m.member += styles[i].*m.member / static_cast<double>(group.size());
+      }
+      point.name = term_name(name, points.size());
+      point.step_leg_lengths = mean.step_length_leg_lengths;
       points.push_back(std::move(point));
-      at.push_back(styles[i]);
+      at.push_back(mean);
     }
     std::vector<std::string> members;
     for (const auto& m : gait::style_members())
@@ -468,6 +484,28 @@ Result<TrainedSet> train_from_clips(const std::vector<NamedCapture>& captures, c
   }
   trained.report = report.str();
   return trained;
+}
+
+std::string write_trained_set(const TrainedSet& trained, const std::filesystem::path& folder,
+                              const std::string& report) {
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  if (ec) return folder.string() + ": cannot create the folder (" + ec.message() + ")";
+  std::vector<std::pair<std::string, std::string>> files;
+  for (std::size_t k = 0; k < gait::kControllerCount; ++k)
+    files.emplace_back(std::string(gait::controller_info(static_cast<gait::ControllerId>(k)).file) + ".fll",
+                       trained.fll[k]);
+  // One capture: style.json names every key, and the starting set's style controller, which goes with it,
+  // gives only the step at an asked speed (`walk --speed`). Several: the trained style controller gives every
+  // key by speed, and style.json only the tempo and step of a walk asked for no speed.
+  const std::vector<std::string> defaults{"tempo_steps_per_min", "step_length_leg_lengths"};
+  files.emplace_back("style.json", trained.follows_speed ? gait::write_style_json(trained.style, defaults)
+                                                         : gait::write_style_json(trained.style));
+  if (trained.style_fll) files.emplace_back("style.fll", *trained.style_fll);
+  files.emplace_back("report.txt", report);
+  for (const auto& [name, text] : files)
+    if (auto problem = io::write_file_atomically(folder / name, text); !problem.empty()) return problem;
+  return "";
 }
 
 }  // namespace fuzzygait::training

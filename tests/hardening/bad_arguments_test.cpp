@@ -80,6 +80,9 @@ const BadArguments kBadArguments[] = {
     {"fit_style_zero_rounds", "fit-style --groups GROUPS --rounds 0 --out OUT", "--rounds"},
     {"fit_style_height_nonsense", "fit-style --groups GROUPS --heights 0.1 --out OUT", "--heights"},
     {"fit_style_missing_set", "fit-style --groups GROUPS --from no_such_set --out OUT", "no_such_set"},
+    {"compare_missing_bvh", "compare --bvh no_such.bvh", "no_such.bvh"},
+    {"compare_without_bvh", "compare --controllers default", "--bvh"},
+    {"compare_missing_set", "compare --bvh BVH --controllers no_such_set", "no_such_set"},
 };
 
 std::string bad_arguments_name(const ::testing::TestParamInfo<BadArguments>& info) { return info.param.name; }

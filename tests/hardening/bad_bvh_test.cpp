@@ -118,6 +118,16 @@ TEST_P(BadBvh, IsRejectedWithFileAndLine) {
   expect_rejected(result, file, GetParam().names_a_line, out);
 }
 
+// `fuzzygait compare` reads the capture with the same reader and says the same.
+TEST_P(BadBvh, IsRejectedByCompareWithFileAndLine) {
+  const ScratchDir dir("bvh_compare");
+  const auto file = dir / "capture.bvh";
+  write_text(file, GetParam().make(kValidBvh));
+  const auto out = dir / "out";
+  const auto result = run_cli_bounded("compare --bvh " + quoted(file));
+  expect_rejected(result, file, GetParam().names_a_line, out);
+}
+
 INSTANTIATE_TEST_SUITE_P(Corpus, BadBvh, ::testing::ValuesIn(kBadBvh), bad_file_name);
 
 }  // namespace

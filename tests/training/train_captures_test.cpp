@@ -63,7 +63,7 @@ TEST_F(TrainCaptures, TwoCapturesAtOneSpeedAreRefused) {
   const auto run = run_cli("train --bvh " + normal.string() + " --bvh " + normal.string() + " --out " +
                            (dir_ / "same").string());
   EXPECT_EQ(run.exit_code, 1) << run.err;
-  EXPECT_NE(run.err.find("walks at the speed of another capture"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("the captures all walk at one speed"), std::string::npos) << run.err;
   EXPECT_FALSE(fs::exists(dir_ / "same" / "style.fll"));
 }
 

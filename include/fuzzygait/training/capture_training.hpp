@@ -62,4 +62,11 @@ struct NamedCapture {
 Result<TrainedSet> train_from_clips(const std::vector<NamedCapture>& captures, const SetFiles& from,
                                     const CaptureTrainingOptions& options = {});
 
+// Writes the set into `folder` (created if missing) as `walk --controllers` reads it: the FLL files, style.json
+// (every key for one capture; only the tempo and step of a walk asked for no speed when the style follows the
+// speed), style.fll when it has one, and `report` as report.txt. Each file is written whole or not at all;
+// the problem in words, or "".
+std::string write_trained_set(const TrainedSet& trained, const std::filesystem::path& folder,
+                              const std::string& report);
+
 }  // namespace fuzzygait::training
