@@ -10,7 +10,10 @@ set_source_files_properties(sugeno_path.cpp PROPERTIES COMPILE_OPTIONS "-fno-tra
 # AVX-512 and AVX2) only without trapping comparisons and errno-setting square roots; without contraction
 # into FMA, so that every clone rounds as the single-row path does (the same bits); lane copies stay vector moves.
 # Its vector types (GCC vector extensions) never cross a function boundary: -Wno-psabi.
-set(rows_options -fno-trapping-math -fno-math-errno -ffp-contract=off)
+# Not link-time optimized: linked that way (GCC 12), its blocks ran 3-14x slower per row than compiled alone,
+# below one row at a time on some engines: what these options and the AVX-512 / AVX2 versions give does not
+# survive the link-time build. vector_path_guard (bench/) fails the test command when that comes back.
+set(rows_options -fno-trapping-math -fno-math-errno -ffp-contract=off -fno-lto)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # GCC alone turns lane-copy loops into memcpy/memset calls, and warns about the vector types' ABI.
   list(APPEND rows_options -fno-tree-loop-distribute-patterns -Wno-psabi)
