@@ -148,6 +148,8 @@ void Gait::plan_step(CharacterState& s) const noexcept {
   // Down onto a tread shorter than heel to ball, the toes point further down so the heel meets no riser.
   request.lead_pitch_max = resting_pitch(s.target.point, s.target.surface_angle_rad) - kHeelClearRad;
   request.trail_ball = ball;
+  request.climbing = terrain_->features()[s.target.feature].type == world::FeatureType::kTread ||
+                     s.target.surface_angle_rad > degrees_to_radians(2.0);
   // A long foot on a short tread stays on its ball, heel up (resting_pitch): its key poses start from there.
   const double rest = lead.pivot_kind == Pivot::kBall ? resting_pitch(ball, surface) : surface;
   request.trail_surface_angle = rest;

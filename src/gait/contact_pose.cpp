@@ -69,7 +69,11 @@ ContactPose solve_contact_pose(const body::SegmentLengths& b, const Style& style
   RiseSamples samples(b, r);
   for (int pass = 0; pass < 2; ++pass) {
     const Vec2 ankle_b = landing_ankle(b, r.lead, pitch);
-    double hip_x = r.trail_ball.x + style.contact_split * (ankle_b.x - r.trail_ball.x);
+    // Back toward the trailing foot, the pelvis leaves that leg reach for a longer double support on level
+    // ground and downhill; over a riser it would surge forward as the foot lands, and uphill the shorter swing
+    // would fold the knee in a snap.
+    const double split = r.climbing ? style.climb_contact_split : style.contact_split;
+    double hip_x = r.trail_ball.x + split * (ankle_b.x - r.trail_ball.x);
     hip_x = std::max(hip_x, ankle_b.x - 0.97 * lead_span);
     const double lead_y = reach_height(ankle_b, hip_x, lead_span);
 

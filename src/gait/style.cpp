@@ -41,6 +41,7 @@ constexpr std::array kStyleKeys{
     StyleKey{"hip_retraction_deg", &Style::hip_retraction_deg, 0.0, 15.0},
     StyleKey{"swing_sole_toes_up_deg", &Style::swing_sole_toes_up_deg, -10.0, 20.0},
     StyleKey{"contact_split", &Style::contact_split, 0.2, 0.8},
+    StyleKey{"climb_contact_split", &Style::climb_contact_split, 0.2, 0.8},
     StyleKey{"trunk_pitch_deg", &Style::trunk_pitch_deg, -10.0, 20.0},
     StyleKey{"trunk_pitch_per_grade", &Style::trunk_pitch_per_grade, 0.0, 1.0},
     StyleKey{"stair_ascent_trunk_deg", &Style::stair_ascent_trunk_deg, 0.0, 20.0},

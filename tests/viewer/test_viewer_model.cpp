@@ -60,9 +60,8 @@ double max_angle_difference(const motion::Clip& a, const motion::Clip& b) {
 // body, settings and terrain, frame for frame and bit for bit.
 TEST(ViewerModel, ShowsTheFramesTheCommandLineWrites) {
   const auto model = default_model();
-  auto controllers = read_controller_descriptions("default");
-  ASSERT_TRUE(controllers.ok());
-  auto set = gait::ControllerSet::build(controllers->engines, controllers->style, controllers->label);
+  // The set as `fuzzygait walk` loads it: its style controller (style.fll) included.
+  auto set = gait::ControllerSet::load_builtin("default");
   ASSERT_TRUE(set.ok());
   world::SceneDescription scene;  // the viewer's flat ground
   scene.segments = {world::flat_segment(2.0), world::flat_segment(1000.0)};

@@ -29,6 +29,7 @@ struct ContactPoseRequest {
   double max_heel_rise = 0.9;     // radians
   double ankle_dorsiflexion_max = 0.5;  // radians: the trailing ankle stays below this
   double lead_pitch_max = 10.0;   // radians: a forefoot landing's sole at most this pitch (heel clear of a riser)
+  bool climbing = false;          // onto a stair's tread or rising ground: Style::climb_contact_split places the pelvis
 };
 
 ContactPose solve_contact_pose(const body::SegmentLengths& body, const Style& style, const ContactPoseRequest& request);

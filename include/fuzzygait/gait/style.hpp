@@ -46,6 +46,8 @@ struct Style {
   double hip_retraction_deg = 4.0;       // terminal swing: the thigh swings back this much before contact
   double swing_sole_toes_up_deg = 4.0;   // mid swing: toes lifted this much above the surface's line
   double contact_split = 0.5;            // pelvis between trailing ball (0) and leading ankle (1) at contact
+  double climb_contact_split = 0.5;      // the same where the foot lands on a stair's tread (up or down) or
+                                         // on ground rising more than 2 deg
   double trunk_pitch_deg = 2.0;          // trunk forward lean on level ground
   double trunk_pitch_per_grade = 0.3;    // extra lean per degree of uphill grade
   double stair_ascent_trunk_deg = 6.0;   // extra lean on stairs going up
