@@ -4,7 +4,9 @@
 # metrics.json), with its joint curves plotted against the references and a filmstrip of its poses.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/setup.sh build
+# Only the command line is built here (a few minutes on two cores; ninja shows its progress): the tests,
+# benchmarks and the viewer are built by scripts/test.sh, in the same folder.
+FUZZYGAIT_SETUP_TARGETS=fuzzygait scripts/setup.sh build
 fuzzygait=./build/apps/cli/fuzzygait
 $fuzzygait walk --out out/walk
 $fuzzygait plot curves out/walk --out out/walk/curves.png

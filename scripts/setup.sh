@@ -2,6 +2,7 @@
 # Installs every Debian package fuzzygait needs to build, test and benchmark, then configures and builds.
 # Idempotent: packages already present are not fetched again; apt-get update runs only when some are missing.
 # Usage: scripts/setup.sh [BUILD_DIR] [extra cmake arguments...]
+# FUZZYGAIT_SETUP_TARGETS="a b" builds only those targets (the demo builds the command line alone); default: all.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -34,4 +35,6 @@ fi
 build_dir="${1:-build}"
 shift || true
 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
-cmake --build "$build_dir" --parallel
+targets=()
+for t in ${FUZZYGAIT_SETUP_TARGETS:-}; do targets+=(--target "$t"); done
+cmake --build "$build_dir" --parallel "${targets[@]}"
