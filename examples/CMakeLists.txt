@@ -6,3 +6,15 @@ target_compile_options(crowd_walk PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wco
 if(FUZZYGAIT_WERROR)
   target_compile_options(crowd_walk PRIVATE -Werror)
 endif()
+
+# The README's first walks, in C and in C++; tests/docs checks that the README shows these files as they are.
+add_executable(first_walk first_walk.c)
+target_link_libraries(first_walk PRIVATE fuzzygait_shared)
+set_target_properties(first_walk PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(first_walk PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion)
+add_executable(first_walk_cpp first_walk.cpp)
+target_link_libraries(first_walk_cpp PRIVATE fuzzygait_gait)
+fuzzygait_target_defaults(first_walk_cpp)
+if(FUZZYGAIT_WERROR)
+  target_compile_options(first_walk PRIVATE -Werror)
+endif()

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -71,6 +72,27 @@ TEST(DocumentedCommands, EveryRelativeLinkNamesAFile) {
   for (const auto& page : pages())
     for (const auto& link : relative_links(read_text(page)))
       EXPECT_TRUE(fs::exists(page.parent_path() / link)) << page_name(page) << " links to " << link;
+}
+
+// The README's C and C++ blocks are excerpts of examples/first_walk.c and .cpp, which the build compiles and
+// the tests run: every line the README shows is a line of the file.
+TEST(DocumentedCommands, TheReadmesCodeIsTheExamplesCode) {
+  const std::string readme = read_text(source_dir() / "README.md");
+  for (const auto& [fence, file] : {std::pair{std::string("```c\n"), "examples/first_walk.c"},
+                                    std::pair{std::string("```cpp\n"), "examples/first_walk.cpp"}}) {
+    const auto begin = readme.find(fence);
+    ASSERT_NE(begin, std::string::npos) << "README.md has no " << fence;
+    const auto end = readme.find("```", begin + fence.size());
+    const std::string example = read_text(source_dir() / file);
+    std::istringstream block(readme.substr(begin + fence.size(), end - begin - fence.size()));
+    std::size_t shown = 0;
+    for (std::string line; std::getline(block, line);) {
+      if (line.find_first_not_of(" ") == std::string::npos || line.find("...") != std::string::npos) continue;
+      EXPECT_NE(example.find(line + "\n"), std::string::npos) << file << " has no line \"" << line << "\"";
+      ++shown;
+    }
+    EXPECT_GE(shown, 5u) << fence;
+  }
 }
 
 // The check itself: a command that does not exist, or a wrong option, fails it.

@@ -64,12 +64,14 @@ TEST(StyleController, TheDefaultSetChoosesSchwartzsStepAtEachGroupsSpeed) {
   EXPECT_NEAR(set->style_at(0.4945).step_length_leg_lengths, 0.805, 1e-12);
   EXPECT_DOUBLE_EQ(set->style_at(0.05).step_length_leg_lengths, 0.51);
   EXPECT_DOUBLE_EQ(set->style_at(0.95).step_length_leg_lengths, 0.92);
-  // The knee's loading flexion and the pelvis at contact by group too (people's loading peak: 8 deg very slow
-  // to 23 fast; the pelvis back between the feet, further back very slow).
+  // The knee's loading flexion, the pelvis at contact and the toes' clearance by group too (people's loading
+  // peak: 8 deg very slow to 23 fast; the pelvis back between the feet, further back very slow).
   const double loading[] = {7.0, 14.0, 18.0, 22.0, 20.0}, split[] = {0.35, 0.45, 0.45, 0.45, 0.45};
+  const double clearance[] = {0.008, 0.014, 0.02, 0.02, 0.02};
   for (int g = 0; g < 5; ++g) {
     EXPECT_DOUBLE_EQ(set->style_at(speeds[g]).knee_loading_deg, loading[g]);
     EXPECT_DOUBLE_EQ(set->style_at(speeds[g]).contact_split, split[g]);
+    EXPECT_DOUBLE_EQ(set->style_at(speeds[g]).toe_clearance_m, clearance[g]);
   }
   EXPECT_TRUE(set->follows_speed("knee_loading_deg"));
   // The key poses it does not name are style.json's (or the built-in ones) at every speed.
