@@ -9,6 +9,7 @@
 
 #include "cli_errors.hpp"
 #include "commands.hpp"
+#include "fuzzygait/fuzzy/fis.hpp"
 #include "fuzzygait/fuzzy/fll.hpp"
 #include "fuzzygait/io/atomic_file.hpp"
 #include "fuzzygait/learn/benchmarks.hpp"
@@ -63,7 +64,8 @@ void run_learn(const LearnArguments& a) {
   if (a.epochs == 0) throw UsageError("--epochs must be at least 1");
   if (!(a.step_size > 0.0)) throw UsageError("--step-size must be positive");
   if (a.every == 0) throw UsageError("--progress-every must be at least 1");
-  auto engine = fuzzy::read_fll(read_text(a.fll), a.fll);
+  auto engine = std::filesystem::path(a.fll).extension() == ".fis" ? fuzzy::read_fis(read_text(a.fll), a.fll)
+                                                                   : fuzzy::read_fll(read_text(a.fll), a.fll);
   if (!engine) throw InputError(engine.errors());
   auto description = learn::network_from_engine(*engine, a.fll);
   if (!description) throw InputError(description.errors());

@@ -7,6 +7,7 @@
 #include "cli_errors.hpp"
 #include "commands.hpp"
 #include "fuzzygait/fuzzy/controller.hpp"
+#include "fuzzygait/fuzzy/fis.hpp"
 #include "fuzzygait/fuzzy/fll.hpp"
 #include "fuzzygait/render/controller_plots.hpp"
 #include "fuzzygait/render/gait_plots.hpp"
@@ -53,7 +54,7 @@ void plot_curves(const fs::path& folder, const fs::path& out) {
 void plot_controller(const fs::path& file, const fs::path& out) {
   if (!fs::is_regular_file(file)) throw UsageError(file.string() + ": no such file (expected an FLL controller)");
   require_image_name(out);
-  auto engine = fuzzy::read_fll_file(file);
+  auto engine = fuzzy::read_controller_file(file);
   if (!engine.ok()) throw InputError(engine.errors());
   auto controller = fuzzy::Controller::build(*engine);
   if (!controller.ok()) throw InputError(controller.errors());
