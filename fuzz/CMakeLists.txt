@@ -1,4 +1,4 @@
-# libFuzzer targets for the readers of user files (hardening issue, item 2). Configure a separate build
+# libFuzzer targets for the readers of user files. Configure a separate build
 # folder with clang:  cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang
 #                           -DFUZZYGAIT_FUZZ=ON -DFUZZYGAIT_BUILD_TESTS=OFF -DFUZZYGAIT_BUILD_BENCH=OFF
 # then fuzz/run.sh runs each target over its seed corpus (fuzz/corpus/<target>/).

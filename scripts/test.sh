@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Sets everything up and runs what CI runs (hardening issue, items 1 and 2):
+# Sets everything up and runs what CI runs:
 #   1. the whole suite, warnings as errors                         (folder build)
 #   2. the whole suite again under address + undefined-behaviour sanitizers  (folder build-san)
 #   3. every fuzz target, briefly, over its seed corpus (clang)    (folder build-fuzz)

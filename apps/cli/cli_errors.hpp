@@ -1,5 +1,5 @@
 #pragma once
-// The command line's two kinds of failure, each with its exit status (DEVELOPERS.md, hardening issue):
+// The command line's two kinds of failure, each with its exit status:
 // a nonsense argument exits 2, a file that cannot be used exits 1. Commands throw; main() prints and exits.
 #include <stdexcept>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// The exact centroid of a min/max Mamdani output (stretch of issue 2 item 4): implication Minimum or
+// The exact centroid of a min/max Mamdani output: implication Minimum or
 // AlgebraicProduct, aggregation Maximum, every output term piecewise linear (Triangle, Trapezoid,
 // Rectangle, Ramp). The aggregated set max(0, T(mu_1, w_1), T(mu_2, w_2), ...) is then piecewise linear:
 // between the terms' vertices and clip points each implied term is one line, and the upper envelope of a

@@ -1,5 +1,5 @@
-// Issue 6: the walk holds its quality at a coarse internal step (WalkSettings::time_step_s). The default
-// adult on flat ground at 1/480, 1/120 and 1/60 s keeps issue 3's limits against Winter's stride, its
+// The walk holds its quality at a coarse internal step (WalkSettings::time_step_s). The default
+// adult on flat ground at 1/480, 1/120 and 1/60 s keeps the limits against Winter's stride, its
 // stance share and swing knee peak, and the physical checks; at 1/60 s slopes and stairs keep the matrix's
 // physical checks. Events (stages, toe off by reach, the landing) are resolved inside a step, not at its
 // end, so they hold at a step as long as a frame; `fuzzygait walk --time-step` picks the step.

@@ -1,4 +1,4 @@
-// Issue 4: a set trained on a capture (`fuzzygait train`) walks with the capture's knee curve. For every
+// A set trained on a capture (`fuzzygait train`) walks with the capture's knee curve. For every
 // level clip the team has: train through the real binary, walk the set in process the way
 // `fuzzygait walk --controllers DIR` does (1.75 m, level ground), and compare the cycle-normalized knee
 // curves (both legs, steady strides) and the stance share and swing knee peak with the capture's; the
@@ -56,13 +56,13 @@ std::string read_text(const fs::path& path) {
 
 struct Clip {
   const char* file;
-  // What the walk reaches today, a little rounded up (issue 4 wants 8). snu_walk_fast: 6.5 since the trailing
+  // What the walk reaches today, a little rounded up (the limit asked for is 8). snu_walk_fast: 6.5 since the trailing
   // foot leaves once its heel is as high as it goes (5.2 -> 6.2 deg): `train`'s greedy two-round calibration
   // then settles on another style, scored worse by its own measure (12.41) than the one it found before
   // (12.34, which gives 5.2 deg under the new walk too).
   double max_rmse_deg;
   // The same for the walk as analyze sees its motion.bvh. snu_walk_normal: 7.5 since events are resolved
-  // inside the internal step (issue 6): `train`'s calibration then settles on another style (heel strike
+  // inside the internal step: `train`'s calibration then settles on another style (heel strike
   // knee 8.3 deg, no lead knee at contact), 13.2 deg calibration RMSE where it found 11.1, and analyze
   // finds that walk's heel strikes two frames early (the heel hovers 2 cm over the ground).
   double max_analyzed_rmse_deg = 7.0;
@@ -114,7 +114,7 @@ TEST_P(TrainedWalk, KneeCurveFollowsTheCapture) {
   EXPECT_NEAR(got.swing_peak_deg, want.swing_peak_deg, 8.0);
 
   // The same walk as `fuzzygait analyze` sees its motion.bvh (contacts found from the feet, as in the
-  // capture): within the issue's limits too.
+  // capture): within the same limits.
   auto seen_bvh = motion::parse_bvh(motion::format_bvh(walk.clip), "motion.bvh");
   ASSERT_TRUE(seen_bvh.ok());
   auto seen = motion::extract_sagittal(*seen_bvh);

@@ -68,7 +68,7 @@ std::vector<MatrixCase> all_cases() {
   return all;
 }
 
-// The physical checks on one walk, after one line of its figures for the report.
+// The physical checks on one walk, after one line of its figures for the report.
 void expect_physics(const std::string& label, const WalkCase& c, const JudgedWalk& judged) {
   const auto& k = judged.checks;
   std::printf(

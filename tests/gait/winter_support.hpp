@@ -1,5 +1,5 @@
 #pragma once
-// A judged walk's cycle-normalized joint curves against Winter's (2009) reference stride, and issue 3's
+// A judged walk's cycle-normalized joint curves against Winter's (2009) reference stride, and the walk's
 // limits on them: one computation for the default walk's test and the coarse time steps' test.
 #include <gtest/gtest.h>
 

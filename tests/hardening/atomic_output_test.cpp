@@ -1,4 +1,4 @@
-// Outputs are written whole or not at all (hardening issue, item 4). A file-size limit (ulimit -f) stops
+// Outputs are written whole or not at all. A file-size limit (ulimit -f) stops
 // the walk in the middle of writing motion.csv, the way a full disk or a kill would: the folder must
 // still hold the previous walk's complete files under their names, never half of the new ones.
 #include <gtest/gtest.h>

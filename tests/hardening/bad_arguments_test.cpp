@@ -1,5 +1,5 @@
 // Nonsense on the command line: exit status 2 with a message that names the option or the file, no crash,
-// and no output folder made (hardening issue, item 3).
+// and no output folder made.
 #include <gtest/gtest.h>
 
 #include <string>

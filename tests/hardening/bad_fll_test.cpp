@@ -1,5 +1,5 @@
 // Malformed FLL files through `fuzzygait fuzzy format FILE -o OUT`: every one rejected with a message
-// naming the file and the line, no crash, nothing written (hardening issue, items 3 and "Show").
+// naming the file and the line, no crash, nothing written.
 #include <gtest/gtest.h>
 
 #include <string>

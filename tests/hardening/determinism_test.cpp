@@ -1,4 +1,4 @@
-// Determinism (hardening issue, item 6): the same command gives the same bytes, run after run, wherever
+// Determinism: the same command gives the same bytes, run after run, wherever
 // it is run from; two characters stepped side by side move exactly as each does alone; and the reference
 // walk's files match the SHA-256 committed in reference_walk.sha256. That file changes only on purpose:
 // when the motion is meant to change, run scripts/update-reference-hash.sh and say so in the commit.

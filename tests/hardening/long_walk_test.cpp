@@ -1,4 +1,4 @@
-// One hour of simulated walking through the gait API (hardening issue, item 5): nothing non-finite ever
+// One hour of simulated walking through the gait API: nothing non-finite ever
 // reaches a frame, the segments stay rigid, the contacts stay exact (no sinking, no sliding, no floating
 // support) and the pelvis stays at a walking height above the ground the whole time.
 #include <gtest/gtest.h>

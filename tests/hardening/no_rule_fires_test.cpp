@@ -1,4 +1,4 @@
-// A controller that fires no rule somewhere in its metric (hardening issue, item 5): with `default: nan`
+// A controller that fires no rule somewhere in its metric: with `default: nan`
 // the set is refused when loaded, naming the file, so NaN can never reach a joint; with a finite default
 // the default is the defined fallback and the walk stays finite.
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 #pragma once
-// What a trained walk and its capture are compared by (issue 4's loop on captures): the knee over the cycle,
+// What a trained walk and its capture are compared by: the knee over the cycle,
 // the mean of both legs over the steady strides, with the stance share and the swing knee peak (the medians
 // per stride, as `analyze` reports them). Events come from the clip's contacts.
 #include "fuzzygait/motion/clip.hpp"
