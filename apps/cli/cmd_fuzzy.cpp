@@ -34,10 +34,7 @@ std::string read_text_file(const std::string& path) {
 }
 
 // FLL, or FIS by the extension .fis.
-Result<Engine> read_engine(const std::string& path) {
-  const std::string text = read_text_file(path);
-  return std::filesystem::path(path).extension() == ".fis" ? read_fis(text, path) : read_fll(text, path);
-}
+Result<Engine> read_engine(const std::string& path) { return read_controller_text(read_text_file(path), path); }
 
 Engine load_engine(const std::string& path) {
   auto engine = read_engine(path);

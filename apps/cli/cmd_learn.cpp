@@ -64,8 +64,7 @@ void run_learn(const LearnArguments& a) {
   if (a.epochs == 0) throw UsageError("--epochs must be at least 1");
   if (!(a.step_size > 0.0)) throw UsageError("--step-size must be positive");
   if (a.every == 0) throw UsageError("--progress-every must be at least 1");
-  auto engine = std::filesystem::path(a.fll).extension() == ".fis" ? fuzzy::read_fis(read_text(a.fll), a.fll)
-                                                                   : fuzzy::read_fll(read_text(a.fll), a.fll);
+  auto engine = fuzzy::read_controller_text(read_text(a.fll), a.fll);
   if (!engine) throw InputError(engine.errors());
   auto description = learn::network_from_engine(*engine, a.fll);
   if (!description) throw InputError(description.errors());

@@ -5,13 +5,13 @@
 #include <array>
 #include <cctype>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "file_text.hpp"
 #include "fuzzygait/fuzzy/fis.hpp"
 #include "fuzzygait/fuzzy/fll.hpp"
 
@@ -513,16 +513,14 @@ class Reader {
 
 Result<Engine> read_fis(std::string_view text, std::string_view file_name) { return Reader(text, file_name).run(); }
 
+Result<Engine> read_controller_text(std::string_view text, std::string_view file_name) {
+  return std::filesystem::path(file_name).extension() == ".fis" ? read_fis(text, file_name) : read_fll(text, file_name);
+}
+
 Result<Engine> read_controller_file(const std::filesystem::path& path) {
-  if (path.extension() != ".fis") return read_fll_file(path);
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    return Diagnostics{{path.string(), 0, 0, "cannot read: not a file (or it does not exist)"}};
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Diagnostics{{path.string(), 0, 0, "cannot open for reading"}};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return read_fis(text.str(), path.string());
+  auto text = read_file_text(path);
+  if (!text) return text.errors();
+  return read_controller_text(*text, path.string());
 }
 
 }  // namespace fuzzygait::fuzzy

@@ -197,13 +197,13 @@ Result<std::string> write_fis(const Engine& e) {
     for (std::size_t t = 0; t < v.terms.size(); ++t) fis << "MF" << t + 1 << "='" << v.terms[t].name << "':" << *shape(v.terms[t]) << "\n";
   };
   for (const auto& t : e.inputs)
-    if (t.lock_range) why.push_back({"", 0, 0, "FIS cannot say this: input " + t.name + " locks its range (FIS has no LockRange for inputs)"});
-  for (const auto& t : e.inputs)
-    for (const auto& term : t.terms)
-      if (term.height != 1.0) why.push_back({"", 0, 0, "FIS cannot say this: term " + term.name + " of " + t.name + " has a height"});
-  for (const auto& t : e.outputs)
-    for (const auto& term : t.terms)
-      if (term.height != 1.0) why.push_back({"", 0, 0, "FIS cannot say this: term " + term.name + " of " + t.name + " has a height"});
+    if (t.lock_range) refuse("input " + t.name + " locks its range (FIS has no LockRange for inputs)");
+  const auto refuse_heights = [&](const Variable& v) {
+    for (const auto& term : v.terms)
+      if (term.height != 1.0) refuse("term " + term.name + " of " + v.name + " has a height");
+  };
+  for (const auto& v : e.inputs) refuse_heights(v);
+  for (const auto& v : e.outputs) refuse_heights(v);
   if (!why.empty()) return why;
   for (std::size_t i = 0; i < e.inputs.size(); ++i) variable(e.inputs[i], "Input" + std::to_string(i + 1), nullptr);
   for (std::size_t i = 0; i < e.outputs.size(); ++i) variable(e.outputs[i], "Output" + std::to_string(i + 1), &e.outputs[i]);

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "file_text.hpp"
 #include "fuzzygait/fuzzy/fll.hpp"
 #include "rule_parser.hpp"
 
@@ -484,14 +484,9 @@ class Reader {
 Result<Engine> read_fll(std::string_view text, std::string_view file_name) { return Reader(text, file_name).run(); }
 
 Result<Engine> read_fll_file(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    return Diagnostics{{path.string(), 0, 0, "cannot read: not a file (or it does not exist)"}};
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Diagnostics{{path.string(), 0, 0, "cannot open for reading"}};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return read_fll(text.str(), path.string());
+  auto text = read_file_text(path);
+  if (!text) return text.errors();
+  return read_fll(*text, path.string());
 }
 
 }  // namespace fuzzygait::fuzzy

@@ -19,7 +19,8 @@ Result<Engine> read_fis(std::string_view text, std::string_view file_name);
 // for...) is refused, naming it.
 Result<std::string> write_fis(const Engine& engine);
 
-// A controller file by its extension: .fis is FIS, anything else FLL. A missing file is a diagnostic.
+// A controller by its file's extension: .fis is FIS, anything else FLL. A missing file is a diagnostic.
+Result<Engine> read_controller_text(std::string_view text, std::string_view file_name);
 Result<Engine> read_controller_file(const std::filesystem::path& path);
 
 }  // namespace fuzzygait::fuzzy
