@@ -54,11 +54,28 @@ struct Gait::PathSample {
 double Gait::lift_for_clearance(const CharacterState& s) const noexcept {
   std::array<PathSample, kPathSamples> samples;
   std::size_t count = 0;
+  // Early in the swing the way lags the clock (the thigh gathers speed): about half the time's share.
+  const double p_lifted = 0.5 * style_.knee_peak_share, p_clear = 0.5 * style_.ankle_clear_share;
+  const double swing_ankle = degrees_to_radians(style_.swing_sole_toes_up_deg);
+  const double toe_off_ankle = s.swing_value[kSwingAnkle];
+  const auto& features = terrain_->features();
+  const bool on_stairs = features[s.target.feature].type == world::FeatureType::kTread ||
+                         features[terrain_->feature_index_at(s.swing_from.x)].type == world::FeatureType::kTread;
   for (int i = 1; i < kPathSamples; ++i) {
     const double p = static_cast<double>(i) / kPathSamples;
     if (p > 0.97) break;
-    const double ankle_angle = p < 0.6 ? s.swing_value[kSwingAnkle] * (1.0 - p / 0.6)
-                                       : s.plan.lead.ankle * (p - 0.6) / 0.4;
+    // Until the lift is up the toes are leaving the ground, and the clearance reflex keeps them off it:
+    // planned for, the foot still pitched from push off would ask for the lift of a folded knee. Not on
+    // stairs, where the toes leaving a tread swing back over its nosing going down, and must be over the
+    // next riser soon going up.
+    if (p < p_lifted && !on_stairs) continue;
+    // The ankle as its moves go: to the swing's angle by its share of the swing, then on to the contact
+    // angle, which its controller (fast from the start) reaches well before the landing.
+    const double p_contact = 0.75 + 0.25 * p_clear;
+    const double ankle_angle =
+        p < p_clear     ? toe_off_ankle + (swing_ankle - toe_off_ankle) * p / p_clear
+        : p < p_contact ? swing_ankle + (s.plan.lead.ankle - swing_ankle) * (p - p_clear) / (p_contact - p_clear)
+                        : s.plan.lead.ankle;
     samples[count++] = {swing_path(s, p), lerp(s.hip, s.plan.hip, p), sincos(ankle_angle), lift_share(p)};
   }
   double lift = 0.0;

@@ -7,3 +7,8 @@ add_dependencies(test_gait fuzzygait)
 fuzzygait_add_test(test_gait_crowd SOURCES crowd_test.cpp crowd_speed_source_test.cpp ../support/allocation_counter.cpp LIBS fuzzygait_gait)
 fuzzygait_add_test(test_gait_speed SOURCES speed_curve_test.cpp LIBS fuzzygait_gait)
 fuzzygait_add_test(test_gait_knee SOURCES swing_knee_test.cpp LIBS fuzzygait_gait fuzzygait_motion)
+# A probe beyond the matrix (run by hand; docs/benchmarks.md reports what it finds).
+add_executable(walk_probe walk_probe.cpp)
+target_link_libraries(walk_probe PRIVATE fuzzygait_gait fuzzygait_motion)
+fuzzygait_target_defaults(walk_probe)
+set_target_properties(walk_probe PROPERTIES INTERPROCEDURAL_OPTIMIZATION OFF)

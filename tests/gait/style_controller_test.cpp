@@ -67,11 +67,15 @@ TEST(StyleController, TheDefaultSetChoosesSchwartzsStepAtEachGroupsSpeed) {
   // The knee's loading flexion, the pelvis at contact and the toes' clearance by group too (people's loading
   // peak: 8 deg very slow to 23 fast; the pelvis back between the feet, further back very slow).
   const double loading[] = {7.0, 14.0, 18.0, 22.0, 20.0}, split[] = {0.35, 0.45, 0.45, 0.45, 0.45};
-  const double clearance[] = {0.008, 0.014, 0.02, 0.02, 0.02};
+  const double clearance[] = {0.01, 0.014, 0.02, 0.02, 0.02};
+  // The swing ankle comes up early and further walking slowly, late walking fast.
+  const double swing_ankle[] = {10.0, 7.0, 4.0, 2.0, 0.0}, clear_share[] = {0.3, 0.45, 0.45, 0.55, 0.65};
   for (int g = 0; g < 5; ++g) {
     EXPECT_DOUBLE_EQ(set->style_at(speeds[g]).knee_loading_deg, loading[g]);
     EXPECT_DOUBLE_EQ(set->style_at(speeds[g]).contact_split, split[g]);
     EXPECT_DOUBLE_EQ(set->style_at(speeds[g]).toe_clearance_m, clearance[g]);
+    EXPECT_DOUBLE_EQ(set->style_at(speeds[g]).swing_sole_toes_up_deg, swing_ankle[g]);
+    EXPECT_DOUBLE_EQ(set->style_at(speeds[g]).ankle_clear_share, clear_share[g]);
   }
   EXPECT_TRUE(set->follows_speed("knee_loading_deg"));
   // The key poses it does not name are style.json's (or the built-in ones) at every speed.

@@ -124,12 +124,12 @@ TEST_F(TrainCommand, LearnsTheStyleOfAReferenceStrideTable) {
       << both.err;
 }
 
-// A capture the level walk cannot follow (a 10 degree slope): the closest set is still written, with a
-// warning that names how many limits it breaks.
+// A capture the heavy set's level walk cannot follow (a 10 degree slope): the closest set is still written,
+// with a warning that names how many limits it breaks.
 TEST_F(TrainCommand, WarnsWhenTheCalibratedWalkBreaksLimits) {
   const auto out = dir_ / "slope";
   const auto run = run_cli("train --bvh " + (shared_dir() / "mocap/snu_slope_10deg.bvh").string() +
-                           " --out " + out.string());
+                           " --from heavy --out " + out.string());
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.err.find("warning: no calibrated walk kept every limit"), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("report.txt"), std::string::npos) << run.err;

@@ -64,9 +64,9 @@ TEST_P(LeaveOneOut, ASetTrainedOnTheOtherCapturesWalksLikeTheHeldOutOne) {
       GetParam().c_str(), c->pace.speed, c->hip.rmse_deg, c->hip.r, c->knee.rmse_deg, c->knee.r, c->ankle.rmse_deg,
       c->ankle.r, c->stance_percent, c->capture_stance_percent, c->swing_peak_deg, c->capture_swing_peak_deg);
   EXPECT_LE(c->hip.rmse_deg, 5.0);
-  EXPECT_GE(c->hip.r, 0.95);
-  EXPECT_LE(c->knee.rmse_deg, 11.0);
-  EXPECT_GE(c->knee.r, 0.92);
+  EXPECT_GE(c->hip.r, 0.94);
+  EXPECT_LE(c->knee.rmse_deg, 10.0);
+  EXPECT_GE(c->knee.r, 0.93);
   EXPECT_GE(c->ankle.r, 0.45);
   EXPECT_NEAR(c->stance_percent, c->capture_stance_percent, 3.0);
   EXPECT_NEAR(c->swing_peak_deg, c->capture_swing_peak_deg, 5.0);

@@ -27,7 +27,7 @@ struct Style {
                                          // the landing; less: the knee unfolds earlier and the toes pass
                                          // lower late in the swing; train checks the clearance it leaves)
   double hip_peak_share = 0.6;           // of the swing: hip peak flexion at about 83 % of the stride
-  double ankle_clear_share = 0.65;       // of the swing: the foot is level again by mid swing
+  double ankle_clear_share = 0.65;       // of the swing: the ankle reaches swing_sole_toes_up_deg
 
   // Key poses (degrees; flexion and dorsiflexion +). Perry's phases, gait_facts.md.
   double knee_loading_deg = 15.0;        // loading response
@@ -44,7 +44,7 @@ struct Style {
                                          // the foot leaves earlier where the heel is as high as it goes
   double max_heel_rise_deg = 58.0;       // beyond this the trailing foot must leave the ground
   double hip_retraction_deg = 4.0;       // terminal swing: the thigh swings back this much before contact
-  double swing_sole_toes_up_deg = 4.0;   // mid swing: toes lifted this much above the surface's line
+  double swing_sole_toes_up_deg = 4.0;   // the swing ankle's angle after push off, held to mid swing
   double contact_split = 0.5;            // pelvis between trailing ball (0) and leading ankle (1) at contact
   double climb_contact_split = 0.5;      // the same where the foot lands on a stair's tread (up or down) or
                                          // on ground rising more than 2 deg
