@@ -56,8 +56,8 @@ double Gait::lift_for_clearance(const CharacterState& s) const noexcept {
   std::size_t count = 0;
   // Early in the swing the way lags the clock (the thigh gathers speed): about half the time's share.
   const double p_lifted = 0.5 * style_.knee_peak_share, p_clear = 0.5 * style_.ankle_clear_share;
-  const double swing_ankle = degrees_to_radians(style_.swing_sole_toes_up_deg);
   const double toe_off_ankle = s.swing_value[kSwingAnkle];
+  const double swing_ankle = std::max(degrees_to_radians(style_.swing_sole_toes_up_deg), toe_off_ankle);
   const auto& features = terrain_->features();
   const bool on_stairs = features[s.target.feature].type == world::FeatureType::kTread ||
                          features[terrain_->feature_index_at(s.swing_from.x)].type == world::FeatureType::kTread;
@@ -72,10 +72,16 @@ double Gait::lift_for_clearance(const CharacterState& s) const noexcept {
     // The ankle as its moves go: to the swing's angle by its share of the swing, then on to the contact
     // angle, which its controller (fast from the start) reaches well before the landing.
     const double p_contact = 0.75 + 0.25 * p_clear;
-    const double ankle_angle =
+    double ankle_angle =
         p < p_clear     ? toe_off_ankle + (swing_ankle - toe_off_ankle) * p / p_clear
         : p < p_contact ? swing_ankle + (s.plan.lead.ankle - swing_ankle) * (p - p_clear) / (p_contact - p_clear)
                         : s.plan.lead.ankle;
+    // On stairs the plan takes whichever leaves the toes lower, this or an ankle that is only neutral by 0.6
+    // of the way and at the contact angle on landing: the nosings leave no room for a reflex that lifts late.
+    if (on_stairs) {
+      const double slow_ankle = p < 0.6 ? toe_off_ankle * (1.0 - p / 0.6) : s.plan.lead.ankle * (p - 0.6) / 0.4;
+      ankle_angle = std::min(ankle_angle, slow_ankle);
+    }
     samples[count++] = {swing_path(s, p), lerp(s.hip, s.plan.hip, p), sincos(ankle_angle), lift_share(p)};
   }
   double lift = 0.0;
@@ -136,9 +142,12 @@ void Gait::begin_swing_stage(CharacterState& s, int dof, int stage, double now) 
                      : make_move(ControllerId::kKneeReach, value(kSwingLift), 0.0, now, t_reach, kNaN);
       break;
     case kSwingAnkle:
-      // About neutral by mid swing (Winter), then the contact angle.
+      // The style's swing angle by its share of the swing, then the contact angle. A foot that leaves with
+      // the ankle flexed further (stairs down) keeps it: pointing the toes there would drop them onto the
+      // nosing they swing back over.
       m = stage == 0 ? make_move(ControllerId::kAnkleSwing, value(kSwingAnkle),
-                                 degrees_to_radians(style_.swing_sole_toes_up_deg), now, t_pitch, kNaN)
+                                 std::max(degrees_to_radians(style_.swing_sole_toes_up_deg), value(kSwingAnkle)),
+                                 now, t_pitch, kNaN)
                      : make_move(ControllerId::kAnkleSwing, value(kSwingAnkle), s.plan.lead.ankle, now, T, kNaN);
       break;
     default:

@@ -44,7 +44,8 @@ Result<ControllerSet> set_with_style(const std::string& name, const std::string&
 }
 
 TEST(PreSwing, TheTrailingKneeFlexesTowardToeOffWhenTheStyleAsks) {
-  auto follows = set_with_style("follows", "");
+  // Named in style.json, the key is style.json's at every speed (the style controller may name it too).
+  auto follows = set_with_style("follows", ", \"toe_off_knee_deg\": 0");
   auto flexing = set_with_style("flexing", ", \"toe_off_knee_deg\": 40");
   ASSERT_TRUE(follows.ok() && flexing.ok());
   EXPECT_DOUBLE_EQ(follows->style().toe_off_knee_deg, 0.0);

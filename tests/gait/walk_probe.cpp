@@ -4,7 +4,7 @@
 // steps, judged by the matrix's limits (penetration 5 mm, support float 1 cm, sliding 5 mm, mid-swing
 // clearance 5 mm) and for forced landings. Prints each walk past a limit and the worst figures; exits 1 if
 // any. Not a ctest test: what it finds is reported in docs/benchmarks.md.
-//   build/tests/gait/walk_probe [TIME_STEP_S]
+//   build/tests/gait/walk_probe [TIME_STEP_S [SET_DIR]]   (0: the default internal step; the default set)
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -60,7 +60,7 @@ std::vector<std::string> terrains() {
 
 int main(int argc, char** argv) {
   const double time_step = argc > 1 ? std::atof(argv[1]) : 0.0;
-  const auto set = gait::ControllerSet::load_builtin("default");
+  const auto set = argc > 2 ? gait::ControllerSet::load(argv[2]) : gait::ControllerSet::load_builtin("default");
   if (!set.ok()) {
     std::fprintf(stderr, "walk_probe: %s\n", to_string(set.errors()).c_str());
     return 2;
