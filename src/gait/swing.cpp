@@ -25,6 +25,26 @@ double lift_share(double p) { return p <= 0.5 ? 1.0 : std::max(0.0, (1.0 - p) / 
 
 Vec2 lerp(Vec2 a, Vec2 b, double t) { return a + (b - a) * t; }
 
+// The swing ankle the lift's plan expects at way p: as its moves go, to the swing's angle by p_clear, then on to
+// the contact angle, which its controller (fast from the start) reaches well before the landing. On stairs the
+// plan takes whichever leaves the toes lower, this or an ankle that is only neutral by 0.6 of the way and at the
+// contact angle on landing: the nosings leave no room for a reflex that lifts late.
+struct PlannedAnkle {
+  double toe_off, swing, contact, p_clear;
+  bool on_stairs;
+  double at(double p) const noexcept {
+    const double p_contact = 0.75 + 0.25 * p_clear;
+    double angle = p < p_clear     ? toe_off + (swing - toe_off) * p / p_clear
+                   : p < p_contact ? swing + (contact - swing) * (p - p_clear) / (p_contact - p_clear)
+                                   : contact;
+    if (on_stairs) {
+      const double slow_ankle = p < 0.6 ? toe_off * (1.0 - p / 0.6) : contact * (p - 0.6) / 0.4;
+      angle = std::min(angle, slow_ankle);
+    }
+    return angle;
+  }
+};
+
 }  // namespace
 
 // The swing ankle's way at progress p, before the lift: a straight line, except going down to ground
@@ -43,7 +63,7 @@ Vec2 Gait::swing_path(const CharacterState& s, double p) const noexcept {
 struct Gait::PathSample {
   Vec2 base;           // swing_path at p: the ankle before the lift
   Vec2 hip;            // the hip expected then
-  SinCos ankle;        // the ankle's angle, on its way from toe off to neutral and on to contact
+  SinCos ankle;        // the ankle the plan expects then (PlannedAnkle)
   double share;        // lift_share(p)
 };
 
@@ -55,12 +75,13 @@ double Gait::lift_for_clearance(const CharacterState& s) const noexcept {
   std::array<PathSample, kPathSamples> samples;
   std::size_t count = 0;
   // Early in the swing the way lags the clock (the thigh gathers speed): about half the time's share.
-  const double p_lifted = 0.5 * style_.knee_peak_share, p_clear = 0.5 * style_.ankle_clear_share;
+  const double p_lifted = 0.5 * style_.knee_peak_share;
   const double toe_off_ankle = s.swing_value[kSwingAnkle];
-  const double swing_ankle = std::max(degrees_to_radians(style_.swing_sole_toes_up_deg), toe_off_ankle);
   const auto& features = terrain_->features();
   const bool on_stairs = features[s.target.feature].type == world::FeatureType::kTread ||
                          features[terrain_->feature_index_at(s.swing_from.x)].type == world::FeatureType::kTread;
+  const PlannedAnkle ankle{toe_off_ankle, std::max(degrees_to_radians(style_.swing_sole_toes_up_deg), toe_off_ankle),
+                           s.plan.lead.ankle, 0.5 * style_.ankle_clear_share, on_stairs};
   for (int i = 1; i < kPathSamples; ++i) {
     const double p = static_cast<double>(i) / kPathSamples;
     if (p > 0.97) break;
@@ -69,20 +90,7 @@ double Gait::lift_for_clearance(const CharacterState& s) const noexcept {
     // stairs, where the toes leaving a tread swing back over its nosing going down, and must be over the
     // next riser soon going up.
     if (p < p_lifted && !on_stairs) continue;
-    // The ankle as its moves go: to the swing's angle by its share of the swing, then on to the contact
-    // angle, which its controller (fast from the start) reaches well before the landing.
-    const double p_contact = 0.75 + 0.25 * p_clear;
-    double ankle_angle =
-        p < p_clear     ? toe_off_ankle + (swing_ankle - toe_off_ankle) * p / p_clear
-        : p < p_contact ? swing_ankle + (s.plan.lead.ankle - swing_ankle) * (p - p_clear) / (p_contact - p_clear)
-                        : s.plan.lead.ankle;
-    // On stairs the plan takes whichever leaves the toes lower, this or an ankle that is only neutral by 0.6
-    // of the way and at the contact angle on landing: the nosings leave no room for a reflex that lifts late.
-    if (on_stairs) {
-      const double slow_ankle = p < 0.6 ? toe_off_ankle * (1.0 - p / 0.6) : s.plan.lead.ankle * (p - 0.6) / 0.4;
-      ankle_angle = std::min(ankle_angle, slow_ankle);
-    }
-    samples[count++] = {swing_path(s, p), lerp(s.hip, s.plan.hip, p), sincos(ankle_angle), lift_share(p)};
+    samples[count++] = {swing_path(s, p), lerp(s.hip, s.plan.hip, p), sincos(ankle.at(p)), lift_share(p)};
   }
   double lift = 0.0;
   for (int pass = 0; pass < 2; ++pass) {
