@@ -156,6 +156,12 @@ void Gait::plan_step(CharacterState& s) const noexcept {
   request.trunk_pitch = s.trunk_target;
   // A style that lands on a flexed knee plans the contact with at least that knee (the foot can reach).
   request.lead_knee = degrees_to_radians(std::max(style_.lead_knee_contact_deg, style_.heel_strike_knee_deg));
+  // Up stairs the trailing leg, a riser lower, sets how high the pelvis can be at contact; planned that
+  // high, it is out of reach as soon as the pelvis rises on and the foot hops off the tread. A pelvis low
+  // over a flexed leading knee leaves the trailing foot its double support.
+  if (ascending_stairs) {
+    request.lead_knee = std::max(request.lead_knee, degrees_to_radians(style_.stair_ascent_contact_knee_deg));
+  }
   request.trail_knee = degrees_to_radians(style_.trail_knee_contact_deg);
   request.max_heel_rise = degrees_to_radians(style_.max_heel_rise_deg);
   request.ankle_dorsiflexion_max = limits_.max.ankle - degrees_to_radians(3.0);
@@ -177,9 +183,10 @@ void Gait::plan_step(CharacterState& s) const noexcept {
   const Vec2 ankle_flat = body::ankle_from_ball(body_, ball, rest);
   const double knee_now = lead.angles.knee;
   // Going up, the stance knee straightens early so the pelvis rises before the swing foot must pass the
-  // next nosing; elsewhere the knee follows the key poses of level walking.
+  // next nosing, but hardly before the trailing foot leaves: rising in double support, the pelvis would
+  // pull that foot off its tread. Elsewhere the knee follows the key poses of level walking.
   const bool rising = s.plan.hip.y > s.hip.y + 0.05;
-  const double knee_share1 = rising ? 0.5 : share1, knee_share2 = rising ? 0.9 : share2;
+  const double knee_share1 = rising ? 0.1 : share1, knee_share2 = rising ? 0.9 : share2;
   const double knee1 = std::max(degrees_to_radians(style_.knee_loading_deg), knee_now + (s.plan.trail.knee - knee_now) * knee_share1);
   const double knee2 = std::max(degrees_to_radians(style_.knee_midstance_deg), knee_now + (s.plan.trail.knee - knee_now) * knee_share2);
   s.stance_keys = {ankle_for_hip_x(ankle_flat, rest, knee1, x0 + (x3 - x0) * share1, s.trunk_target), knee1,
@@ -187,7 +194,8 @@ void Gait::plan_step(CharacterState& s) const noexcept {
   begin_stance_stage(s, 0, now);
 
   auto& trail = s.legs[1 - s.lead];
-  s.toe_off_time_s = std::max(style_.double_support_share * T, now);
+  const double double_support = ascending_stairs ? style_.stair_ascent_double_support_share : style_.double_support_share;
+  s.toe_off_time_s = std::max(double_support * T, now);
   if (trail.phase == LegPhase::kPreSwing) {
     const double trail_surface = terrain_->surface_angle_at(trail.pivot.x);
     s.trail_rise = make_move(ControllerId::kHeelRise, trail.sole_pitch,

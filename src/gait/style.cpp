@@ -45,6 +45,9 @@ constexpr std::array kStyleKeys{
     StyleKey{"trunk_pitch_deg", &Style::trunk_pitch_deg, -10.0, 20.0},
     StyleKey{"trunk_pitch_per_grade", &Style::trunk_pitch_per_grade, 0.0, 1.0},
     StyleKey{"stair_ascent_trunk_deg", &Style::stair_ascent_trunk_deg, 0.0, 20.0},
+    StyleKey{"stair_ascent_double_support_share", &Style::stair_ascent_double_support_share, 0.05, 0.45},
+    StyleKey{"stair_ascent_contact_knee_deg", &Style::stair_ascent_contact_knee_deg, 0.0, 110.0},
+    StyleKey{"stair_ascent_swing_ankle_deg", &Style::stair_ascent_swing_ankle_deg, -10.0, 30.0},
 };
 
 // Where "key" first appears as a key in the text (good enough for a flat object).

@@ -65,7 +65,22 @@ struct Gait::PathSample {
   Vec2 hip;            // the hip expected then
   SinCos ankle;        // the ankle the plan expects then (PlannedAnkle)
   double share;        // lift_share(p)
+  double landing_x;    // points past this are over the tread the foot lands on (up stairs; +inf elsewhere)
 };
+
+// Onto a tread above the one the foot leaves.
+bool Gait::swings_up_stairs(const CharacterState& s) const noexcept {
+  return terrain_->features()[s.target.feature].type == world::FeatureType::kTread &&
+         s.swing_to.y > s.swing_from.y + kStepEdgeM;
+}
+
+// The swing ankle's angle after push off (its first move's end): the style's, up stairs the stairs' (toes
+// up over the nosing). A foot that leaves with the ankle flexed further (stairs down) keeps it: pointing the
+// toes there would drop them onto the nosing they swing back over.
+double Gait::swing_ankle_aim(const CharacterState& s) const noexcept {
+  const double aim = swings_up_stairs(s) ? style_.stair_ascent_swing_ankle_deg : style_.swing_sole_toes_up_deg;
+  return std::max(degrees_to_radians(aim), s.swing_value[kSwingAnkle]);
+}
 
 // The lift needed above the straight path so that heel, ball and toe stay toe_clearance over the ground,
 // for a foot pitched between its lift-off and landing pitch. Two passes: the second looks again with the
@@ -80,8 +95,14 @@ double Gait::lift_for_clearance(const CharacterState& s) const noexcept {
   const auto& features = terrain_->features();
   const bool on_stairs = features[s.target.feature].type == world::FeatureType::kTread ||
                          features[terrain_->feature_index_at(s.swing_from.x)].type == world::FeatureType::kTread;
-  const PlannedAnkle ankle{toe_off_ankle, std::max(degrees_to_radians(style_.swing_sole_toes_up_deg), toe_off_ankle),
-                           s.plan.lead.ankle, 0.5 * style_.ankle_clear_share, on_stairs};
+  // Up stairs the ankle's aim already holds the toes up over the nosing; the cautious model, pointed toes
+  // and a shank the lift tilts back, would ask for more lift, which tilts it further.
+  const bool up = swings_up_stairs(s);
+  const PlannedAnkle ankle{toe_off_ankle, swing_ankle_aim(s), s.plan.lead.ankle, 0.5 * style_.ankle_clear_share,
+                           on_stairs && !up};
+  // Over the tread it lands on the foot is coming down onto it: the clearance asked there tapers with the
+  // lift. Asked in full late in the swing, where the lift's share is small, it would multiply the peak.
+  const double landing_x = up ? features[s.target.feature].x_begin : std::numeric_limits<double>::infinity();
   for (int i = 1; i < kPathSamples; ++i) {
     const double p = static_cast<double>(i) / kPathSamples;
     if (p > 0.97) break;
@@ -90,7 +111,7 @@ double Gait::lift_for_clearance(const CharacterState& s) const noexcept {
     // stairs, where the toes leaving a tread swing back over its nosing going down, and must be over the
     // next riser soon going up.
     if (p < p_lifted && !on_stairs) continue;
-    samples[count++] = {swing_path(s, p), lerp(s.hip, s.plan.hip, p), sincos(ankle.at(p)), lift_share(p)};
+    samples[count++] = {swing_path(s, p), lerp(s.hip, s.plan.hip, p), sincos(ankle.at(p)), lift_share(p), landing_x};
   }
   double lift = 0.0;
   for (int pass = 0; pass < 2; ++pass) {
@@ -125,7 +146,8 @@ double Gait::lift_needed_at(const CharacterState& s, const PathSample& sample, d
     const double x = xs[k];
     const double ground =
         std::max({ground_in(span, x), ground_in(span, x + kPathLookM), ground_in(span, x - kPathLookM)});
-    need = std::max(need, ground + toe_clearance_ - (base.y + points[k].y));
+    const double clearance = x > sample.landing_x ? toe_clearance_ * sample.share : toe_clearance_;
+    need = std::max(need, ground + clearance - (base.y + points[k].y));
   }
   return need / std::max(sample.share, 0.15);
 }
@@ -150,12 +172,8 @@ void Gait::begin_swing_stage(CharacterState& s, int dof, int stage, double now) 
                      : make_move(ControllerId::kKneeReach, value(kSwingLift), 0.0, now, t_reach, kNaN);
       break;
     case kSwingAnkle:
-      // The style's swing angle by its share of the swing, then the contact angle. A foot that leaves with
-      // the ankle flexed further (stairs down) keeps it: pointing the toes there would drop them onto the
-      // nosing they swing back over.
-      m = stage == 0 ? make_move(ControllerId::kAnkleSwing, value(kSwingAnkle),
-                                 std::max(degrees_to_radians(style_.swing_sole_toes_up_deg), value(kSwingAnkle)),
-                                 now, t_pitch, kNaN)
+      // The swing angle (swing_ankle_aim) by the style's share of the swing, then the contact angle.
+      m = stage == 0 ? make_move(ControllerId::kAnkleSwing, value(kSwingAnkle), swing_ankle_aim(s), now, t_pitch, kNaN)
                      : make_move(ControllerId::kAnkleSwing, value(kSwingAnkle), s.plan.lead.ankle, now, T, kNaN);
       break;
     default:

@@ -258,6 +258,8 @@ class Gait {
   double lift_for_clearance(const CharacterState& s) const noexcept;
   double lift_needed_at(const CharacterState& s, const PathSample& sample, double lift) const noexcept;
   Vec2 swing_path(const CharacterState& s, double progress) const noexcept;
+  bool swings_up_stairs(const CharacterState& s) const noexcept;
+  double swing_ankle_aim(const CharacterState& s) const noexcept;
   double swing_clearance(const SwingFoot& foot, double lookahead, double lookbehind) const noexcept;
   double landing_depth(const SwingFoot& foot, int* point) const noexcept;
   // moves

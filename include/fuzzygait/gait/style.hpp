@@ -51,6 +51,13 @@ struct Style {
   double trunk_pitch_deg = 2.0;          // trunk forward lean on level ground
   double trunk_pitch_per_grade = 0.3;    // extra lean per degree of uphill grade
   double stair_ascent_trunk_deg = 6.0;   // extra lean on stairs going up
+  double stair_ascent_double_support_share = 0.3;  // double support up stairs: about 66 % of the stride
+                                             // in stance (McFadyen & Winter 1988)
+  double stair_ascent_contact_knee_deg = 70.0;  // up stairs the leading knee lands this flexed (people:
+                                             // about 60-65): the pelvis low between the treads, so the
+                                             // trailing foot stays down through double support
+  double stair_ascent_swing_ankle_deg = 10.0;  // up stairs the swing ankle's angle after push off, in
+                                             // place of swing_sole_toes_up_deg: the toes up over the nosing
 };
 
 // A member of Style by name, with the range style.json and style.fll accept for it (inclusive).
