@@ -13,8 +13,10 @@
 #include "commands.hpp"
 #include "fuzzygait/fuzzy/batch.hpp"
 #include "fuzzygait/fuzzy/controller.hpp"
-#include "fuzzygait/fuzzy/fld.hpp"
+#include "fuzzygait/fuzzy/controller_file.hpp"
+#include "fuzzygait/fuzzy/fcl.hpp"
 #include "fuzzygait/fuzzy/fis.hpp"
+#include "fuzzygait/fuzzy/fld.hpp"
 #include "fuzzygait/fuzzy/fll.hpp"
 #include "fuzzygait/io/atomic_file.hpp"
 
@@ -33,7 +35,7 @@ std::string read_text_file(const std::string& path) {
   return text.str();
 }
 
-// FLL, or FIS by the extension .fis.
+// FLL, or FIS or FCL by the extension .fis or .fcl.
 Result<Engine> read_engine(const std::string& path) { return read_controller_text(read_text_file(path), path); }
 
 Engine load_engine(const std::string& path) {
@@ -113,24 +115,24 @@ struct ConvertOptions {
 void run_convert(const ConvertOptions& o) {
   const Engine engine = load_engine(o.input);
   if (o.to == "fll") return emit(write_fll(engine), o.output);
-  auto fis = write_fis(engine);
-  if (!fis) {
-    auto errors = fis.errors();
+  auto text = o.to == "fis" ? write_fis(engine) : write_fcl(engine);
+  if (!text) {
+    auto errors = text.errors();
     for (auto& e : errors) e.file = o.input;
     throw InputError(errors);
   }
-  emit(*fis, o.output);
+  emit(*text, o.output);
 }
 
 }  // namespace
 
 void add_fuzzy_commands(CLI::App& app) {
-  auto* fuzzy = app.add_subcommand("fuzzy", "Fuzzy controllers: evaluate, format, check and convert FLL and FIS files");
+  auto* fuzzy = app.add_subcommand("fuzzy", "Fuzzy controllers: evaluate, format, check and convert FLL, FIS and FCL files");
   fuzzy->require_subcommand(1);
 
   auto eval_options = std::make_shared<EvalOptions>();
   auto* eval = fuzzy->add_subcommand("eval", "Evaluate FILE.fll on a dataset (--data) or a grid (--grid); prints FLD");
-  eval->add_option("fll", eval_options->fll, "the controller (FLL, or FIS by its .fis extension)")->required();
+  eval->add_option("fll", eval_options->fll, "the controller (FLL, or FIS or FCL by its .fis or .fcl extension)")->required();
   eval->add_option("--data", eval_options->data, "an FLD dataset whose input columns are evaluated");
   eval->add_option("--grid", eval_options->grid, "N values per input over its range, every combination")
       ->check(CLI::Range(1, 1000000));
@@ -142,19 +144,19 @@ void add_fuzzy_commands(CLI::App& app) {
 
   auto format_path = std::make_shared<std::pair<std::string, std::string>>();
   auto* format = fuzzy->add_subcommand("format", "Print FILE.fll in canonical FLL (full-precision numbers)");
-  format->add_option("fll", format_path->first, "the controller (FLL, or FIS by its .fis extension)")->required();
+  format->add_option("fll", format_path->first, "the controller (FLL, or FIS or FCL by its .fis or .fcl extension)")->required();
   format->add_option("-o,--output", format_path->second, "write to this file instead of standard output");
   format->callback([format_path] { emit(write_fll(load_engine(format_path->first)), format_path->second); });
 
   auto check_path = std::make_shared<std::string>();
   auto* check = fuzzy->add_subcommand("check", "List every problem in FILE.fll (exit 1 if any)");
-  check->add_option("fll", *check_path, "the controller (FLL, or FIS by its .fis extension)")->required();
+  check->add_option("fll", *check_path, "the controller (FLL, or FIS or FCL by its .fis or .fcl extension)")->required();
   check->callback([check_path] { run_check(*check_path); });
 
   auto convert_options = std::make_shared<ConvertOptions>();
-  auto* convert = fuzzy->add_subcommand("convert", "Write FILE (FLL, or FIS by its .fis extension) as FLL or FIS");
-  convert->add_option("file", convert_options->input, "the controller (.fll or .fis)")->required();
-  convert->add_option("--to", convert_options->to, "fll or fis")->required()->check(CLI::IsMember({"fll", "fis"}));
+  auto* convert = fuzzy->add_subcommand("convert", "Write FILE (FLL, or FIS or FCL by its .fis or .fcl extension) as FLL, FIS or FCL");
+  convert->add_option("file", convert_options->input, "the controller (.fll, .fis or .fcl)")->required();
+  convert->add_option("--to", convert_options->to, "fll, fis or fcl")->required()->check(CLI::IsMember({"fll", "fis", "fcl"}));
   convert->add_option("-o,--output", convert_options->output, "write to this file instead of standard output");
   convert->callback([convert_options] { run_convert(*convert_options); });
 }

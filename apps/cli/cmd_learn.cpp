@@ -9,7 +9,7 @@
 
 #include "cli_errors.hpp"
 #include "commands.hpp"
-#include "fuzzygait/fuzzy/fis.hpp"
+#include "fuzzygait/fuzzy/controller_file.hpp"
 #include "fuzzygait/fuzzy/fll.hpp"
 #include "fuzzygait/io/atomic_file.hpp"
 #include "fuzzygait/learn/benchmarks.hpp"

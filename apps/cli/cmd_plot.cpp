@@ -7,7 +7,7 @@
 #include "cli_errors.hpp"
 #include "commands.hpp"
 #include "fuzzygait/fuzzy/controller.hpp"
-#include "fuzzygait/fuzzy/fis.hpp"
+#include "fuzzygait/fuzzy/controller_file.hpp"
 #include "fuzzygait/fuzzy/fll.hpp"
 #include "fuzzygait/render/controller_plots.hpp"
 #include "fuzzygait/render/gait_plots.hpp"

@@ -11,7 +11,6 @@
 #include <string>
 #include <vector>
 
-#include "file_text.hpp"
 #include "fuzzygait/fuzzy/fis.hpp"
 #include "fuzzygait/fuzzy/fll.hpp"
 
@@ -512,15 +511,5 @@ class Reader {
 }  // namespace
 
 Result<Engine> read_fis(std::string_view text, std::string_view file_name) { return Reader(text, file_name).run(); }
-
-Result<Engine> read_controller_text(std::string_view text, std::string_view file_name) {
-  return std::filesystem::path(file_name).extension() == ".fis" ? read_fis(text, file_name) : read_fll(text, file_name);
-}
-
-Result<Engine> read_controller_file(const std::filesystem::path& path) {
-  auto text = read_file_text(path);
-  if (!text) return text.errors();
-  return read_controller_text(*text, path.string());
-}
 
 }  // namespace fuzzygait::fuzzy

@@ -9,6 +9,7 @@
 
 #include "fuzzy_support.hpp"
 #include "fuzzygait/fuzzy/controller.hpp"
+#include "fuzzygait/fuzzy/controller_file.hpp"
 #include "fuzzygait/fuzzy/fis.hpp"
 
 namespace fuzzygait::testing {
@@ -257,7 +258,7 @@ TEST(FisCommand, ConvertEvalAndCheck) {
   run = run_cli("fuzzy check " + (dir / "bad.fis").string());
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_EQ(run.err.rfind((dir / "bad.fis").string() + ":3:", 0), 0u) << run.err;
-  run = run_cli("fuzzy convert " + fll.string() + " --to fcl");
+  run = run_cli("fuzzy convert " + fll.string() + " --to fld");
   EXPECT_EQ(run.exit_code, 2) << run.err;
 }
 

@@ -2,7 +2,6 @@
 // MATLAB's Fuzzy Logic Toolbox format (.fis), as fuzzylite 6 imports and exports it: [System], [InputN],
 // [OutputN] and [Rules], rules as term indices (fuzzylite's hedges in their fractions). Read into the same
 // Engine an FLL file gives; written back where the engine can be said in FIS.
-#include <filesystem>
 #include <string>
 #include <string_view>
 
@@ -18,9 +17,5 @@ Result<Engine> read_fis(std::string_view text, std::string_view file_name);
 // defuzzifiers, a rule that is not a plain and/or of one proposition per variable, a hedge FIS has no code
 // for...) is refused, naming it.
 Result<std::string> write_fis(const Engine& engine);
-
-// A controller by its file's extension: .fis is FIS, anything else FLL. A missing file is a diagnostic.
-Result<Engine> read_controller_text(std::string_view text, std::string_view file_name);
-Result<Engine> read_controller_file(const std::filesystem::path& path);
 
 }  // namespace fuzzygait::fuzzy
