@@ -48,14 +48,19 @@ struct PlannedAnkle {
 }  // namespace
 
 // The swing ankle's way at progress p, before the lift: a straight line, except going down to ground
-// well below (stairs down), where the foot first travels forward at the height it left, until its heel
-// is past the last edge, and then goes down, as walkers do, instead of cutting the corner of the nosing
-// and needing a lift that folds the leg.
+// well below (stairs down), where the foot first travels forward, easing down toward the last edge's
+// height (swing_edge_y), until its heel is past that edge, and then goes down, as walkers do, instead of
+// cutting the corner of the nosing and needing a lift that folds the leg.
 Vec2 Gait::swing_path(const CharacterState& s, double p) const noexcept {
   const Vec2 d = s.swing_to - s.swing_from;
   if (s.swing_drop_at < 0.0) return s.swing_from + d * p;
-  const double t = p <= s.swing_drop_at ? 0.0 : (p - s.swing_drop_at) / (1.0 - s.swing_drop_at);
-  return {s.swing_from.x + d.x * p, s.swing_from.y + d.y * t * t};  // eased: no jolt at the edge
+  const double x = s.swing_from.x + d.x * p;
+  if (p <= s.swing_drop_at && s.swing_drop_at > 0.0) {
+    const double t = p / s.swing_drop_at;
+    return {x, s.swing_from.y + (s.swing_edge_y - s.swing_from.y) * t * t};
+  }
+  const double t = (p - s.swing_drop_at) / (1.0 - s.swing_drop_at);
+  return {x, s.swing_edge_y + (s.swing_to.y - s.swing_edge_y) * t * t};  // eased: no jolt at the edge
 }
 
 // What the clearance of one sample on the swing's way reads that does not depend on the lift: computed
@@ -195,11 +200,18 @@ void Gait::begin_swing(CharacterState& s) const noexcept {
                    : body::ankle_from_ball(body_, {s.target.point.x, s.target.point.y - kLandingAimM}, s.plan.lead_sole_pitch);
   s.swing_value = {0.0, 0.0, leg.angles.ankle};
   s.swing_drop_at = -1.0;
+  s.swing_edge_y = s.swing_from.y;
   const double run = s.swing_to.x - s.swing_from.x;
   if (s.target.point.y < terrain_->height_at(p.ball.x) - kStepEdgeM && run > 0.0) {
     const double edge_x = terrain_->features()[s.target.feature].x_begin;
     constexpr double kPastEdgeM = 0.01;
     s.swing_drop_at = std::clamp((edge_x + body_.heel_back_m + kPastEdgeM - s.swing_from.x) / run, 0.0, 0.95);
+    // Over the tread between (the stance foot's), the foot need not stay as high as the tread it left: by
+    // the last edge it is most of the way down to that edge's height. Held up there to the edge, the knee
+    // folded past 115 deg under a pelvis going down; all the way down, it reached the tread late and stretched.
+    constexpr double kDownByEdge = 0.75;
+    const double edge_y = terrain_->height_at(edge_x - kPastEdgeM);
+    s.swing_edge_y = s.swing_from.y - kDownByEdge * std::max(0.0, terrain_->height_at(p.ball.x) - edge_y);
   }
   const double style_lift = 0.03 * body_.leg_length_m() * knee_lift_;
   s.swing_lift_peak = std::max(style_lift, lift_for_clearance(s));

@@ -112,6 +112,7 @@ struct CharacterState {
   double swing_lift_peak = 0.0;  // m: the lift that keeps toe_clearance over the ground on the way
   double swing_drop_at = -1.0;   // stepping down to ground well below: the progress where the foot starts
                                  // down, past the last edge (negative: a straight path)
+  double swing_edge_y = 0.0;     // with it: the ankle's height as it passes over that edge
   Move trail_rise;             // pre-swing: the trailing heel rises toward toe off
   Move trail_knee;             // pre-swing: the trailing knee flexes toward toe off (style toe_off_knee)
   double trail_knee_aim = 0.0; // its value now: the heel rises until the leg reaches with this knee
