@@ -40,7 +40,7 @@ Result<StyleController> StyleController::build(const fuzzy::Engine& engine, cons
       problems.push_back({file, output.line, 1,
                           "output " + output.name +
                               ": expected a style key of style.json other than tempo_steps_per_min (the tempo "
-                              "follows from the speed and the step length), e.g. knee_swing_peak_deg"});
+                              "follows from the speed and the step length), e.g. knee_loading_deg"});
       continue;
     }
     if (std::find(style.names_.begin(), style.names_.end(), output.name) != style.names_.end()) {

@@ -32,7 +32,8 @@ struct Style {
   // Key poses (degrees; flexion and dorsiflexion +). Perry's phases, gait_facts.md.
   double knee_loading_deg = 15.0;        // loading response
   double knee_midstance_deg = 5.0;       // mid stance
-  double knee_swing_peak_deg = 62.0;     // initial swing, before knee_lift scales it
+  double knee_swing_peak_deg = 62.0;     // initial swing: the capture's, as train records it; the walk's
+                                         // peak follows from the lift the swing plans (knee_lift scales it)
   double lead_knee_contact_deg = 3.0;    // terminal swing / initial contact
   double heel_strike_knee_deg = 0.0;     // terminal swing: the knee unfolds no further, so the heel strikes
                                          // with it flexed (0: the knee straightens as the foot reaches)

@@ -1,6 +1,6 @@
 #pragma once
 // The style controller: how a set's key poses and timing follow the situation, as fuzzy rules an animator
-// reads and edits ("if speed is slow then knee_swing_peak_deg is slow", the term `slow` a constant of 52).
+// reads and edits ("if speed is slow then knee_loading_deg is slow", the term `slow` a constant of 14).
 // A controller set's optional style.fll: one input `speed`, the dimensionless walking speed v / sqrt(g L)
 // (L the leg length; Schwartz et al. 2008 give people's walk by it, 0.17 very slow to 0.69 very fast), and
 // outputs named after Style's members (style.hpp), each a Takagi-Sugeno weighted average, so the engine
