@@ -2,6 +2,7 @@
 // canonical form, or list every problem in it.
 #include <CLI/CLI.hpp>
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +13,7 @@
 #include "cli_errors.hpp"
 #include "commands.hpp"
 #include "fuzzygait/fuzzy/batch.hpp"
+#include "fuzzygait/fuzzy/c_code.hpp"
 #include "fuzzygait/fuzzy/controller.hpp"
 #include "fuzzygait/fuzzy/controller_file.hpp"
 #include "fuzzygait/fuzzy/fcl.hpp"
@@ -124,6 +126,31 @@ void run_convert(const ConvertOptions& o) {
   emit(*text, o.output);
 }
 
+struct CompileOptions {
+  std::string input, out, header, prefix;
+};
+
+// The prefix by default: the --out file's stem, made a C identifier.
+std::string default_prefix(const std::string& out) {
+  std::string name = std::filesystem::path(out).stem().string();
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0]))) name = "fuzzy_" + name;
+  return name;
+}
+
+// Standalone C99 for the engine (fuzzy/c_code.hpp); what has no C form here is refused (exit 1), nothing written.
+void run_compile(const CompileOptions& o) {
+  const Engine engine = load_engine(o.input);
+  CCodeOptions options;
+  options.prefix = o.prefix.empty() ? default_prefix(o.out) : o.prefix;
+  if (!o.header.empty()) options.header_name = std::filesystem::path(o.header).filename().string();
+  auto code = write_c(engine, options, o.input);
+  if (!code) throw InputError(code.errors());
+  emit(code->source, o.out);
+  if (!o.header.empty()) emit(code->header, o.header);
+}
+
 }  // namespace
 
 void add_fuzzy_commands(CLI::App& app) {
@@ -159,6 +186,15 @@ void add_fuzzy_commands(CLI::App& app) {
   convert->add_option("--to", convert_options->to, "fll, fis or fcl")->required()->check(CLI::IsMember({"fll", "fis", "fcl"}));
   convert->add_option("-o,--output", convert_options->output, "write to this file instead of standard output");
   convert->callback([convert_options] { run_convert(*convert_options); });
+
+  auto compile_options = std::make_shared<CompileOptions>();
+  auto* compile = fuzzy->add_subcommand("compile", "Write FILE (FLL, or FIS or FCL by its .fis or .fcl extension) as standalone C99");
+  compile->add_option("file", compile_options->input, "the controller (.fll, .fis or .fcl)")->required();
+  compile->add_option("--out", compile_options->out, "the C file to write: void P_evaluate(const double* inputs, double* outputs)")
+      ->required();
+  compile->add_option("--header", compile_options->header, "also write this header (the declaration, P_INPUT_COUNT, P_OUTPUT_COUNT)");
+  compile->add_option("--prefix", compile_options->prefix, "P, a C identifier (default: the --out file's stem)");
+  compile->callback([compile_options] { run_compile(*compile_options); });
 }
 
 }  // namespace fuzzygait::cli

@@ -15,8 +15,10 @@
 
 namespace fuzzygait::fuzzy {
 
+class Controller;
 namespace detail {
 struct ControllerData;
+const ControllerData& controller_data(const Controller& controller);  // the library's own code generators
 }
 
 struct BuildOptions {
@@ -104,6 +106,7 @@ class Controller {
 
  private:
   explicit Controller(std::shared_ptr<const detail::ControllerData> data);
+  friend const detail::ControllerData& detail::controller_data(const Controller& controller);
   std::shared_ptr<const detail::ControllerData> data_;
 };
 
