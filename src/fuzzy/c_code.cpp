@@ -196,10 +196,10 @@ class Writer {
     if (!options_.header_name.empty()) {
       s += "#include \"" + options_.header_name + "\"\n";
     } else {
-      s += "void " + options_.prefix + "_evaluate(const double* inputs, double* outputs);\n";
+      s += "void " + options_.prefix + "_evaluate(" + signature() + ");\n";
     }
     s += detail::kCRuntime;
-    s += "\nvoid " + options_.prefix + "_evaluate(const double* inputs, double* outputs) {\n";
+    s += "\nvoid " + options_.prefix + "_evaluate(" + signature() + ") {\n";
     const std::size_t slots = plan_.terms.size() + plan_.derived.size();
     s += "  double mu[" + std::to_string(slots > 0 ? slots : 1) + "];\n";
     s += "  double v[" + std::to_string(!plan_.inputs.empty() ? plan_.inputs.size() : 1) + "];\n";
@@ -219,6 +219,12 @@ class Writer {
   }
 
  private:
+  // float inputs and outputs (CCodeOptions::single_precision): the arithmetic stays in double.
+  std::string signature() const {
+    const std::string real = options_.single_precision ? "float" : "double";
+    return "const " + real + "* inputs, " + real + "* outputs";
+  }
+
   std::string header() const {
     const std::string& p = options_.prefix;
     std::string guard = p;
@@ -239,7 +245,7 @@ class Writer {
     h += " * outputs is in/out: it holds the previous values (read by lock-previous when no rule fires; NaN: "
          "none;\n"
          " * disabled outputs keep theirs) and receives the new ones. */\n";
-    h += "void " + p + "_evaluate(const double* inputs, double* outputs);\n\n#endif\n";
+    h += "void " + p + "_evaluate(" + signature() + ");\n\n#endif\n";
     return h;
   }
 
@@ -316,7 +322,7 @@ class Writer {
                         : number(default_value)) +
          ";\n    }\n";
     if (lock_range) s += "    r = fg_bound(r, " + number(minimum) + ", " + number(maximum) + ");\n";
-    s += "    " + out + " = r;\n  }\n";
+    s += "    " + out + " = " + (options_.single_precision ? "(float)r" : "r") + ";\n  }\n";
   }
 
   void additive_outputs(std::string& s) const {

@@ -50,19 +50,20 @@ std::string relative_name(const std::filesystem::path& path) {
 }
 
 // Reads rows of inputs (strtod: numbers, nan, inf), evaluates, prints the outputs with %.17g; the outputs
-// carry from row to row, as the test's Controller::evaluate loop carries them.
-std::string driver(std::size_t inputs, std::size_t outputs) {
+// carry from row to row, as the test's Controller::evaluate loop carries them. `real`: double or float.
+std::string driver(std::size_t inputs, std::size_t outputs, const std::string& real) {
   std::ostringstream c;
   c << "#include <math.h>\n#include <stdio.h>\n#include <stdlib.h>\n"
-    << "void t_evaluate(const double* inputs, double* outputs);\n"
-    << "int main(void) {\n  double in[" << std::max<std::size_t>(inputs, 1) << "], out["
+    << "void t_evaluate(const " << real << "* inputs, " << real << "* outputs);\n"
+    << "int main(void) {\n  " << real << " in[" << std::max<std::size_t>(inputs, 1) << "], out["
     << std::max<std::size_t>(outputs, 1) << "];\n  char word[64];\n  size_t i;\n"
     << "  for (i = 0; i < " << outputs << "; ++i) out[i] = NAN;\n"
     << "  for (;;) {\n    for (i = 0; i < " << inputs << "; ++i) {\n"
-    << "      if (scanf(\"%63s\", word) != 1) return 0;\n      in[i] = strtod(word, NULL);\n    }\n"
+    << "      if (scanf(\"%63s\", word) != 1) return 0;\n      in[i] = (" << real
+    << ")strtod(word, NULL);\n    }\n"
     << "    t_evaluate(in, out);\n"
     << "    for (i = 0; i < " << outputs << "; ++i) printf(i + 1 < " << outputs
-    << " ? \"%.17g \" : \"%.17g\\n\", out[i]);\n"
+    << " ? \"%.17g \" : \"%.17g\\n\", (double)out[i]);\n"
     << "  }\n}\n";
   return c.str();
 }
@@ -102,15 +103,27 @@ std::vector<std::vector<double>> input_rows(const fuzzy::Engine& engine, unsigne
 struct Outcome {
   bool compiled = false;
   std::string refusal;
+  int nan_outputs = 0;  // outputs Controller::evaluate gave as NaN (the C agreeing)
 };
 
+// float (single_precision): C's output is Controller::evaluate's on the same float inputs, rounded to float
+// (the arithmetic is double in both); a result within 1e-12 of a float rounding boundary may round to the
+// float beside it.
+bool same_float(double expected, double c) {
+  const float e = static_cast<float>(expected);
+  if (std::isnan(e)) return std::isnan(c);
+  const auto f = static_cast<float>(c);
+  return f == c && (f == e || f == std::nextafter(e, INFINITY) || f == std::nextafter(e, -INFINITY));
+}
+
 // Writes and compiles the C for `path`, runs it on input_rows and compares with Controller::evaluate.
-Outcome check_file(const std::filesystem::path& path, const std::string& tag) {
+Outcome check_file(const std::filesystem::path& path, const std::string& tag, bool single_precision = false) {
   auto engine = fuzzy::read_controller_file(path);
   EXPECT_TRUE(engine.ok()) << to_string(engine.errors());
   if (!engine.ok()) return {};
   fuzzy::CCodeOptions options;
   options.prefix = "t";
+  options.single_precision = single_precision;
   auto code = fuzzy::write_c(*engine, options, path.string());
   if (!code) {
     EXPECT_EQ(code.errors().size(), 1u);
@@ -119,14 +132,18 @@ Outcome check_file(const std::filesystem::path& path, const std::string& tag) {
   const auto dir = scratch_dir() / ("c_" + tag);
   std::filesystem::create_directories(dir);
   EXPECT_EQ(io::write_file_atomically(dir / "controller.c", code->source), "");
-  EXPECT_EQ(io::write_file_atomically(dir / "main.c", driver(engine->inputs.size(), engine->outputs.size())),
+  EXPECT_EQ(io::write_file_atomically(dir / "main.c", driver(engine->inputs.size(), engine->outputs.size(),
+                                                             single_precision ? "float" : "double")),
             "");
   const auto built = run_command(std::string(kCompiler) + " " + (dir / "controller.c").string() + " " +
                                  (dir / "main.c").string() + " -lm -o " + (dir / "run").string());
   EXPECT_EQ(built.exit_code, 0) << tag << ":\n" << built.err << built.out;
   if (built.exit_code != 0) return {true, {}};
 
-  const auto rows = input_rows(*engine, 20261225u + static_cast<unsigned>(tag.size()));
+  auto rows = input_rows(*engine, 20261225u + static_cast<unsigned>(tag.size()));
+  if (single_precision)
+    for (auto& row : rows)
+      for (double& x : row) x = static_cast<float>(x);
   std::string in;
   for (const auto& row : rows) {
     for (std::size_t i = 0; i < row.size(); ++i) in += (i ? " " : "") + text_of(row[i]);
@@ -142,10 +159,9 @@ Outcome check_file(const std::filesystem::path& path, const std::string& tag) {
   auto ws = controller->make_workspace();
   std::vector<double> outputs(engine->outputs.size(), fuzzy::kNaN);
   std::istringstream printed(ran.out);
-  int reported = 0, rows_read = 0, nan_rows = 0;
+  int reported = 0, rows_read = 0, nan_outputs = 0;
   for (const auto& row : rows) {
     controller->evaluate(row, outputs, ws);
-    bool any_nan = false;
     for (std::size_t o = 0; o < outputs.size(); ++o) {
       std::string word;
       if (!(printed >> word)) {
@@ -153,9 +169,10 @@ Outcome check_file(const std::filesystem::path& path, const std::string& tag) {
         return {true, {}};
       }
       const double c = std::strtod(word.c_str(), nullptr), e = outputs[o];
-      any_nan = any_nan || std::isnan(e);
-      const bool same =
-          (std::isnan(e) && std::isnan(c)) || e == c || std::abs(e - c) <= 1e-12 * std::max(1.0, std::abs(e));
+      nan_outputs += std::isnan(e);
+      const bool same = single_precision ? same_float(e, c)
+                                         : (std::isnan(e) && std::isnan(c)) || e == c ||
+                                               std::abs(e - c) <= 1e-12 * std::max(1.0, std::abs(e));
       if (!same && reported++ < 5) {
         std::string inputs;
         for (const double x : row) inputs += text_of(x) + " ";
@@ -163,25 +180,28 @@ Outcome check_file(const std::filesystem::path& path, const std::string& tag) {
                       << engine->outputs[o].name << ": Controller::evaluate " << text_of(e) << ", C " << word;
       }
     }
-    nan_rows += any_nan;
+    if (single_precision)  // the C program carries float outputs from row to row
+      for (double& y : outputs) y = static_cast<float>(y);
     ++rows_read;
   }
   EXPECT_EQ(rows_read, kRows) << tag;
   std::string rest;
   EXPECT_FALSE(printed >> rest) << tag << ": more output than rows";
-  return {true, {}};
+  return {true, {}, nan_outputs};
 }
 
 TEST(CCode, ShippedExamplesCompileToCThatAgreesOrAreRefusedWithTheirReason) {
   const auto files = example_files(".fll");
   ASSERT_EQ(files.size(), 31u) << "fuzzylite's examples at " << fuzzylite_examples();
   std::set<std::string> refused, compiled;
+  int nan_outputs = 0;
   for (const auto& file : files) {
     const std::string name = relative_name(file);
     SCOPED_TRACE(name);
     const Outcome outcome = check_file(file, example_name(file));
     if (outcome.compiled) {
       compiled.insert(name);
+      nan_outputs += outcome.nan_outputs;
       EXPECT_EQ(kRefused.count(name), 0u) << name << " compiles, but is listed as refused";
       continue;
     }
@@ -199,6 +219,7 @@ TEST(CCode, ShippedExamplesCompileToCThatAgreesOrAreRefusedWithTheirReason) {
   for (const auto& [name, reason] : kRefused) listed.insert(name);
   EXPECT_EQ(refused, listed);
   EXPECT_EQ(compiled.size(), 11u);
+  EXPECT_GT(nan_outputs, 0) << "NaN inputs give NaN outputs somewhere (defaults of NaN)";
   EXPECT_EQ(compiled.size() + refused.size(), files.size());
 }
 
@@ -407,6 +428,18 @@ TEST(CCode, EnginesWithEveryFeatureOfTheSliceCompileToCThatAgrees) {
     EXPECT_TRUE(controller->uses_fast_path());
     EXPECT_EQ(controller->uses_sugeno_path(), std::string(name) == "sugeno");
     const Outcome outcome = check_file(path, std::string("synthetic_") + name);
+    EXPECT_TRUE(outcome.compiled) << outcome.refusal;
+  }
+}
+
+TEST(CCode, FloatInputsAndOutputsAreTheDoubleResultsRounded) {
+  for (const auto& file :
+       {fuzzylite_examples() / "takagi-sugeno/octave/heart_disease_risk.fll",
+        fuzzylite_examples() / "takagi-sugeno/ObstacleAvoidance.fll",
+        std::filesystem::path(FUZZYGAIT_SOURCE_DIR) / "data/controllers/default/knee_lift.fll",
+        std::filesystem::path(FUZZYGAIT_SOURCE_DIR) / "data/controllers/default/style.fll"}) {
+    SCOPED_TRACE(file.string());
+    const Outcome outcome = check_file(file, "float_" + file.stem().string(), true);
     EXPECT_TRUE(outcome.compiled) << outcome.refusal;
   }
 }

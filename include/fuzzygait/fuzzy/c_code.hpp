@@ -16,6 +16,9 @@ namespace fuzzygait::fuzzy {
 struct CCodeOptions {
   std::string prefix = "fuzzy";  // P in P_evaluate, P_INPUT_COUNT, P_OUTPUT_COUNT: a C identifier
   std::string header_name;  // the header the source includes; empty: the source declares the function itself
+  // float inputs and outputs (`const float* inputs, float* outputs`); the arithmetic stays in double, so the
+  // outputs are Controller::evaluate's of the same (float) inputs rounded to float.
+  bool single_precision = false;
 };
 
 struct CCode {
