@@ -63,6 +63,9 @@ struct Move {
   double key_time = 0.0;        // step time by which it should arrive
   ControllerId controller = ControllerId::kHipSwing;
   std::uint8_t stage = 0;
+  // Named padding, zeroed, so a state's bytes are all defined: two runs of the same walk compare equal
+  // byte for byte (Character.SameInputsSameBits), whatever copies and assignments left in the gaps.
+  std::uint8_t padding_[6]{};
 };
 
 // The progress metric a move's controller reads at `value` (the FLL file's one input): delta for the swing
@@ -77,6 +80,7 @@ struct LegState {
   Vec2 pivot;                   // stance / pre-swing: the point bearing weight, fixed in the world
   LegPhase phase = LegPhase::kSwing;
   Pivot pivot_kind = Pivot::kHeel;
+  std::uint8_t padding_[6]{};  // named and zeroed, as Move's
 };
 
 enum StanceDof : std::uint8_t { kSolePitch = 0, kStanceAnkle = 1, kStanceKnee = 2 };

@@ -4,6 +4,8 @@
 // pelvis arrives where the landing needs it) and the goal the swing leg reaches for (so the foot lands on
 // its footstep). The pelvis sits between the feet (style contact_split) as high as both legs reach with
 // their knees at the style's contact flexion; the trailing heel rises only as much as the reach needs.
+#include <cstdint>
+
 #include "fuzzygait/body/joint_limits.hpp"
 #include "fuzzygait/body/kinematics.hpp"
 #include "fuzzygait/gait/footstep_planner.hpp"
@@ -17,6 +19,7 @@ struct ContactPose {
   double lead_sole_pitch = 0.0;  // world pitch of each sole, radians (toes up +)
   double trail_sole_pitch = 0.0;
   bool reachable = true;         // false: the step is longer than the legs allow; the pose is the closest
+  std::uint8_t padding_[7]{};    // named and zeroed: a CharacterState's bytes are all defined (character.hpp)
 };
 
 struct ContactPoseRequest {

@@ -20,6 +20,7 @@ enum class LandingPoint : std::uint8_t { kHeel, kBall };
 struct Footstep {
   Vec2 point;                 // where the landing point touches the surface
   LandingPoint landing = LandingPoint::kHeel;  // heel strike, or forefoot first (stairs)
+  std::uint8_t padding_[7]{};  // named and zeroed: a CharacterState's bytes are all defined (character.hpp)
   double heel_x = 0.0;        // the heel's x once the foot is flat
   double surface_angle_rad = 0.0;  // of the ground the foot rests on
   std::size_t feature = 0;    // index into Terrain::features()
