@@ -46,20 +46,6 @@ fs::path fuzzylite_fcl_of(const fs::path& fll) {
   return path;
 }
 
-fuzzy::Dataset ours(const fuzzy::Engine& engine, const fuzzy::Dataset& inputs) {
-  auto controller = fuzzy::Controller::build(engine);
-  EXPECT_TRUE(controller.ok()) << to_string(controller.errors());
-  if (!controller) return {};
-  auto out = fuzzy::evaluate_dataset(engine, *controller, inputs, "inputs");
-  EXPECT_TRUE(out.ok()) << to_string(out.errors());
-  return out.ok() ? *out : fuzzy::Dataset{};
-}
-
-fuzzy::Engine read_fcl_or_fail(const fs::path& path) {
-  auto engine = fuzzy::read_controller_file(path);
-  EXPECT_TRUE(engine.ok()) << to_string(engine.errors());
-  return engine.ok() ? *engine : fuzzy::Engine{};
-}
 
 // FCL's COGS and COGSS infer what the terms are (Automatic): the same reading as an explicit TakagiSugeno or
 // Tsukamoto wherever write_fcl writes one, so the engine FCL carries says Automatic.
@@ -106,7 +92,7 @@ TEST_P(FuzzyliteFcl, ReadsAsFuzzyliteImportsIt) {
   const std::string name = example_name(fll);
   const auto original = read_engine_or_fail(fll);
   const auto fcl = fuzzylite_fcl_of(fll);
-  const auto engine = read_fcl_or_fail(fcl);
+  const auto engine = read_engine_or_fail(fcl);
   const auto inputs = inputs_for(fll, original);
   expect_same_dataset(fuzzylite_fcl_outputs(fcl, inputs, name), ours(engine, inputs), 1e-6,
                       name + " (fuzzylite's FCL)");
@@ -149,7 +135,7 @@ class ShippedFcl : public ::testing::TestWithParam<fs::path> {};
 TEST_P(ShippedFcl, ReadsAsFuzzyliteImportsIt) {
   if (!fuzzylite_available()) GTEST_FAIL() << "the fuzzylite binary (Debian package fuzzylite) is the oracle";
   const fs::path fcl = GetParam();
-  const auto engine = read_fcl_or_fail(fcl);
+  const auto engine = read_engine_or_fail(fcl);
   const auto inputs = inputs_for(fcl, engine);
   expect_same_dataset(fuzzylite_fcl_outputs(fcl, inputs, example_name(fcl) + "_shipped"),
                       ours(engine, inputs), 1e-6, fcl.string());
@@ -186,7 +172,7 @@ TEST_P(ShippedFllAsFcl, ReadsBackInFuzzyliteAndHere) {
   const auto inputs = fuzzy::grid_dataset(engine, 7);
   const auto from_fll = fuzzylite_outputs(fuzzy::write_fll(engine), inputs, tag + "_fll");
   expect_same_dataset(from_fll, fuzzylite_fcl_outputs(path, inputs, tag + "_fcl"), 1e-9, fll.string());
-  const auto back = read_fcl_or_fail(path);
+  const auto back = read_engine_or_fail(path);
   expect_same_dataset(ours(engine, inputs), ours(back, inputs), 0.0, fll.string() + " read back");
   EXPECT_EQ(fuzzy::write_fll(back), fuzzy::write_fll(as_fcl_carries_it(engine)))
       << "FCL did not carry the whole engine";
@@ -286,7 +272,7 @@ TEST(Fcl, WritesWhatFuzzylitesImporterReadsBeyondItsExporter) {
   const auto inputs = fuzzy::grid_dataset(*engine, 41);
   expect_same_dataset(fuzzylite_outputs(fuzzy::write_fll(*engine), inputs, "every_fll"),
                       fuzzylite_fcl_outputs(path, inputs, "every_fcl"), 1e-9, "fuzzylite on the written FCL");
-  const auto back = read_fcl_or_fail(path);
+  const auto back = read_engine_or_fail(path);
   auto described = back;
   described.description = engine->description;  // a comment in FCL: not read back
   EXPECT_EQ(fuzzy::write_fll(described), fuzzy::write_fll(as_fcl_carries_it(*engine)));

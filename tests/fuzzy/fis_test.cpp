@@ -28,20 +28,6 @@ fuzzy::Dataset fuzzylite_fis_outputs(const fs::path& fis, const fuzzy::Dataset& 
   return read_dataset_or_fail(out_path);
 }
 
-fuzzy::Dataset ours(const fuzzy::Engine& engine, const fuzzy::Dataset& inputs) {
-  auto controller = fuzzy::Controller::build(engine);
-  EXPECT_TRUE(controller.ok()) << to_string(controller.errors());
-  if (!controller) return {};
-  auto out = fuzzy::evaluate_dataset(engine, *controller, inputs, "inputs");
-  EXPECT_TRUE(out.ok()) << to_string(out.errors());
-  return out.ok() ? *out : fuzzy::Dataset{};
-}
-
-fuzzy::Engine read_fis_or_fail(const fs::path& path) {
-  auto engine = fuzzy::read_controller_file(path);
-  EXPECT_TRUE(engine.ok()) << to_string(engine.errors());
-  return engine.ok() ? *engine : fuzzy::Engine{};
-}
 
 bool is_original(const fs::path& p) { return p.string().find("/original/") != std::string::npos; }
 
@@ -72,7 +58,7 @@ TEST_P(ShippedFis, ReadsAsFuzzyliteImportsIt) {
     EXPECT_NE(to_string(refused.errors()).find("has terms 1 to 16"), std::string::npos);
     return;
   }
-  const auto engine = read_fis_or_fail(fis);
+  const auto engine = read_engine_or_fail(fis);
   fs::path dataset = fis;
   dataset.replace_extension(".fld");
   const auto inputs = fs::exists(dataset) ? read_dataset_or_fail(dataset) : fuzzy::grid_dataset(engine, 9);
@@ -109,7 +95,7 @@ TEST_P(ShippedFllAsFis, ReadsBackInFuzzyliteAndHere) {
   const auto inputs = fuzzy::grid_dataset(engine, 7);
   const auto from_fll = fuzzylite_outputs(fuzzy::write_fll(engine), inputs, example_name(fll) + "_fll");
   expect_same_dataset(from_fll, fuzzylite_fis_outputs(path, inputs, example_name(fll) + "_fis"), 1e-9, fll.string());
-  const auto back = read_fis_or_fail(path);
+  const auto back = read_engine_or_fail(path);
   expect_same_dataset(ours(engine, inputs), ours(back, inputs), 0.0, fll.string() + " read back");
   EXPECT_EQ(*fuzzy::write_fis(back), *fis) << "written FIS is not a fixed point";
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "fuzzygait/fuzzy/batch.hpp"
+#include "fuzzygait/fuzzy/controller_file.hpp"
 #include "fuzzygait/fuzzy/fld.hpp"
 #include "fuzzygait/fuzzy/fll.hpp"
 #include "fuzzygait/io/atomic_file.hpp"
@@ -51,10 +52,21 @@ inline std::string example_name(const std::filesystem::path& path) {
   return name;
 }
 
+// A controller file in any format fuzzygait reads (FLL, FIS, FCL: controller_file.hpp).
 inline fuzzy::Engine read_engine_or_fail(const std::filesystem::path& path) {
-  auto engine = fuzzy::read_fll_file(path);
+  auto engine = fuzzy::read_controller_file(path);
   EXPECT_TRUE(engine.ok()) << to_string(engine.errors());
   return engine.ok() ? engine.value() : fuzzy::Engine{};
+}
+
+// fuzzygait's outputs for an engine on the input columns of `inputs`.
+inline fuzzy::Dataset ours(const fuzzy::Engine& engine, const fuzzy::Dataset& inputs) {
+  auto controller = fuzzy::Controller::build(engine);
+  EXPECT_TRUE(controller.ok()) << to_string(controller.errors());
+  if (!controller) return {};
+  auto out = fuzzy::evaluate_dataset(engine, *controller, inputs, "inputs");
+  EXPECT_TRUE(out.ok()) << to_string(out.errors());
+  return out.ok() ? *out : fuzzy::Dataset{};
 }
 
 inline fuzzy::Dataset read_dataset_or_fail(const std::filesystem::path& path) {
