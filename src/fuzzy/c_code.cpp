@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "c_code_runtime.hpp"
+#include "c_formula.hpp"
 #include "compiled.hpp"
 #include "fuzzygait/fuzzy/controller.hpp"
 
@@ -17,16 +18,8 @@ using detail::ControllerData;
 using detail::FastPlan;
 using detail::SugenoPlan;
 
-// A double as a C literal that reads back as the same double.
-std::string number(double v) {
-  if (std::isnan(v)) return "NAN";
-  if (std::isinf(v)) return v > 0 ? "INFINITY" : "(-INFINITY)";
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  std::string text = buffer;
-  if (text.find_first_of(".eE") == std::string::npos) text += ".0";
-  return v < 0 ? "(" + text + ")" : text;
-}
+using detail::c_formula;
+std::string number(double v) { return detail::c_number(v); }
 
 bool is_identifier(const std::string& name) {
   if (name.empty() || !(std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_')) return false;
@@ -206,7 +199,11 @@ class Writer {
     const std::size_t degrees = d_.sugeno ? d_.sugeno_plan.degree_count : plan_.rules.size();
     s += "  double g[" + std::to_string(degrees > 0 ? degrees : 1) + "];\n";
     s += "  double x;\n";
+    const bool formulas = d_.sugeno && d_.sugeno_plan.has_functions;
+    if (formulas)  // formula slots: x (the conclusion's degree), the inputs, the outputs so far
+      s += "  double sl[" + std::to_string(d_.sugeno_plan.slot_count) + "];\n";
     inputs(s);
+    if (formulas) formula_slots(s);
     rules(s);
     if (d_.sugeno) {
       hedged_degrees(s);
@@ -278,6 +275,17 @@ class Writer {
     }
   }
 
+  // The inputs as read (v), then the outputs: their previous values until each is computed, as the engine's
+  // Function terms see them.
+  void formula_slots(std::string& s) const {
+    const std::size_t n = plan_.inputs.size();
+    s += "  sl[0] = 0.0;\n";
+    for (std::size_t i = 0; i < n; ++i)
+      s += "  sl[" + std::to_string(1 + i) + "] = v[" + std::to_string(i) + "];\n";
+    for (std::size_t o = 0; o < engine_.outputs.size(); ++o)
+      s += "  sl[" + std::to_string(1 + n + o) + "] = outputs[" + std::to_string(o) + "];\n";
+  }
+
   // Each rule's gated degree: w * (mu op mu op ...), 0 below fuzzylite's activation threshold.
   void rules(std::string& s) const {
     for (std::size_t r = 0; r < plan_.rules.size(); ++r) {
@@ -322,7 +330,10 @@ class Writer {
                         : number(default_value)) +
          ";\n    }\n";
     if (lock_range) s += "    r = fg_bound(r, " + number(minimum) + ", " + number(maximum) + ");\n";
-    s += "    " + out + " = " + (options_.single_precision ? "(float)r" : "r") + ";\n  }\n";
+    s += "    " + out + " = " + (options_.single_precision ? "(float)r" : "r") + ";\n";
+    if (d_.sugeno && d_.sugeno_plan.has_functions)
+      s += "    sl[" + std::to_string(1 + plan_.inputs.size() + o) + "] = r;\n";
+    s += "  }\n";
   }
 
   void additive_outputs(std::string& s) const {
@@ -390,10 +401,15 @@ class Writer {
       for (std::uint32_t c = output.first_conclusion; c < end; ++c) {
         const std::string gr = "g[" + std::to_string(plan.conclusion_rules[c]) + "]";
         const std::string w = "g[" + std::to_string(plan.conclusion_degrees[c]) + "]";
-        const std::string z = plan.conclusion_kinds[c] == SugenoPlan::Consequent::Linear
-                                  ? "linear" + std::to_string(plan.conclusion_index[c])
-                                  : number(plan.conclusion_values[c]);
-        s += "    if (" + gr + " > 0.0) {\n      sum += " + w + " * " + z + ";\n      weights += " + w +
+        const SugenoPlan::Consequent kind = plan.conclusion_kinds[c];
+        std::string z = kind == SugenoPlan::Consequent::Linear ? "linear" + std::to_string(plan.conclusion_index[c])
+                                                                : number(plan.conclusion_values[c]);
+        std::string at;  // a Function term is evaluated at x = the conclusion's degree
+        if (kind == SugenoPlan::Consequent::Function) {
+          at = "      sl[0] = " + w + ";\n";
+          z = c_formula(d_.programs[plan.conclusion_index[c]]);
+        }
+        s += "    if (" + gr + " > 0.0) {\n" + at + "      sum += " + w + " * " + z + ";\n      weights += " + w +
              ";\n      ++fired;\n    }\n";
       }
       finish(s, o, "fired > 0", "sum", "weights", output.weighted_sum, output.minimum, output.maximum,
@@ -419,14 +435,11 @@ std::string refusal(const Engine& engine, const ControllerData& d) {
              "), sampled: only additive Mamdani outputs (unbounded sum of products, Centroid) and weighted "
              "Takagi-Sugeno outputs compile to C";
     for (const Term& term : output.terms) {
-      if (term.type == TermType::Function)
-        return "output " + output.name + " has the Function term " + term.name +
-               ": formulas do not compile to C";
       if (output.defuzzifier.is_weighted() && term.type != TermType::Constant &&
-          term.type != TermType::Linear)
+          term.type != TermType::Linear && term.type != TermType::Function)
         return "output " + output.name + " has the " + std::string(to_string(term.type)) + " term " +
                term.name + " under " + std::string(to_string(output.defuzzifier.type)) +
-               " (Tsukamoto): only Constant and Linear Takagi-Sugeno terms compile to C";
+               " (Tsukamoto): only Constant, Linear and Function Takagi-Sugeno terms compile to C";
     }
   }
   for (const RuleBlock& block : engine.rule_blocks)
@@ -462,7 +475,6 @@ Result<CCode> write_c(const Engine& engine, const CCodeOptions& options, const s
   }
   const ControllerData& d = detail::controller_data(*controller);
   if (d.sugeno) {
-    if (d.sugeno_plan.has_functions) return fail("cannot compile to C: " + refusal(engine, d));
     for (const SugenoPlan::Linear& linear : d.sugeno_plan.linears)
       if (linear.coefficient_count > d.inputs.size() + 1)
         return fail(

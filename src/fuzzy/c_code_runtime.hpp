@@ -23,6 +23,10 @@ static inline int fg_gt(double x, double b) { return x - b >= 1e-6; }
 static inline int fg_le(double x, double b) { return x - b < 1e-6; }
 static inline int fg_ge(double x, double b) { return b - x < 1e-6; }
 static inline int fg_eq(double x, double b) { return fabs(x - b) < 1e-6; }
+/* Function terms' logical operators, as fuzzylite's formulas: 1 or 0. */
+static inline double fgx_not(double a) { return fg_is_eq(a, 0.0) ? 1.0 : 0.0; }
+static inline double fgx_and(double a, double b) { return (fg_is_eq(a, 1.0) && fg_is_eq(b, 1.0)) ? 1.0 : 0.0; }
+static inline double fgx_or(double a, double b) { return (fg_is_eq(a, 1.0) || fg_is_eq(b, 1.0)) ? 1.0 : 0.0; }
 static inline double fg_gate(double degree) { return degree >= 1e-6 ? degree : 0.0; }
 
 /* Finite outer vertices, edge widths as reciprocals. */

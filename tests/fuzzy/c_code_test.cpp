@@ -39,8 +39,6 @@ const std::map<std::string, std::string> kRefused = {
     {"original/mamdani/octave/investment_portfolio", "(aggregation EinsteinSum)"},
     {"original/mamdani/octave/mamdani_tip_calculator", "(aggregation AlgebraicSum)"},
     {"hybrid/ObstacleAvoidance", "is defuzzified by Centroid"},
-    {"original/takagi-sugeno/approximation", "has the Function term fx"},
-    {"takagi-sugeno/approximation", "has the Function term fx"},
     {"original/tsukamoto/tsukamoto", "(Tsukamoto)"},
     {"tsukamoto/tsukamoto", "(Tsukamoto)"},
 };
@@ -218,7 +216,7 @@ TEST(CCode, ShippedExamplesCompileToCThatAgreesOrAreRefusedWithTheirReason) {
   std::set<std::string> listed;
   for (const auto& [name, reason] : kRefused) listed.insert(name);
   EXPECT_EQ(refused, listed);
-  EXPECT_EQ(compiled.size(), 11u);
+  EXPECT_EQ(compiled.size(), 13u);
   EXPECT_GT(nan_outputs, 0) << "NaN inputs give NaN outputs somewhere (defaults of NaN)";
   EXPECT_EQ(compiled.size() + refused.size(), files.size());
 }
@@ -416,8 +414,57 @@ RuleBlock: algebraic
   rule: if p is md or q is pos then t is b
 )";
 
+// Function consequents with every operator and function of fuzzylite's formulas, x (the conclusion's degree),
+// the inputs, and an output computed earlier in the same evaluation (w reads u).
+const char* const kFormulas = R"(Engine: formulas
+InputVariable: p
+  enabled: true
+  range: 0.000 1.000
+  lock-range: true
+  term: lo Triangle 0.0 0.0 0.6
+  term: md Triangle 0.2 0.5 0.8
+  term: hi Trapezoid 0.4 0.9 1.0 1.0
+InputVariable: q
+  enabled: true
+  range: -2.000 2.000
+  lock-range: false
+  term: neg Ramp 0.0 -2.0
+  term: pos Ramp 0.0 2.0
+OutputVariable: u
+  enabled: true
+  range: -100.000 100.000
+  lock-range: false
+  aggregation: none
+  defuzzifier: WeightedAverage TakagiSugeno
+  default: nan
+  lock-previous: true
+  term: f1 Function sin(p) * cos(q) + p ^ 2 ^ 0.5 - q / (1 + p) % 0.7 - ~q
+  term: f2 Function max(x, p) - min(q, 0.3) + atan2(q, p + 0.1) + exp(~p) * log1p(p) + sqrt(p) + abs(q) + fabs(q) + floor(q * 3) + ceil(p * 2) + round(q)
+  term: f3 Function gt(p, 0.5) + ge(q, 0) + lt(p, q) + le(p, 0.2) + eq(round(q), 1) + neq(p, q) + (gt(p, 0.3) and lt(q, 1)) + (gt(p, 0.9) or !lt(q, 0)) + ~q + tanh(q) + sinh(p) + cosh(p) + asinh(q) + atan(q) + asin(p) + acos(p) + tan(p) + log10(p + 1) + pow(p, 1.5) + fmod(q, 0.3) + acosh(p + 1) + atanh(p * 0.9) + log(p + 1)
+OutputVariable: w
+  enabled: true
+  range: -100.000 100.000
+  lock-range: true
+  aggregation: none
+  defuzzifier: WeightedSum TakagiSugeno
+  default: 0.0
+  lock-previous: false
+  term: g1 Function u * 0.5 + x
+  term: g2 Constant 1.0
+RuleBlock: formulas
+  enabled: true
+  conjunction: AlgebraicProduct
+  disjunction: Maximum
+  implication: none
+  activation: General
+  rule: if p is lo then u is f1 and w is g1
+  rule: if p is md and q is pos then u is f2 and w is g2
+  rule: if p is hi or q is neg then u is f3 and w is g1
+)";
+
 TEST(CCode, EnginesWithEveryFeatureOfTheSliceCompileToCThatAgrees) {
-  for (const auto& [name, text] : {std::pair{"additive", kAdditive}, std::pair{"sugeno", kSugeno}}) {
+  for (const auto& [name, text] :
+       {std::pair{"additive", kAdditive}, std::pair{"sugeno", kSugeno}, std::pair{"formulas", kFormulas}}) {
     SCOPED_TRACE(name);
     const auto path = scratch_dir() / (std::string(name) + ".fll");
     ASSERT_EQ(io::write_file_atomically(path, text), "");
@@ -426,7 +473,7 @@ TEST(CCode, EnginesWithEveryFeatureOfTheSliceCompileToCThatAgrees) {
     auto controller = fuzzy::Controller::build(*engine);
     ASSERT_TRUE(controller.ok()) << to_string(controller.errors());
     EXPECT_TRUE(controller->uses_fast_path());
-    EXPECT_EQ(controller->uses_sugeno_path(), std::string(name) == "sugeno");
+    EXPECT_EQ(controller->uses_sugeno_path(), std::string(name) != "additive");
     const Outcome outcome = check_file(path, std::string("synthetic_") + name);
     EXPECT_TRUE(outcome.compiled) << outcome.refusal;
   }

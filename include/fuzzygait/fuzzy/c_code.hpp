@@ -2,7 +2,8 @@
 // A controller as standalone C99: one function `void P_evaluate(const double* inputs, double* outputs)` that
 // computes what Controller::evaluate computes (default build options), with no allocation, no dependency
 // beyond <math.h> and no mutable global. Written for the engines evaluated in closed form on the flat paths:
-// Takagi-Sugeno outputs of Constant and Linear terms (weighted average or sum) and additive Mamdani outputs
+// Takagi-Sugeno outputs of Constant, Linear and Function terms (weighted average or sum; a formula becomes
+// one C expression, each operator as the engine applies it) and additive Mamdani outputs
 // (sum of w * moment over sum of w * area), with rules that chain one operator over `input is [hedges] term`
 // or `any` under General activation (Takagi-Sugeno rules may hedge their conclusions). Anything else is
 // refused with a diagnostic naming what is not supported.
