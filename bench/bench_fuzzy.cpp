@@ -17,6 +17,9 @@
 //   handwritten/<stem>      C++ written by hand for that one file (bench_fuzzy_handwritten.hpp): the cost of
 //                           the file's own arithmetic with no engine, registered for three Takagi-Sugeno
 //                           files once it agrees with fuzzygait_exact on every row
+//   compiled_c/<stem>       the C99 `fuzzygait fuzzy compile` writes for the file, generated and built by the
+//                           build (bench_fuzzy_compiled.hpp): for the files handwritten/<stem> covers and the
+//                           walk's controllers, once it agrees with Controller::evaluate on every row
 #include <benchmark/benchmark.h>
 #include <fl/Headers.h>
 
@@ -28,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_fuzzy_compiled.hpp"
 #include "bench_fuzzy_handwritten.hpp"
 #include "fuzzygait/fuzzy/controller.hpp"
 #include "fuzzygait/fuzzy/fll.hpp"
@@ -165,7 +169,9 @@ void run_fuzzygait_batch(benchmark::State& state, const Subject* subject) {
   state.counters["per_row"] = benchmark::Counter(rows, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
-void run_handwritten(benchmark::State& state, const Subject* subject, fuzzygait::bench::handwritten::Function f) {
+// One evaluation of a function of no engine: f(inputs, outputs) for a row (handwritten/, compiled_c/).
+template <class F>
+void run_function(benchmark::State& state, const Subject* subject, F f) {
   std::vector<double> outputs(subject->engine.outputs.size(), kNaN);
   std::size_t next = 0;
   double sink = 0.0;
@@ -176,19 +182,20 @@ void run_handwritten(benchmark::State& state, const Subject* subject, fuzzygait:
   benchmark::DoNotOptimize(sink);
 }
 
-// The hand-written function gives the exact controller's outputs on every row, in the benchmark's order
-// (each with the previous row's outputs, as both see them while timed), to 1e-9 relative.
-bool agrees(const Subject& subject, const Controller& exact, fuzzygait::bench::handwritten::Function f) {
-  auto ws = exact.make_workspace();
-  std::vector<double> expected(exact.output_count(), kNaN), got(exact.output_count(), kNaN);
+// f gives the controller's outputs on every row, in the benchmark's order (each with the previous row's
+// outputs, as both see them while timed), to 1e-9 relative.
+template <class F>
+bool agrees(const std::string& name, const Subject& subject, const Controller& controller, F f) {
+  auto ws = controller.make_workspace();
+  std::vector<double> expected(controller.output_count(), kNaN), got(controller.output_count(), kNaN);
   for (const auto& row : subject.inputs) {
-    exact.evaluate(row, expected, ws);
+    controller.evaluate(row, expected, ws);
     f(row, got);
     for (std::size_t o = 0; o < got.size(); ++o) {
       const bool both_nan = std::isnan(expected[o]) && std::isnan(got[o]);
       if (!both_nan && !(std::abs(expected[o] - got[o]) <= 1e-9 * std::max(1.0, std::abs(expected[o])))) {
-        std::fprintf(stderr, "handwritten/%s: output %zu is %.17g, fuzzygait_exact gives %.17g\n", subject.stem.c_str(), o,
-                     got[o], expected[o]);
+        std::fprintf(stderr, "%s: output %zu is %.17g, the controller gives %.17g\n", name.c_str(), o, got[o],
+                     expected[o]);
         return false;
       }
     }
@@ -212,9 +219,29 @@ void register_subject(std::unique_ptr<Subject> subject, const std::string& suffi
   if (exact && exact->uses_batch_path())
     benchmark::RegisterBenchmark(("fuzzygait_batch/" + name).c_str(), run_fuzzygait_batch, s);
   const auto handwritten = fuzzygait::bench::handwritten::for_stem(s->stem.c_str());
-  if (handwritten && suffix.empty() && exact && exact->exact() && agrees(*s, *exact, handwritten))
-    benchmark::RegisterBenchmark(("handwritten/" + name).c_str(), run_handwritten, s, handwritten);
+  if (handwritten && suffix.empty() && exact && exact->exact() && agrees("handwritten/" + name, *s, *exact, handwritten))
+    benchmark::RegisterBenchmark(("handwritten/" + name).c_str(), run_function<decltype(handwritten)>, s, handwritten);
   subjects().push_back(std::move(subject));
+}
+
+// compiled_c/<stem> on the rows of the subject of that stem, checked against Controller::evaluate (default
+// options, as `fuzzy compile` compiles) on the file it was compiled from.
+void register_compiled(const fuzzygait::bench::compiled::CompiledC& c) {
+  const std::string name = std::string("compiled_c/") + c.stem;
+  const Subject* subject = nullptr;
+  for (const auto& s : subjects())
+    if (s->stem == c.stem && !subject) subject = s.get();
+  auto engine = read_fll(read_file(c.path), c.path);
+  auto controller = engine ? Controller::build(*engine) : Result<Controller>(engine.errors());
+  if (!subject || !controller) {
+    std::fprintf(stderr, "%s: no subject or no controller for %s\n", name.c_str(), c.path);
+    return;
+  }
+  const auto f = [evaluate = c.evaluate](std::span<const double> in, std::span<double> out) {
+    evaluate(in.data(), out.data());
+  };
+  if (agrees(name, *subject, *controller, f))
+    benchmark::RegisterBenchmark(name.c_str(), run_function<decltype(f)>, subject, f);
 }
 
 }  // namespace
@@ -244,6 +271,7 @@ int main(int argc, char** argv) {
     const std::string text = read_file(std::string(FUZZYGAIT_CONTROLLERS) + "/" + stem + ".fll");
     if (!text.empty()) register_subject(make_subject(stem, text, kResolution));
   }
+  for (const auto& compiled : fuzzygait::bench::compiled::all()) register_compiled(compiled);
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

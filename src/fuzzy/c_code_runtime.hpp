@@ -157,4 +157,133 @@ static inline double fg_normalized_sum(double a, double b) { return (a + b) / fg
 static inline double fg_unbounded_sum(double a, double b) { return a + b; }
 )C";
 
+// For engines on the general path: Discrete terms (membership.hpp), Tsukamoto's inverses (tsukamoto.cpp,
+// fuzzylite 6's arithmetic) and the integral defuzzifiers over samples (sampled_defuzzify.cpp), with the same
+// operations in the same order, the centroid's four partial sums included.
+inline constexpr const char* kCGeneralRuntime = R"C(
+static inline double fg_scale(double x, double from_min, double from_max, double to_min, double to_max) {
+  return (to_max - to_min) / (from_max - from_min) * (x - from_min) + to_min;
+}
+/* xy: n (x, y) pairs sorted by x. */
+static inline double fg_discrete(double x, const double* xy, int n) {
+  int lower = 0, count = n, upper;
+  if (n == 0) return NAN;
+  if (fg_is_le(x, xy[0])) return xy[1];
+  if (fg_is_ge(x, xy[2 * (n - 1)])) return xy[2 * n - 1];
+  while (count > 0) {
+    const int step = count / 2;
+    if (xy[2 * (lower + step)] < x) {
+      lower += step + 1;
+      count -= step + 1;
+    } else {
+      count = step;
+    }
+  }
+  if (fg_is_eq(x, xy[2 * lower])) return xy[2 * lower + 1];
+  upper = lower;
+  while (upper < n && !(xy[2 * upper] > x)) ++upper;
+  if (upper >= n || lower == 0) return NAN;
+  --lower;
+  return fg_scale(x, xy[2 * lower], xy[2 * upper], xy[2 * lower + 1], xy[2 * upper + 1]);
+}
+static inline double fg_tsukamoto_ramp(double w, double start, double end) { return fg_scale(w, 0.0, 1.0, start, end); }
+static inline double fg_tsukamoto_sigmoid(double w, double inflection, double slope, double minimum, double maximum) {
+  if (fg_is_eq(w, 1.0)) return fg_is_ge(slope, 0.0) ? maximum : minimum;
+  if (fg_is_eq(w, 0.0)) return fg_is_ge(slope, 0.0) ? minimum : maximum;
+  return inflection + log(1.0 / w - 1.0) / -slope;
+}
+static inline double fg_tsukamoto_s_shape(double w, double start, double end) {
+  const double d = end - start;
+  const double a = start + sqrt(0.5 * w * d * d);
+  const double b = end + sqrt(-0.5 * (w - 1.0) * d * d);
+  return fabs(w - fg_s_shape(a, start, end)) < fabs(w - fg_s_shape(b, start, end)) ? a : b;
+}
+static inline double fg_tsukamoto_z_shape(double w, double start, double end) {
+  const double d = end - start;
+  const double a = start + sqrt(-0.5 * (w - 1.0) * d * d);
+  const double b = end + sqrt(0.5 * w * d * d);
+  return fabs(w - fg_z_shape(a, start, end)) < fabs(w - fg_z_shape(b, start, end)) ? a : b;
+}
+static inline double fg_tsukamoto_concave(double w, double inflection, double end) {
+  return (inflection - end) / fg_concave(w, inflection, end) + 2.0 * end - inflection;
+}
+static inline double fg_centroid(const double* y, const double* x, int begin, int end) {
+  double a0 = 0.0, a1 = 0.0, a2 = 0.0, a3 = 0.0, m0 = 0.0, m1 = 0.0, m2 = 0.0, m3 = 0.0;
+  int i = begin;
+  for (; i + 4 <= end; i += 4) {
+    m0 += y[i] * x[i];
+    a0 += y[i];
+    m1 += y[i + 1] * x[i + 1];
+    a1 += y[i + 1];
+    m2 += y[i + 2] * x[i + 2];
+    a2 += y[i + 2];
+    m3 += y[i + 3] * x[i + 3];
+    a3 += y[i + 3];
+  }
+  for (; i < end; ++i) {
+    m0 += y[i] * x[i];
+    a0 += y[i];
+  }
+  return ((m0 + m1) + (m2 + m3)) / ((a0 + a1) + (a2 + a3));
+}
+static inline double fg_bisector(const double* y, int n, double minimum, double maximum) {
+  const double dx = (maximum - minimum) / n;
+  int left = 0, right = 0, counter;
+  double left_area = 0.0, right_area = 0.0, x_left = minimum, x_right = maximum;
+  for (counter = 0; counter < n; ++counter) {
+    if (fg_is_le(left_area, right_area)) {
+      x_left = minimum + (left + 0.5) * dx;
+      left_area += y[left];
+      ++left;
+    } else {
+      x_right = maximum - (right + 0.5) * dx;
+      right_area += y[n - 1 - right];
+      ++right;
+    }
+  }
+  return (left_area * x_right + right_area * x_left) / (left_area + right_area);
+}
+static inline double fg_mean_of_maximum(const double* y, int n, double minimum, double maximum) {
+  const double dx = (maximum - minimum) / n;
+  double y_max = -1.0, x_smallest = minimum, x_largest = maximum;
+  int same_plateau = 0, i;
+  for (i = 0; i < n; ++i) {
+    const double x = minimum + (i + 0.5) * dx;
+    if (fg_is_gt(y[i], y_max)) {
+      y_max = y[i];
+      x_smallest = x;
+      x_largest = x;
+      same_plateau = 1;
+    } else if (fg_is_eq(y[i], y_max) && same_plateau) {
+      x_largest = x;
+    } else if (fg_is_lt(y[i], y_max)) {
+      same_plateau = 0;
+    }
+  }
+  return (x_largest + x_smallest) / 2.0;
+}
+static inline double fg_smallest_of_maximum(const double* y, int n, double minimum, double maximum) {
+  const double dx = (maximum - minimum) / n;
+  double y_max = -1.0, x_smallest = minimum;
+  int i;
+  for (i = 0; i < n; ++i)
+    if (fg_is_gt(y[i], y_max)) {
+      y_max = y[i];
+      x_smallest = minimum + (i + 0.5) * dx;
+    }
+  return x_smallest;
+}
+static inline double fg_largest_of_maximum(const double* y, int n, double minimum, double maximum) {
+  const double dx = (maximum - minimum) / n;
+  double y_max = -1.0, x_largest = maximum;
+  int i;
+  for (i = 0; i < n; ++i)
+    if (fg_is_ge(y[i], y_max)) {
+      y_max = y[i];
+      x_largest = minimum + (i + 0.5) * dx;
+    }
+  return x_largest;
+}
+)C";
+
 }  // namespace fuzzygait::fuzzy::detail

@@ -21,27 +21,6 @@ namespace {
 constexpr int kRows = 10000;
 const char* const kCompiler = "cc -std=c99 -Wall -Wextra -Werror -pedantic -O2";
 
-// The engines fuzzylite ships that are not in closed form on the flat paths, and why.
-const std::map<std::string, std::string> kRefused = {
-    {"hybrid/tipper", "is defuzzified by Centroid"},
-    {"mamdani/AllTerms", "is defuzzified by Centroid"},
-    {"mamdani/Laundry", "is defuzzified by MeanOfMaximum"},
-    {"mamdani/ObstacleAvoidance", "is defuzzified by"},
-    {"mamdani/SimpleDimmer", "is defuzzified by Centroid"},
-    {"mamdani/SimpleDimmerChained", "is defuzzified by"},
-    {"mamdani/SimpleDimmerInverse", "is defuzzified by"},
-    {"mamdani/octave/investment_portfolio", "is defuzzified by"},
-    {"mamdani/octave/mamdani_tip_calculator", "is defuzzified by"},
-    {"original/mamdani/AllTerms", "is defuzzified by Centroid"},
-    {"original/mamdani/Laundry", "is defuzzified by MeanOfMaximum"},
-    {"original/mamdani/SimpleDimmer", "is defuzzified by Centroid"},
-    {"original/mamdani/SimpleDimmerInverse", "is defuzzified by Centroid"},
-    {"original/mamdani/octave/investment_portfolio", "(aggregation EinsteinSum)"},
-    {"original/mamdani/octave/mamdani_tip_calculator", "(aggregation AlgebraicSum)"},
-    {"hybrid/ObstacleAvoidance", "is defuzzified by Centroid"},
-    {"original/tsukamoto/tsukamoto", "(Tsukamoto)"},
-    {"tsukamoto/tsukamoto", "(Tsukamoto)"},
-};
 
 std::string relative_name(const std::filesystem::path& path) {
   return std::filesystem::relative(path, fuzzylite_examples()).replace_extension().string();
@@ -188,37 +167,19 @@ Outcome check_file(const std::filesystem::path& path, const std::string& tag, bo
   return {true, {}, nan_outputs};
 }
 
-TEST(CCode, ShippedExamplesCompileToCThatAgreesOrAreRefusedWithTheirReason) {
+// Every engine fuzzylite ships compiles: the flat paths' closed forms, and the general path (sampled min/max
+// Mamdani with every integral defuzzifier, Tsukamoto, Discrete terms, rules that read outputs).
+TEST(CCode, EveryShippedExampleCompilesToCThatAgrees) {
   const auto files = example_files(".fll");
   ASSERT_EQ(files.size(), 31u) << "fuzzylite's examples at " << fuzzylite_examples();
-  std::set<std::string> refused, compiled;
   int nan_outputs = 0;
   for (const auto& file : files) {
-    const std::string name = relative_name(file);
-    SCOPED_TRACE(name);
+    SCOPED_TRACE(relative_name(file));
     const Outcome outcome = check_file(file, example_name(file));
-    if (outcome.compiled) {
-      compiled.insert(name);
-      nan_outputs += outcome.nan_outputs;
-      EXPECT_EQ(kRefused.count(name), 0u) << name << " compiles, but is listed as refused";
-      continue;
-    }
-    refused.insert(name);
-    EXPECT_NE(outcome.refusal.find(file.string() + ": cannot compile to C: "), std::string::npos)
-        << outcome.refusal;
-    const auto expected = kRefused.find(name);
-    if (expected == kRefused.end()) {
-      ADD_FAILURE() << name << " is refused: " << outcome.refusal;
-    } else {
-      EXPECT_NE(outcome.refusal.find(expected->second), std::string::npos) << outcome.refusal;
-    }
+    EXPECT_TRUE(outcome.compiled) << outcome.refusal;
+    nan_outputs += outcome.nan_outputs;
   }
-  std::set<std::string> listed;
-  for (const auto& [name, reason] : kRefused) listed.insert(name);
-  EXPECT_EQ(refused, listed);
-  EXPECT_EQ(compiled.size(), 13u);
   EXPECT_GT(nan_outputs, 0) << "NaN inputs give NaN outputs somewhere (defaults of NaN)";
-  EXPECT_EQ(compiled.size() + refused.size(), files.size());
 }
 
 TEST(CCode, DefaultWalkControllersCompileToCThatAgrees) {
@@ -462,9 +423,129 @@ RuleBlock: formulas
   rule: if p is hi or q is neg then u is f3 and w is g1
 )";
 
+// The general path: nested antecedents with hedges, consequent hedges, every implication, aggregation and
+// integral defuzzifier, Discrete terms, Tsukamoto, shapes under a weighted average, a rule that reads an
+// output in a later block, weights, a disabled output, lock-previous.
+const char* const kGeneral = R"(Engine: general
+InputVariable: p
+  range: 0.000 1.000
+  lock-range: true
+  term: lo Discrete 0.0 1.0 0.3 0.8 0.6 0.0
+  term: md Bell 0.5 0.2 2.0
+  term: hi SShape 0.4 1.0
+InputVariable: q
+  range: -2.000 2.000
+  term: neg ZShape -2.0 0.5
+  term: pos Sigmoid 0.0 3.0
+  term: mid PiShape -1.0 -0.2 0.2 1.0
+OutputVariable: m
+  range: 0.000 1.000
+  aggregation: AlgebraicSum
+  defuzzifier: Bisector 200
+  default: nan
+  lock-previous: true
+  term: a Triangle 0.0 0.2 0.5
+  term: b Discrete 0.3 0.0 0.6 1.0 0.9 0.0
+  term: c Gaussian 0.8 0.1
+OutputVariable: n
+  range: -1.000 1.000
+  aggregation: EinsteinSum
+  defuzzifier: MeanOfMaximum 150
+  default: 0.0
+  term: a Trapezoid -1.0 -0.8 -0.3 0.0
+  term: b Cosine 0.4 0.8
+OutputVariable: k
+  range: 0.000 1.000
+  aggregation: Maximum
+  defuzzifier: SmallestOfMaximum 90
+  default: nan
+  term: a Triangle 0.0 0.3 0.7
+  term: b Rectangle 0.5 0.9
+OutputVariable: j
+  range: 0.000 1.000
+  aggregation: BoundedSum
+  defuzzifier: LargestOfMaximum 80
+  default: nan
+  term: a Triangle 0.0 0.3 0.7
+  term: b SigmoidDifference 0.4 20.0 20.0 0.8
+OutputVariable: c
+  range: 0.000 1.000
+  aggregation: DrasticSum
+  defuzzifier: Centroid 120
+  default: nan
+  term: a Triangle 0.0 0.3 0.7
+  term: b GaussianProduct 0.6 0.1 0.7 0.1
+OutputVariable: t
+  range: 0.000 10.000
+  aggregation: none
+  defuzzifier: WeightedAverage Tsukamoto
+  default: nan
+  term: up Ramp 0.0 10.0
+  term: sig Sigmoid 5.0 1.5
+  term: s SShape 2.0 8.0
+  term: z ZShape 2.0 8.0
+  term: cc Concave 4.0 6.0
+  term: k Constant 3.0
+OutputVariable: w
+  range: 0.000 1.000
+  aggregation: none
+  defuzzifier: WeightedAverage TakagiSugeno
+  default: 0.5
+  term: tri Triangle 0.0 0.5 1.0
+  term: lin Linear 0.3 -0.2 0.1
+OutputVariable: off
+  enabled: false
+  range: 0.000 1.000
+  aggregation: Maximum
+  defuzzifier: Centroid 100
+  default: nan
+  term: a Triangle 0.0 0.3 0.7
+RuleBlock: first
+  conjunction: EinsteinProduct
+  disjunction: HamacherSum
+  implication: AlgebraicProduct
+  activation: General
+  rule: if (p is lo or q is very neg) and q is not mid then m is a and n is somewhat b and t is up
+  rule: if p is md and (q is pos or q is seldom mid) then m is very b and k is a and t is sig with 0.7
+  rule: if p is extremely hi then m is c and j is b and c is b and t is s and off is a
+  rule: if q is any then n is a and w is tri with 0.4
+RuleBlock: second
+  conjunction: HamacherProduct
+  disjunction: NilpotentMaximum
+  implication: Minimum
+  activation: none
+  rule: if p is hi or q is neg then k is b and j is a and c is a and t is z and w is lin
+  rule: if m is b and q is pos then t is cc and n is b
+  rule: if m is not c or off is a then t is k and c is b
+RuleBlock: third
+  conjunction: NilpotentMinimum
+  disjunction: DrasticSum
+  implication: BoundedDifference
+  activation: General
+  rule: if p is md or q is mid then j is b and k is b
+RuleBlock: fourth
+  conjunction: DrasticProduct
+  disjunction: NormalizedSum
+  implication: EinsteinProduct
+  activation: General
+  rule: if p is lo and q is mid then m is b and n is a
+RuleBlock: fifth
+  conjunction: Minimum
+  disjunction: Maximum
+  implication: HamacherProduct
+  activation: General
+  rule: if p is hi then k is a
+RuleBlock: sixth
+  conjunction: Minimum
+  disjunction: Maximum
+  implication: NilpotentMinimum
+  activation: General
+  rule: if q is pos then c is a
+)";
+
 TEST(CCode, EnginesWithEveryFeatureOfTheSliceCompileToCThatAgrees) {
-  for (const auto& [name, text] :
-       {std::pair{"additive", kAdditive}, std::pair{"sugeno", kSugeno}, std::pair{"formulas", kFormulas}}) {
+  for (const auto& [name, text] : {std::pair{"additive", kAdditive}, std::pair{"sugeno", kSugeno},
+                                   std::pair{"formulas", kFormulas}, std::pair{"general", kGeneral}}) {
     SCOPED_TRACE(name);
     const auto path = scratch_dir() / (std::string(name) + ".fll");
     ASSERT_EQ(io::write_file_atomically(path, text), "");
@@ -472,8 +553,8 @@ TEST(CCode, EnginesWithEveryFeatureOfTheSliceCompileToCThatAgrees) {
     ASSERT_TRUE(engine.ok()) << to_string(engine.errors());
     auto controller = fuzzy::Controller::build(*engine);
     ASSERT_TRUE(controller.ok()) << to_string(controller.errors());
-    EXPECT_TRUE(controller->uses_fast_path());
-    EXPECT_EQ(controller->uses_sugeno_path(), std::string(name) != "additive");
+    EXPECT_EQ(controller->uses_fast_path(), std::string(name) != "general");
+    EXPECT_EQ(controller->uses_sugeno_path(), std::string(name) == "sugeno" || std::string(name) == "formulas");
     const Outcome outcome = check_file(path, std::string("synthetic_") + name);
     EXPECT_TRUE(outcome.compiled) << outcome.refusal;
   }
@@ -488,6 +569,75 @@ TEST(CCode, FloatInputsAndOutputsAreTheDoubleResultsRounded) {
     SCOPED_TRACE(file.string());
     const Outcome outcome = check_file(file, "float_" + file.stem().string(), true);
     EXPECT_TRUE(outcome.compiled) << outcome.refusal;
+  }
+}
+
+// A program that reads every row, runs P_evaluate_rows over all of them twice (each row's outputs its own, NaN
+// at first: the second pass reads the first's) and prints the second pass.
+std::string rows_driver(std::size_t inputs, std::size_t outputs) {
+  std::ostringstream c;
+  c << "#include <math.h>\n#include <stdio.h>\n#include <stdlib.h>\n#include \"b.h\"\n"
+    << "static double in[" << kRows * std::max<std::size_t>(inputs, 1) << "], out["
+    << kRows * std::max<std::size_t>(outputs, 1) << "];\n"
+    << "int main(void) {\n  char word[64];\n  size_t i, n = 0;\n"
+    << "  while (n < " << kRows * inputs << " && scanf(\"%63s\", word) == 1) in[n++] = strtod(word, NULL);\n"
+    << "  for (i = 0; i < " << kRows * outputs << "; ++i) out[i] = NAN;\n"
+    << "  b_evaluate_rows(in, out, n / " << inputs << ");\n  b_evaluate_rows(in, out, n / " << inputs << ");\n"
+    << "  for (i = 0; i < n / " << inputs << " * " << outputs << "; ++i) printf(\"%.17g\\n\", out[i]);\n"
+    << "  return 0;\n}\n";
+  return c.str();
+}
+
+// `fuzzy compile --batch`: P_evaluate_rows gives every row what P_evaluate gives it with its own outputs
+// (lock-previous reads each row's own previous value), on each path the compiler writes.
+TEST(CCode, BatchEvaluatesEveryRowWithItsOwnOutputs) {
+  const auto dir = scratch_dir() / "c_batch";
+  std::filesystem::create_directories(dir);
+  ASSERT_EQ(io::write_file_atomically(dir / "sugeno.fll", kSugeno), "");
+  for (const auto& file : {dir / "sugeno.fll", fuzzylite_examples() / "mamdani/SimpleDimmer.fll",
+                           std::filesystem::path(FUZZYGAIT_SOURCE_DIR) / "data/controllers/default/knee_lift.fll"}) {
+    SCOPED_TRACE(file.string());
+    const auto compiled = run_cli("fuzzy compile " + file.string() + " --batch --out " + (dir / "b.c").string() +
+                                  " --header " + (dir / "b.h").string());
+    ASSERT_EQ(compiled.exit_code, 0) << compiled.err;
+    auto engine = fuzzy::read_controller_file(file);
+    ASSERT_TRUE(engine.ok());
+    const std::size_t ni = engine->inputs.size(), no = engine->outputs.size();
+    ASSERT_EQ(io::write_file_atomically(dir / "main.c", rows_driver(ni, no)), "");
+    const auto built = run_command(std::string(kCompiler) + " -I" + dir.string() + " " + (dir / "b.c").string() + " " +
+                                   (dir / "main.c").string() + " -lm -o " + (dir / "run").string());
+    ASSERT_EQ(built.exit_code, 0) << built.err << built.out;
+    const auto rows = input_rows(*engine, 7u);
+    std::string in;
+    for (const auto& row : rows)
+      for (const double x : row) in += text_of(x) + "\n";
+    ASSERT_EQ(io::write_file_atomically(dir / "in.txt", in), "");
+    const auto ran = run_command((dir / "run").string() + " < " + (dir / "in.txt").string());
+    ASSERT_EQ(ran.exit_code, 0) << ran.err;
+
+    auto controller = fuzzy::Controller::build(*engine);
+    ASSERT_TRUE(controller.ok());
+    auto ws = controller->make_workspace();
+    std::vector<std::vector<double>> outputs(rows.size(), std::vector<double>(no, fuzzy::kNaN));
+    for (int pass = 0; pass < 2; ++pass)
+      for (std::size_t r = 0; r < rows.size(); ++r) controller->evaluate(rows[r], outputs[r], ws);
+    std::istringstream printed(ran.out);
+    int differing = 0, finite = 0;
+    for (const auto& row_outputs : outputs)
+      for (const double e : row_outputs) {
+        double c = fuzzy::kNaN;
+        std::string word;
+        ASSERT_TRUE(printed >> word) << "fewer outputs than rows";
+        c = std::strtod(word.c_str(), nullptr);
+        finite += std::isfinite(e);
+        differing += !((std::isnan(e) && std::isnan(c)) || std::abs(e - c) <= 1e-12 * std::max(1.0, std::abs(e)));
+      }
+    EXPECT_EQ(differing, 0);
+    EXPECT_GT(finite, kRows / 2);
+    const std::string header = read_text(dir / "b.h");
+    EXPECT_NE(header.find("void b_evaluate_rows(const double* inputs, double* outputs, size_t rows);"),
+              std::string::npos)
+        << header;
   }
 }
 
@@ -539,6 +689,78 @@ TEST(CCode, CommandWritesSourceAndHeaderThatBuildWithTheCounts) {
   EXPECT_EQ(ran.out, text_of(out[0]) + "\n");
 }
 
+// A min/max Mamdani engine whose rule block activates by `activation` (General compiles).
+std::string with_activation(const std::string& activation) {
+  return R"(Engine: refused
+InputVariable: a
+  range: 0 1
+  term: lo Triangle 0 0 1
+  term: hi Triangle 0 1 1
+OutputVariable: y
+  range: 0 1
+  aggregation: Maximum
+  defuzzifier: Centroid 100
+  default: nan
+  term: lo Triangle 0 0 1
+  term: hi Triangle 0 1 1
+RuleBlock: rules
+  conjunction: Minimum
+  disjunction: Maximum
+  implication: Minimum
+  activation: )" + activation + R"(
+  rule: if a is lo then y is lo
+  rule: if a is hi then y is hi
+)";
+}
+
+// What the general path does not write out is refused with its reason, nothing written.
+TEST(CCode, RefusesWhatItCannotWriteOutWithTheReason) {
+  const std::string sampled_function = R"(Engine: sampled
+InputVariable: a
+  range: 0 1
+  term: lo Triangle 0 0 1
+OutputVariable: y
+  range: 0 1
+  aggregation: Maximum
+  defuzzifier: Centroid 100
+  default: nan
+  term: f Function x * a
+RuleBlock: rules
+  conjunction: Minimum
+  implication: Minimum
+  activation: General
+  rule: if a is lo then y is f
+)";
+  const std::string input_function = R"(Engine: input
+InputVariable: a
+  range: 0 1
+  term: f Function 1 - x
+OutputVariable: y
+  range: 0 1
+  defuzzifier: WeightedAverage TakagiSugeno
+  default: nan
+  term: c Constant 1
+RuleBlock: rules
+  activation: General
+  rule: if a is f then y is c
+)";
+  const std::pair<std::string, std::string> cases[] = {
+      {with_activation("Proportional"), "rule block rules activates by Proportional"},
+      {with_activation("First 1 0.0"), "rule block rules activates by First"},
+      {sampled_function, "output y is sampled and has Function or Linear terms"},
+      {input_function, "input a has the Function term f: only shapes of the input alone compile to C"},
+  };
+  for (const auto& [text, reason] : cases) {
+    SCOPED_TRACE(reason);
+    auto engine = fuzzy::read_fll(text, "refused.fll");
+    ASSERT_TRUE(engine.ok()) << to_string(engine.errors());
+    auto code = fuzzy::write_c(*engine, fuzzy::CCodeOptions{}, "refused.fll");
+    ASSERT_FALSE(code.ok());
+    EXPECT_NE(to_string(code.errors()).find("refused.fll: cannot compile to C: " + reason), std::string::npos)
+        << to_string(code.errors());
+  }
+}
+
 TEST(CCode, CommandRefusesBadArgumentsAndEnginesOutsideTheSlice) {
   const auto dir = scratch_dir() / "c_cli_bad";
   std::filesystem::create_directories(dir);
@@ -554,12 +776,13 @@ TEST(CCode, CommandRefusesBadArgumentsAndEnginesOutsideTheSlice) {
   const auto no_out =
       run_cli("fuzzy compile " + (fuzzylite_examples() / "takagi-sugeno/approximation.fll").string());
   EXPECT_EQ(no_out.exit_code, 2);
-  const auto mamdani = fuzzylite_examples() / "mamdani/SimpleDimmer.fll";
-  const auto refused = run_cli("fuzzy compile " + mamdani.string() + " --out " + out);
+  const auto highest = dir / "highest.fll";
+  ASSERT_EQ(io::write_file_atomically(highest, with_activation("Highest 1")), "");
+  const auto refused = run_cli("fuzzy compile " + highest.string() + " --out " + out);
   EXPECT_EQ(refused.exit_code, 1);
-  EXPECT_NE(
-      refused.err.find(mamdani.string() + ": cannot compile to C: output Power is defuzzified by Centroid"),
-      std::string::npos)
+  EXPECT_NE(refused.err.find(highest.string() + ": cannot compile to C: rule block rules activates by Highest: only "
+                             "General activation compiles to C"),
+            std::string::npos)
       << refused.err;
   EXPECT_FALSE(std::filesystem::exists(out)) << "nothing written for a refused engine";
   const auto prefix =

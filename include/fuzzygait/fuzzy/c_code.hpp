@@ -1,12 +1,13 @@
 #pragma once
 // A controller as standalone C99: one function `void P_evaluate(const double* inputs, double* outputs)` that
 // computes what Controller::evaluate computes (default build options), with no allocation, no dependency
-// beyond <math.h> and no mutable global. Written for the engines evaluated in closed form on the flat paths:
-// Takagi-Sugeno outputs of Constant, Linear and Function terms (weighted average or sum; a formula becomes
-// one C expression, each operator as the engine applies it) and additive Mamdani outputs
-// (sum of w * moment over sum of w * area), with rules that chain one operator over `input is [hedges] term`
-// or `any` under General activation (Takagi-Sugeno rules may hedge their conclusions). Anything else is
-// refused with a diagnostic naming what is not supported.
+// beyond <math.h> and no mutable global. Engines on the flat paths become their closed forms in straight-line
+// code: Takagi-Sugeno outputs of Constant, Linear and Function terms (weighted average or sum; a formula
+// becomes one C expression, each operator as the engine applies it) and additive Mamdani outputs (sum of
+// w * moment over sum of w * area). Other engines are written as the general path evaluates them
+// (c_general.cpp): any rule, sampled outputs with their term tables, Tsukamoto, Discrete terms. What has no
+// C form here (activations other than General, formula or Linear input terms, sampled Function or Linear
+// terms) is refused with a diagnostic naming it.
 #include <string>
 
 #include "fuzzygait/diagnostics.hpp"
@@ -20,6 +21,9 @@ struct CCodeOptions {
   // float inputs and outputs (`const float* inputs, float* outputs`); the arithmetic stays in double, so the
   // outputs are Controller::evaluate's of the same (float) inputs rounded to float.
   bool single_precision = false;
+  // Also P_evaluate_rows(inputs, outputs, rows): `rows` rows at once, row major, each row's outputs its own
+  // in/out values (as one character each in a crowd); P_evaluate inlined into its loop. Needs <stddef.h>.
+  bool batch = false;
 };
 
 struct CCode {
