@@ -5,14 +5,17 @@ if(PkgConfig_FOUND)
   pkg_check_modules(FUZZYLITE IMPORTED_TARGET fuzzylite)
 endif()
 if(TARGET PkgConfig::FUZZYLITE)
-  # compiled_c/<stem>: `fuzzygait fuzzy compile` run by the build on the engines handwritten/<stem> covers and
-  # on the walk's controllers, the C built with the build's own optimization (bench_fuzzy_compiled.hpp).
+  # compiled_c/<stem>: `fuzzygait fuzzy compile` run by the build on the engines handwritten/<stem> covers, two
+  # sampled Mamdani engines (the general path; SimpleDimmer at its file's resolution, 200) and the walk's
+  # controllers, the C built with the build's own optimization (bench_fuzzy_compiled.hpp).
   set(fuzzylite_examples /usr/share/doc/fuzzylite/examples)
   set(compiled_c_dir ${CMAKE_CURRENT_BINARY_DIR}/compiled_c)
   set(compiled_c_subjects
       ObstacleAvoidance ${fuzzylite_examples}/takagi-sugeno/ObstacleAvoidance.fll
       approximation ${fuzzylite_examples}/takagi-sugeno/approximation.fll
       linear_tip_calculator ${fuzzylite_examples}/takagi-sugeno/octave/linear_tip_calculator.fll
+      SimpleDimmer ${fuzzylite_examples}/mamdani/SimpleDimmer.fll
+      tipper ${fuzzylite_examples}/hybrid/tipper.fll
       hip_swing ${PROJECT_SOURCE_DIR}/data/controllers/default/hip_swing.fll
       knee_lift ${PROJECT_SOURCE_DIR}/data/controllers/default/knee_lift.fll)
   set(compiled_c_sources "")

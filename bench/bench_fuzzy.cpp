@@ -232,7 +232,7 @@ void register_compiled(const fuzzygait::bench::compiled::CompiledC& c) {
   for (const auto& s : subjects())
     if (s->stem == c.stem && !subject) subject = s.get();
   auto engine = read_fll(read_file(c.path), c.path);
-  auto controller = engine ? Controller::build(*engine) : Result<Controller>(engine.errors());
+  auto controller = engine ? Controller::build(*engine) : fuzzygait::Result<Controller>(engine.errors());
   if (!subject || !controller) {
     std::fprintf(stderr, "%s: no subject or no controller for %s\n", name.c_str(), c.path);
     return;

@@ -249,11 +249,28 @@ class GeneralWriter {
     }
     s += "    const int begin = " + begin + ", end = " + end + ";\n";
     s += "    const double* row = rows" + k + " + " + str(std::size_t{conclusion.term} * output.resolution) + ";\n";
-    s += "    for (i = begin; i < end; ++i) aggregate" + k + "[i] = " + c_norm(output.aggregation) + "(aggregate" + k +
-         "[i], " + c_norm(implication) + "(row[i], w));\n";
+    s += "    for (i = begin; i < end; ++i) aggregate" + k + "[i] = " + implicate_aggregate(output, implication, k) + ";\n";
     if (output.defuzzifier != DefuzzifierType::Centroid) return;
     s += "    if (begin < lowest" + k + ") lowest" + k + " = begin;\n";
     s += "    if (end > highest" + k + ") highest" + k + " = end;\n";
+  }
+
+  // S(aggregate[i], T(row[i], w)). Where the tabled memberships are numbers in [0, 1] (skip_zeros), the
+  // common pairs are written as sampled_defuzzify.cpp's fused loops write them: plain comparisons, which
+  // give fuzzylite's NaN-ignoring min and max there (the aggregate is never NaN, nor is the membership).
+  static std::string implicate_aggregate(const CompiledOutput& output, TNorm implication, const std::string& k) {
+    const std::string a = "aggregate" + k + "[i]";
+    const bool plain_t = implication == TNorm::Minimum || implication == TNorm::AlgebraicProduct;
+    const bool plain_s = output.aggregation == SNorm::Maximum || output.aggregation == SNorm::UnboundedSum ||
+                         output.aggregation == SNorm::AlgebraicSum;
+    if (!output.skip_zeros || !plain_t || !plain_s)
+      return c_norm(output.aggregation) + "(" + a + ", " + c_norm(implication) + "(row[i], w))";
+    const std::string t = implication == TNorm::Minimum ? "(w < row[i] ? w : row[i])" : "row[i] * w";
+    switch (output.aggregation) {
+      case SNorm::Maximum: return t + " > " + a + " ? " + t + " : " + a;
+      case SNorm::UnboundedSum: return a + " + " + t;
+      default: return a + " + " + t + " - " + a + " * " + t;  // AlgebraicSum
+    }
   }
 
   std::string value(std::size_t o) const {
