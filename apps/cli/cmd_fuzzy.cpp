@@ -128,7 +128,7 @@ void run_convert(const ConvertOptions& o) {
 
 struct CompileOptions {
   std::string input, out, header, prefix;
-  bool single_precision = false, batch = false;
+  bool single_precision = false, batch = false, exact = false;
 };
 
 // The prefix by default: the --out file's stem, made a C identifier.
@@ -148,6 +148,7 @@ void run_compile(const CompileOptions& o) {
   if (!o.header.empty()) options.header_name = std::filesystem::path(o.header).filename().string();
   options.single_precision = o.single_precision;
   options.batch = o.batch;
+  options.exact = o.exact;
   auto code = write_c(engine, options, o.input);
   if (!code) throw InputError(code.errors());
   emit(code->source, o.out);
@@ -198,6 +199,7 @@ void add_fuzzy_commands(CLI::App& app) {
   compile->add_option("--header", compile_options->header, "also write this header (the declaration, P_INPUT_COUNT, P_OUTPUT_COUNT)");
   compile->add_option("--prefix", compile_options->prefix, "P, a C identifier (default: the --out file's stem)");
   compile->add_flag("--float", compile_options->single_precision, "float inputs and outputs (the arithmetic in double)");
+  compile->add_flag("--exact", compile_options->exact, "closed forms instead of sampling where they exist (as fuzzy eval --exact)");
   compile->add_flag("--batch", compile_options->batch,
                     "also P_evaluate_rows(inputs, outputs, rows): many rows at once, each with its own outputs");
   compile->callback([compile_options] { run_compile(*compile_options); });

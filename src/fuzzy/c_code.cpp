@@ -326,7 +326,7 @@ Result<CCode> write_c(const Engine& engine, const CCodeOptions& options, const s
   };
   if (!is_identifier(options.prefix))
     return fail("the prefix `" + options.prefix + "` is not a C identifier");
-  auto controller = Controller::build(engine);
+  auto controller = Controller::build(engine, BuildOptions{options.exact});
   if (!controller) {
     Diagnostics errors = controller.errors();
     for (auto& e : errors)

@@ -161,6 +161,129 @@ static inline double fg_unbounded_sum(double a, double b) { return a + b; }
 // fuzzylite 6's arithmetic) and the integral defuzzifiers over samples (sampled_defuzzify.cpp), with the same
 // operations in the same order, the centroid's four partial sums included.
 inline constexpr const char* kCGeneralRuntime = R"C(
+/* The exact centroid of a min/max output (minmax_centroid.cpp): implied terms in firing order. type: 0 Triangle,
+ * 1 Trapezoid, 2 Rectangle, 3 Ramp; implication: 0 Minimum, 1 AlgebraicProduct. */
+typedef struct {
+  int type;
+  const double* p;
+  double height, degree;
+  int implication;
+} fg_implied;
+static inline int fg_pl_count(int type) { return type == 0 ? 3 : (type == 1 ? 4 : 2); }
+static inline double fg_pl_implied(const fg_implied* t, double x) {
+  double mu;
+  if (isnan(x)) {
+    mu = NAN;
+  } else if (t->type == 0) {
+    mu = t->height * fg_triangle(x, t->p[0], t->p[1], t->p[2]);
+  } else if (t->type == 1) {
+    mu = t->height * fg_trapezoid(x, t->p[0], t->p[1], t->p[2], t->p[3]);
+  } else if (t->type == 2) {
+    mu = fg_rectangle(x, t->p[0], t->p[1], t->height);
+  } else {
+    mu = t->height * fg_ramp(x, t->p[0], t->p[1]);
+  }
+  return t->implication == 0 ? fg_min(mu, t->degree) : mu * t->degree;
+}
+static inline void fg_sort(double* v, int n) { /* ascending; the same order as std::sort for numbers */
+  int i, j;
+  for (i = 1; i < n; ++i) {
+    const double x = v[i];
+    for (j = i; j > 0 && v[j - 1] > x; --j) v[j] = v[j - 1];
+    v[j] = x;
+  }
+}
+static inline void fg_pl_breaks(const fg_implied* t, double* breaks, int* n) {
+  const double* p = t->p;
+  const int count = fg_pl_count(t->type);
+  double share;
+  int k;
+  for (k = 0; k < count; ++k) breaks[(*n)++] = p[k];
+  if (t->implication != 0 || !(t->height > 0.0)) return;
+  share = t->degree / t->height;
+  if (!(share > 0.0 && share < 1.0)) return;
+  if (t->type == 0) {
+    breaks[(*n)++] = p[0] + share * (p[1] - p[0]);
+    breaks[(*n)++] = p[2] + share * (p[1] - p[2]);
+  } else if (t->type == 1) {
+    breaks[(*n)++] = p[0] + share * (p[1] - p[0]);
+    breaks[(*n)++] = p[3] + share * (p[2] - p[3]);
+  } else if (t->type == 3) {
+    breaks[(*n)++] = p[0] + share * (p[1] - p[0]);
+  }
+}
+static inline int fg_pl_may_be_positive(const fg_implied* t, double p, double q) {
+  const int count = fg_pl_count(t->type);
+  double lo = t->p[0], hi = t->p[0];
+  int k;
+  if (t->type == 3) {
+    if (fg_is_eq(t->p[0], t->p[1])) return 0;
+    lo = fg_lt(t->p[0], t->p[1]) ? t->p[0] : -INFINITY;
+    hi = fg_lt(t->p[0], t->p[1]) ? INFINITY : t->p[0];
+  } else {
+    for (k = 1; k < count; ++k) {
+      lo = t->p[k] < lo ? t->p[k] : lo;
+      hi = hi < t->p[k] ? t->p[k] : hi;
+    }
+  }
+  return q > lo && p < hi;
+}
+static inline void fg_pl_piece(const fg_implied* terms, int count, double p, double q, double* area, double* moment,
+                               double* value, double* slope, double* cuts) {
+  const double m = 0.5 * (p + q), h = 0.25 * (q - p);
+  int n = 0, c = 0, i, j, k;
+  value[n] = 0.0;
+  slope[n++] = 0.0;
+  for (i = 0; i < count; ++i) {
+    double a, b;
+    if (!fg_pl_may_be_positive(&terms[i], p, q)) continue;
+    a = fg_pl_implied(&terms[i], m - h);
+    b = fg_pl_implied(&terms[i], m + h);
+    value[n] = 0.5 * (a + b);
+    slope[n++] = (b - a) / (2.0 * h);
+  }
+  cuts[c++] = p;
+  for (i = 0; i < n; ++i)
+    for (j = i + 1; j < n; ++j) {
+      const double ds = slope[i] - slope[j];
+      double t;
+      if (ds == 0.0) continue;
+      t = m - (value[i] - value[j]) / ds;
+      if (t > p && t < q) cuts[c++] = t;
+    }
+  cuts[c++] = q;
+  fg_sort(cuts + 1, c - 2);
+  for (k = 0; k + 1 < c; ++k) {
+    const double u = cuts[k], v = cuts[k + 1];
+    double mid, best_slope, best_value, length, middle;
+    if (!(v > u)) continue;
+    mid = 0.5 * (u + v);
+    best_slope = slope[0];
+    best_value = value[0] + slope[0] * (mid - m);
+    for (i = 1; i < n; ++i) {
+      const double y = value[i] + slope[i] * (mid - m);
+      if (y > best_value) best_slope = slope[i], best_value = y;
+    }
+    length = v - u;
+    middle = 0.5 * (u + v);
+    *area += best_value * length;
+    *moment += middle * best_value * length + best_slope * length * length * length / 12.0;
+  }
+}
+/* breaks: 2 + 6 count; value, slope: count + 1; cuts: 2 + (count + 1) count / 2. */
+static inline double fg_minmax_centroid(const fg_implied* terms, int count, double minimum, double maximum,
+                                        double* breaks, double* value, double* slope, double* cuts) {
+  double area = 0.0, moment = 0.0;
+  int n = 0, i, k;
+  breaks[n++] = minimum;
+  breaks[n++] = maximum;
+  for (i = 0; i < count; ++i) fg_pl_breaks(&terms[i], breaks, &n);
+  for (k = 0; k < n; ++k) breaks[k] = breaks[k] < minimum ? minimum : (maximum < breaks[k] ? maximum : breaks[k]);
+  fg_sort(breaks, n);
+  for (k = 0; k + 1 < n; ++k)
+    if (breaks[k + 1] > breaks[k]) fg_pl_piece(terms, count, breaks[k], breaks[k + 1], &area, &moment, value, slope, cuts);
+  return moment / area;
+}
 static inline double fg_scale(double x, double from_min, double from_max, double to_min, double to_max) {
   return (to_max - to_min) / (from_max - from_min) * (x - from_min) + to_min;
 }

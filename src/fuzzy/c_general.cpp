@@ -5,6 +5,7 @@
 // static arrays.
 #include "c_general.hpp"
 
+#include <algorithm>
 #include <set>
 #include <utility>
 
@@ -56,12 +57,37 @@ class GeneralWriter {
       s += "  int count" + k + " = 0;\n";
       if (output.method == OutputMethod::Weighted) {
         s += "  double sum" + k + " = 0.0, weights" + k + " = 0.0;\n";
-      } else if (output.method == OutputMethod::SampledAdditive) {
+      } else if (additive(output)) {
         s += "  double moment" + k + " = 0.0, area" + k + " = 0.0;\n";
+      } else if (output.method == OutputMethod::ExactMinMax) {
+        minmax_declarations(s, o);
       } else {
         sampled_tables(s, o);
       }
     }
+  }
+
+  static bool additive(const CompiledOutput& output) {
+    return output.method == OutputMethod::SampledAdditive || output.method == OutputMethod::ExactAdditive;
+  }
+
+  // The exact min/max centroid (minmax_centroid.cpp): the implied terms in firing order, the terms' vertices,
+  // and the scratch fg_minmax_centroid needs for as many as can fire.
+  void minmax_declarations(std::string& s, std::size_t o) const {
+    const CompiledOutput& output = d_.outputs[o];
+    const std::string k = str(o);
+    const std::size_t cap = std::max<std::size_t>(output.activated_capacity, 1);
+    for (std::uint32_t t = 0; t < output.term_count; ++t) {
+      const CompiledTerm& term = d_.terms[output.first_term + t];
+      s += "  static const double vertices" + k + "_" + str(t) + "[" + str(std::max<std::uint32_t>(term.parameter_count, 1)) +
+           "] = {";
+      for (std::uint32_t q = 0; q < term.parameter_count; ++q)
+        s += (q ? ", " : "") + c_number(d_.parameters[term.first_parameter + q]);
+      s += term.parameter_count ? "};\n" : "0.0};\n";
+    }
+    s += "  fg_implied implied" + k + "[" + str(cap) + "];\n";
+    s += "  double breaks" + k + "[" + str(2 + 6 * cap) + "], lines" + k + "[" + str(cap + 1) + "], slopes" + k + "[" +
+         str(cap + 1) + "], cuts" + k + "[" + str(2 + (cap + 1) * cap / 2) + "];\n";
   }
 
   // The term rows (term major), where each is nonzero, and the sample positions; the aggregate starts at 0.
@@ -210,7 +236,14 @@ class GeneralWriter {
         z = membership(s, term, "xy_" + k + "_" + str(conclusion.term));
       }
       s += "    sum" + k + " += w * (" + z + ");\n    weights" + k + " += w;\n";
-    } else if (output.method == OutputMethod::SampledAdditive) {
+    } else if (output.method == OutputMethod::ExactMinMax) {
+      const CompiledTerm& term = d_.terms[output.first_term + conclusion.term];
+      const int type = term.type == TermType::Triangle ? 0 : term.type == TermType::Trapezoid ? 1
+                       : term.type == TermType::Rectangle ? 2 : 3;
+      s += "    const fg_implied entry = {" + std::to_string(type) + ", vertices" + k + "_" + str(conclusion.term) + ", " +
+           c_number(term.height) + ", w, " + (implication == TNorm::Minimum ? "0" : "1") + "};\n";
+      s += "    implied" + k + "[count" + k + "] = entry;\n";
+    } else if (additive(output)) {
       const double* sums = d_.sums.data() + output.first_sum + 2 * conclusion.term;
       s += "    area" + k + " += w * " + c_number(sums[0]) + ";\n";
       s += "    moment" + k + " += w * " + c_number(sums[1]) + ";\n";
@@ -278,7 +311,10 @@ class GeneralWriter {
     const std::string k = str(o), n = str(output.resolution);
     if (output.method == OutputMethod::Weighted)
       return output.defuzzifier == DefuzzifierType::WeightedSum ? "sum" + k : "sum" + k + " / weights" + k;
-    if (output.method == OutputMethod::SampledAdditive) return "moment" + k + " / area" + k;
+    if (additive(output)) return "moment" + k + " / area" + k;
+    if (output.method == OutputMethod::ExactMinMax)
+      return "fg_minmax_centroid(implied" + k + ", count" + k + ", " + c_number(output.minimum) + ", " +
+             c_number(output.maximum) + ", breaks" + k + ", lines" + k + ", slopes" + k + ", cuts" + k + ")";
     const std::string range = ", " + n + ", " + c_number(output.minimum) + ", " + c_number(output.maximum) + ")";
     switch (output.defuzzifier) {
       case DefuzzifierType::Centroid:  // samples no term touched are zero and add nothing
@@ -328,16 +364,15 @@ std::string output_refusal(const Engine& engine, const ControllerData& d, std::s
           return name + ": a Linear term has more coefficients than the inputs and a constant";
       }
       return "";
-    case OutputMethod::SampledAdditive: return "";
+    case OutputMethod::SampledAdditive: case OutputMethod::ExactAdditive: case OutputMethod::ExactMinMax: return "";
     case OutputMethod::Sampled:
       sampled = true;
       if (output.has_dynamic_terms)
         return name + " is sampled and has Function or Linear terms: only fixed shapes compile to C there";
       if (output.aggregation == SNorm::None) return name + " is sampled and has no aggregation";
       return "";
-    case OutputMethod::ExactAdditive: case OutputMethod::ExactMinMax: break;
   }
-  return name + ": only weighted, additive and sampled outputs compile to C";
+  return name + ": only weighted, additive, min/max and sampled outputs compile to C";
 }
 
 }  // namespace

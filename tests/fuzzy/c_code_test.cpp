@@ -94,13 +94,15 @@ bool same_float(double expected, double c) {
 }
 
 // Writes and compiles the C for `path`, runs it on input_rows and compares with Controller::evaluate.
-Outcome check_file(const std::filesystem::path& path, const std::string& tag, bool single_precision = false) {
+Outcome check_file(const std::filesystem::path& path, const std::string& tag, bool single_precision = false,
+                   bool exact = false) {
   auto engine = fuzzy::read_controller_file(path);
   EXPECT_TRUE(engine.ok()) << to_string(engine.errors());
   if (!engine.ok()) return {};
   fuzzy::CCodeOptions options;
   options.prefix = "t";
   options.single_precision = single_precision;
+  options.exact = exact;
   auto code = fuzzy::write_c(*engine, options, path.string());
   if (!code) {
     EXPECT_EQ(code.errors().size(), 1u);
@@ -130,7 +132,7 @@ Outcome check_file(const std::filesystem::path& path, const std::string& tag, bo
   const auto ran = run_command((dir / "run").string() + " < " + (dir / "in.txt").string());
   EXPECT_EQ(ran.exit_code, 0) << ran.err;
 
-  auto controller = fuzzy::Controller::build(*engine);
+  auto controller = fuzzy::Controller::build(*engine, fuzzy::BuildOptions{exact});
   EXPECT_TRUE(controller.ok());
   if (!controller.ok()) return {true, {}};
   auto ws = controller->make_workspace();
@@ -180,6 +182,24 @@ TEST(CCode, EveryShippedExampleCompilesToCThatAgrees) {
     nan_outputs += outcome.nan_outputs;
   }
   EXPECT_GT(nan_outputs, 0) << "NaN inputs give NaN outputs somewhere (defaults of NaN)";
+}
+
+// --exact: the exact min/max centroid and the exact additive sums, as `fuzzy eval --exact` computes them, on
+// every shipped engine and the synthetic general one.
+TEST(CCode, ExactControllersCompileToCThatAgrees) {
+  int minmax = 0;
+  for (const auto& file : example_files(".fll")) {
+    SCOPED_TRACE(relative_name(file));
+    auto engine = fuzzy::read_controller_file(file);
+    ASSERT_TRUE(engine.ok());
+    auto controller = fuzzy::Controller::build(*engine, fuzzy::BuildOptions{true});
+    ASSERT_TRUE(controller.ok());
+    for (std::size_t o = 0; o < engine->outputs.size(); ++o)
+      minmax += controller->output_method(o) == fuzzy::OutputMethod::ExactMinMax;
+    const Outcome outcome = check_file(file, "exact_" + example_name(file), false, true);
+    EXPECT_TRUE(outcome.compiled) << outcome.refusal;
+  }
+  EXPECT_GE(minmax, 5) << "outputs with the exact min/max centroid among the shipped engines";
 }
 
 TEST(CCode, DefaultWalkControllersCompileToCThatAgrees) {

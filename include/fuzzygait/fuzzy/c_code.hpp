@@ -1,6 +1,6 @@
 #pragma once
 // A controller as standalone C99: one function `void P_evaluate(const double* inputs, double* outputs)` that
-// computes what Controller::evaluate computes (default build options), with no allocation, no dependency
+// computes what Controller::evaluate computes (default build options, or exact ones), with no allocation, no dependency
 // beyond <math.h> and no mutable global. Engines on the flat paths become their closed forms in straight-line
 // code: Takagi-Sugeno outputs of Constant, Linear and Function terms (weighted average or sum; a formula
 // becomes one C expression, each operator as the engine applies it) and additive Mamdani outputs (sum of
@@ -24,6 +24,9 @@ struct CCodeOptions {
   // Also P_evaluate_rows(inputs, outputs, rows): `rows` rows at once, row major, each row's outputs its own
   // in/out values (as one character each in a crowd); P_evaluate inlined into its loop. Needs <stddef.h>.
   bool batch = false;
+  // Controller::evaluate with BuildOptions::exact (`fuzzy eval --exact`): closed forms where they exist, the
+  // exact min/max centroid and additive sums among them, instead of the file's sampling.
+  bool exact = false;
 };
 
 struct CCode {
