@@ -72,6 +72,7 @@ class Writer {
     const std::size_t degrees = d_.sugeno ? d_.sugeno_plan.degree_count : plan_.rules.size();
     s += "  double g[" + std::to_string(degrees > 0 ? degrees : 1) + "];\n";
     s += "  double x;\n";
+    if (plain_norms()) s += "  int numbers = 1; /* no membership is NaN */\n";
     const bool formulas = d_.sugeno && d_.sugeno_plan.has_functions;
     if (formulas)  // formula slots: x (the conclusion's degree), the inputs, the outputs so far
       s += "  double sl[" + std::to_string(d_.sugeno_plan.slot_count) + "];\n";
@@ -153,12 +154,16 @@ class Writer {
            ";\n";
       s += "  v[" + std::to_string(i) + "] = x;\n";
       if (input.term_count == 0) continue;
+      const bool numbers = plain_norms();
       s += "  if (isnan(x)) {\n";
       for (std::uint32_t t = input.first_term; t < input.first_term + input.term_count; ++t)
         s += "    " + c_slot(t) + " = NAN;\n";
+      if (numbers) s += "    numbers = 0;\n";
       s += "  } else {\n";
-      for (std::uint32_t t = input.first_term; t < input.first_term + input.term_count; ++t)
+      for (std::uint32_t t = input.first_term; t < input.first_term + input.term_count; ++t) {
         s += "    " + c_slot(t) + " = " + c_membership(plan_.terms[t]) + ";\n";
+        if (numbers && !input.nan_free) s += "    numbers &= " + c_slot(t) + " == " + c_slot(t) + ";\n";
+      }
       s += "  }\n";
     }
     for (std::size_t k = 0; k < plan_.derived.size(); ++k) {
@@ -166,8 +171,21 @@ class Writer {
       std::string value = slot.base == FastPlan::kNoBase ? "1.0" : c_slot(slot.base);
       for (std::uint32_t h = slot.first_hedge; h < slot.first_hedge + slot.hedge_count; ++h)
         value = c_hedged(plan_.hedges[h], value);
-      s += "  " + c_slot(static_cast<std::uint32_t>(plan_.terms.size() + k)) + " = " + value + ";\n";
+      const std::string slot_name = c_slot(static_cast<std::uint32_t>(plan_.terms.size() + k));
+      s += "  " + slot_name + " = " + value + ";\n";
+      if (plain_norms()) s += "  numbers &= " + slot_name + " == " + slot_name + ";\n";
     }
+  }
+
+  // Whether some rule combines by Minimum or Maximum: those are written twice, with fuzzylite's NaN-ignoring
+  // min and max and, where no membership is NaN (as usual), with plain comparisons, as sugeno_path.cpp's
+  // kernels are (the same results for numbers).
+  bool plain_norms() const {
+    for (const FastPlan::Rule& rule : plan_.rules)
+      if (rule.operand_count > 1 && ((rule.op == FastPlan::Op::And && rule.conjunction == TNorm::Minimum) ||
+                                     (rule.op == FastPlan::Op::Or && rule.disjunction == SNorm::Maximum)))
+        return true;
+    return false;
   }
 
   // The inputs as read (v), then the outputs: their previous values until each is computed, as the engine's
@@ -183,17 +201,28 @@ class Writer {
 
   // Each rule's gated degree: w * (mu op mu op ...), 0 below fuzzylite's activation threshold.
   void rules(std::string& s) const {
+    if (!plain_norms()) return rule_degrees(s, false, "  ");
+    s += "  if (numbers) {\n";
+    rule_degrees(s, true, "    ");
+    s += "  } else {\n";
+    rule_degrees(s, false, "    ");
+    s += "  }\n";
+  }
+
+  void rule_degrees(std::string& s, bool numbers, const std::string& indent) const {
     for (std::size_t r = 0; r < plan_.rules.size(); ++r) {
       const FastPlan::Rule& rule = plan_.rules[r];
       const std::uint32_t* operand = plan_.operands.data() + rule.first_operand;
       std::string degree = c_slot(operand[0]);
-      const std::string op = rule.op == FastPlan::Op::And  ? c_norm(rule.conjunction)
-                             : rule.op == FastPlan::Op::Or ? c_norm(rule.disjunction)
-                                                           : "";
+      std::string op = rule.op == FastPlan::Op::And  ? c_norm(rule.conjunction)
+                       : rule.op == FastPlan::Op::Or ? c_norm(rule.disjunction)
+                                                     : "";
+      if (numbers && op == "fg_minimum") op = "fg_min_n";
+      if (numbers && op == "fg_maximum") op = "fg_max_n";
       for (std::uint32_t k = 1; k < rule.operand_count; ++k)
         degree = op + "(" + degree + ", " + c_slot(operand[k]) + ")";
       if (rule.weight != 1.0) degree = c_number(rule.weight) + " * " + degree;
-      s += "  g[" + std::to_string(r) + "] = fg_gate(" + degree + ");\n";
+      s += indent + "g[" + std::to_string(r) + "] = fg_gate(" + degree + ");\n";
     }
   }
 

@@ -13,6 +13,9 @@ static inline int fg_is_le(double a, double b) { return fg_is_eq(a, b) | (a < b)
 static inline int fg_is_ge(double a, double b) { return fg_is_eq(a, b) | (a > b); }
 static inline double fg_min(double a, double b) { return isnan(a) ? b : (isnan(b) ? a : (a < b ? a : b)); }
 static inline double fg_max(double a, double b) { return isnan(a) ? b : (isnan(b) ? a : (a > b ? a : b)); }
+/* min and max where neither operand is NaN. */
+static inline double fg_min_n(double a, double b) { return a < b ? a : b; }
+static inline double fg_max_n(double a, double b) { return a > b ? a : b; }
 static inline double fg_bound(double x, double minimum, double maximum) {
   if (fg_is_gt(x, maximum)) return maximum;
   if (fg_is_lt(x, minimum)) return minimum;

@@ -17,6 +17,17 @@ namespace {
 
 std::string str(std::size_t n) { return std::to_string(n); }
 
+// Numbers as the items of a C initializer ("0.0" for none: C has no empty initializer).
+std::string list(const double* values, std::size_t count) {
+  if (count == 0) return "0.0";
+  std::string text;
+  for (std::size_t i = 0; i < count; ++i) {
+    if (i > 0) text += ", ";
+    text += c_number(values[i]);
+  }
+  return text;
+}
+
 bool input_shape(TermType type) { return type != TermType::Function && type != TermType::Linear; }
 
 class GeneralWriter {
@@ -81,9 +92,7 @@ class GeneralWriter {
       const CompiledTerm& term = d_.terms[output.first_term + t];
       s += "  static const double vertices" + k + "_" + str(t) + "[" + str(std::max<std::uint32_t>(term.parameter_count, 1)) +
            "] = {";
-      for (std::uint32_t q = 0; q < term.parameter_count; ++q)
-        s += (q ? ", " : "") + c_number(d_.parameters[term.first_parameter + q]);
-      s += term.parameter_count ? "};\n" : "0.0};\n";
+      s += list(d_.parameters.data() + term.first_parameter, term.parameter_count) + "};\n";
     }
     s += "  fg_implied implied" + k + "[" + str(cap) + "];\n";
     s += "  double breaks" + k + "[" + str(2 + 6 * cap) + "], lines" + k + "[" + str(cap + 1) + "], slopes" + k + "[" +
@@ -96,7 +105,11 @@ class GeneralWriter {
     const std::string k = str(o), n = str(output.resolution);
     const auto array = [&](const std::string& name, const double* values, std::size_t count) {
       s += "  static const double " + name + k + "[" + str(count) + "] = {";
-      for (std::size_t i = 0; i < count; ++i) s += (i % 4 == 0 ? "\n    " : " ") + c_number(values[i]) + ",";
+      for (std::size_t i = 0; i < count; ++i) {
+        s += i % 4 == 0 ? "\n    " : " ";
+        s += c_number(values[i]);
+        s += ",";
+      }
       s += "\n  };\n";
     };
     bool concluded = false;
@@ -139,8 +152,7 @@ class GeneralWriter {
     if (term.type != TermType::Discrete) return c_membership(shape(term));
     const double* xy = d_.parameters.data() + term.first_parameter;
     s += "    static const double " + name + "[" + str(term.parameter_count > 0 ? term.parameter_count : 1) + "] = {";
-    for (std::uint32_t k = 0; k < term.parameter_count; ++k) s += (k ? ", " : "") + c_number(xy[k]);
-    s += term.parameter_count ? "};\n" : "0.0};\n";
+    s += list(xy, term.parameter_count) + "};\n";
     return c_number(term.height) + " * fg_discrete(x, " + name + ", " + str(term.parameter_count / 2) + ")";
   }
 
