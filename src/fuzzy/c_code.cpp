@@ -246,15 +246,8 @@ class Writer {
   void finish(std::string& s, std::size_t o, const std::string& fired, const std::string& sum,
               const std::string& weights, bool weighted_sum, double minimum, double maximum,
               double default_value, bool lock_range, bool lock_previous) const {
-    const std::string out = "outputs[" + std::to_string(o) + "]";
-    s += "    if (" + fired + ") {\n      r = " + (weighted_sum ? sum : sum + " / " + weights) +
-         ";\n    } else {\n";
-    s += "      r = " +
-         (lock_previous ? "isfinite(" + out + ") ? " + out + " : " + c_number(default_value)
-                        : c_number(default_value)) +
-         ";\n    }\n";
-    if (lock_range) s += "    r = fg_bound(r, " + c_number(minimum) + ", " + c_number(maximum) + ");\n";
-    s += "    " + out + " = " + (options_.single_precision ? "(float)r" : "r") + ";\n";
+    s += detail::c_output_result(o, fired, weighted_sum ? sum : sum + " / " + weights,
+                                 {minimum, maximum, default_value, lock_range, lock_previous}, options_.single_precision);
     if (d_.sugeno && d_.sugeno_plan.has_functions)
       s += "    sl[" + std::to_string(1 + plan_.inputs.size() + o) + "] = r;\n";
     s += "  }\n";

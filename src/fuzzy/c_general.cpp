@@ -342,20 +342,16 @@ class GeneralWriter {
 
   void defuzzify(std::string& s, std::size_t o) const {
     const CompiledOutput& output = d_.outputs[o];
-    const std::string out = "outputs[" + str(o) + "]";
     s += "  /* " + c_comment(engine_.outputs[o].name) + " */\n";
     if (!output.enabled) {
       s += "  /* disabled: keeps its value */\n";
       return;
     }
-    s += "  {\n    double r;\n    if (count" + str(o) + " > 0) {\n      r = " + value(o) + ";\n    } else {\n";
-    s += "      r = " +
-         (output.lock_previous ? "isfinite(" + out + ") ? " + out + " : " + c_number(output.default_value)
-                               : c_number(output.default_value)) +
-         ";\n    }\n";
-    if (output.lock_range)
-      s += "    r = fg_bound(r, " + c_number(output.minimum) + ", " + c_number(output.maximum) + ");\n";
-    s += "    " + out + " = " + (single_precision_ ? "(float)r" : "r") + ";\n  }\n";
+    s += "  {\n    double r;\n";
+    s += c_output_result(o, "count" + str(o) + " > 0", value(o),
+                         {output.minimum, output.maximum, output.default_value, output.lock_range, output.lock_previous},
+                         single_precision_);
+    s += "  }\n";
   }
 
   const Engine& engine_;

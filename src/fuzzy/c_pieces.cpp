@@ -159,6 +159,18 @@ std::string c_membership(const detail::FastPlan::Term& t) {
   return "NAN";
 }
 
+std::string c_output_result(std::size_t o, const std::string& fired, const std::string& value, const COutputResult& output,
+                            bool single_precision) {
+  const std::string out = "outputs[" + std::to_string(o) + "]";
+  std::string s = "    if (" + fired + ") {\n      r = " + value + ";\n    } else {\n      r = ";
+  s += output.lock_previous ? "isfinite(" + out + ") ? " + out + " : " + c_number(output.default_value)
+                            : c_number(output.default_value);
+  s += ";\n    }\n";
+  if (output.lock_range) s += "    r = fg_bound(r, " + c_number(output.minimum) + ", " + c_number(output.maximum) + ");\n";
+  s += "    " + out + " = " + (single_precision ? "(float)r" : "r") + ";\n";
+  return s;
+}
+
 namespace {
 
 // expression.cpp's unary operators: math.h's functions, and `!` as fuzzylite's (1 where the value is 0).

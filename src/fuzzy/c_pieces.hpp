@@ -26,6 +26,16 @@ std::string c_hedged(Hedge h, const std::string& x);
 // plan writes out, shape_membership's otherwise.
 std::string c_membership(const FastPlan::Term& t);
 
+// How an output's value is settled once its sums are known (Controller::evaluate's last step): `value` where
+// `fired`, else the default (with lock-previous, the previous finite value), bounded where the output locks
+// its range, stored into outputs[o] (as float with single_precision). Lines for inside a block declaring r.
+struct COutputResult {
+  double minimum = 0.0, maximum = 0.0, default_value = 0.0;
+  bool lock_range = false, lock_previous = false;
+};
+std::string c_output_result(std::size_t o, const std::string& fired, const std::string& value, const COutputResult& output,
+                            bool single_precision);
+
 // A formula's postfix program as one fully parenthesized C99 expression over `sl[]`, the formula slots
 // (formula_slots.hpp: x, the inputs, the outputs), each operator as expression.cpp applies it; it calls the
 // generated runtime's fg_min, fg_max, fg_is_* and fgx_* helpers (c_code_runtime.hpp) and <math.h>.
