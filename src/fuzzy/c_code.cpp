@@ -145,14 +145,7 @@ class Writer {
   void inputs(std::string& s) const {
     for (std::size_t i = 0; i < plan_.inputs.size(); ++i) {
       const FastPlan::Input& input = plan_.inputs[i];
-      const std::string in = "inputs[" + std::to_string(i) + "]";
-      s += "  /* " + c_comment(engine_.inputs[i].name) + " */\n";
-      s += "  x = " +
-           (input.lock_range
-                ? "fg_bound(" + in + ", " + c_number(input.minimum) + ", " + c_number(input.maximum) + ")"
-                : in) +
-           ";\n";
-      s += "  v[" + std::to_string(i) + "] = x;\n";
+      s += detail::c_read_input(i, engine_.inputs[i].name, input.lock_range, input.minimum, input.maximum);
       if (input.term_count == 0) continue;
       const bool numbers = plain_norms();
       s += "  if (isnan(x)) {\n";

@@ -33,7 +33,7 @@ bool input_shape(TermType type) { return type != TermType::Function && type != T
 class GeneralWriter {
  public:
   GeneralWriter(const Engine& engine, const ControllerData& d, bool single_precision)
-      : engine_(engine), d_(d), single_precision_(single_precision) {}
+      : engine_(engine), d_(d), single_precision_(single_precision), uses_slots_(uses_slots(d)) {}
 
   std::string run() {
     std::string s;
@@ -48,10 +48,11 @@ class GeneralWriter {
   }
 
  private:
-  bool uses_slots() const {
-    for (const CompiledOutput& output : d_.outputs)
+  // Some output term is a formula: the formula slots are kept (x, the inputs).
+  static bool uses_slots(const ControllerData& d) {
+    for (const CompiledOutput& output : d.outputs)
       for (std::uint32_t t = output.first_term; t < output.first_term + output.term_count; ++t)
-        if (d_.terms[t].type == TermType::Function) return true;
+        if (d.terms[t].type == TermType::Function) return true;
     return false;
   }
 
@@ -59,7 +60,7 @@ class GeneralWriter {
     s += "  double mu[" + str(d_.input_term_count > 0 ? d_.input_term_count : 1) + "];\n";
     s += "  double v[" + str(!d_.inputs.empty() ? d_.inputs.size() : 1) + "];\n";
     s += "  double x, w;\n  int f, i;\n";
-    if (uses_slots()) s += "  double sl[" + str(d_.slot_count) + "];\n";
+    if (uses_slots_) s += "  double sl[" + str(d_.slot_count) + "];\n";
     for (const auto& [o, t] : read_terms_) s += "  double " + degree_of(o, t) + " = 0.0;\n";
     for (std::size_t o = 0; o < d_.outputs.size(); ++o) {
       const CompiledOutput& output = d_.outputs[o];
@@ -126,14 +127,8 @@ class GeneralWriter {
   void inputs(std::string& s) const {
     for (std::size_t i = 0; i < d_.inputs.size(); ++i) {
       const CompiledInput& input = d_.inputs[i];
-      const std::string in = "inputs[" + str(i) + "]";
-      s += "  /* " + c_comment(engine_.inputs[i].name) + " */\n";
-      s += "  x = " +
-           (input.lock_range ? "fg_bound(" + in + ", " + c_number(input.minimum) + ", " + c_number(input.maximum) + ")"
-                             : in) +
-           ";\n";
-      s += "  v[" + str(i) + "] = x;\n";
-      if (d_.slot_count > 0 && uses_slots()) s += "  sl[" + str(1 + i) + "] = x;\n";
+      s += c_read_input(i, engine_.inputs[i].name, input.lock_range, input.minimum, input.maximum);
+      if (uses_slots_) s += "  sl[" + str(1 + i) + "] = x;\n";
       if (input.term_count == 0) continue;
       s += "  if (isnan(x)) {\n";
       for (std::uint32_t t = input.first_term; t < input.first_term + input.term_count; ++t)
@@ -357,6 +352,7 @@ class GeneralWriter {
   const Engine& engine_;
   const ControllerData& d_;
   bool single_precision_;
+  bool uses_slots_;
   std::set<std::pair<std::uint32_t, std::uint32_t>> read_terms_;  // (output, term) pairs that rules read
 };
 

@@ -159,6 +159,14 @@ std::string c_membership(const detail::FastPlan::Term& t) {
   return "NAN";
 }
 
+std::string c_read_input(std::size_t i, const std::string& name, bool lock_range, double minimum, double maximum) {
+  const std::string in = "inputs[" + std::to_string(i) + "]";
+  std::string s = "  /* " + c_comment(name) + " */\n  x = ";
+  s += lock_range ? "fg_bound(" + in + ", " + c_number(minimum) + ", " + c_number(maximum) + ")" : in;
+  s += ";\n  v[" + std::to_string(i) + "] = x;\n";
+  return s;
+}
+
 std::string c_output_result(std::size_t o, const std::string& fired, const std::string& value, const COutputResult& output,
                             bool single_precision) {
   const std::string out = "outputs[" + std::to_string(o) + "]";

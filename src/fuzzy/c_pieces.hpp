@@ -26,6 +26,9 @@ std::string c_hedged(Hedge h, const std::string& x);
 // plan writes out, shape_membership's otherwise.
 std::string c_membership(const FastPlan::Term& t);
 
+// An input read into x and v[i] (clamped where it locks its range), as both writers start each input.
+std::string c_read_input(std::size_t i, const std::string& name, bool lock_range, double minimum, double maximum);
+
 // How an output's value is settled once its sums are known (Controller::evaluate's last step): `value` where
 // `fired`, else the default (with lock-previous, the previous finite value), bounded where the output locks
 // its range, stored into outputs[o] (as float with single_precision). Lines for inside a block declaring r.
