@@ -17,7 +17,7 @@ trap 'rm -rf "$out"' EXIT
 "$cli" $arguments --out "$out/walk" >/dev/null
 # The fixed files of the walk (DESIGN.md, "Files a walk writes"); a file a walk adds later is checked for
 # run-to-run determinism by the test, and joins here when it is listed.
-files=(motion.csv terrain.csv body.json motion.bvh metrics.json)
+files=(motion.csv terrain.csv body.json motion.bvh motion3d.csv ground.obj metrics.json)
 {
   grep '^#' "$reference"
   echo "args: $arguments"

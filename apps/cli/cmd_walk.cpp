@@ -1,8 +1,9 @@
 // `fuzzygait walk`: one character walking over a terrain, written as motion.csv, terrain.csv, body.json,
-// motion.bvh and metrics.json (DESIGN.md, "Files a walk writes").
+// motion.bvh, motion.glb, motion3d.csv, ground.obj and metrics.json (DESIGN.md, "Files a walk writes").
 #include <CLI/CLI.hpp>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -19,6 +20,8 @@
 #include "fuzzygait/motion/body_json.hpp"
 #include "fuzzygait/motion/bvh_writer.hpp"
 #include "fuzzygait/motion/gltf_writer.hpp"
+#include "fuzzygait/motion/ground_obj.hpp"
+#include "fuzzygait/motion/motion3d_csv.hpp"
 #include "fuzzygait/motion/metrics_json.hpp"
 #include "fuzzygait/motion/motion_csv.hpp"
 #include "fuzzygait/motion/terrain_csv.hpp"
@@ -172,6 +175,9 @@ void run_walk(const WalkOptions& o, bool terrain_given) {
   write_or_fail(motion::write_body_json(out / "body.json", walk.clip.body));
   write_or_fail(motion::write_bvh(out / "motion.bvh", walk.clip));
   write_or_fail(motion::write_gltf(out / "motion.glb", walk.clip));
+  write_or_fail(motion::write_motion3d_csv(out / "motion3d.csv", walk.clip));
+  // Wide enough for the widest stance of any body, and a metre each side for a small one.
+  write_or_fail(motion::write_ground_obj(out / "ground.obj", vertices, std::max(1.0, walk.clip.body.leg_length_m())));
   const motion::TerrainPolyline polyline(vertices);
   write_or_fail(motion::write_metrics_json(out / "metrics.json", motion::make_walk_report(walk.clip, &polyline)));
   if (o.speed)
@@ -179,7 +185,8 @@ void run_walk(const WalkOptions& o, bool terrain_given) {
               << 60.0 / gait->step_period_s() << " steps/min (v / sqrt(g L) = " << gait->dimensionless_speed()
               << ")\n";
   std::cout << "walked " << walk.steps_taken << " steps in " << walk.clip.frames.size() << " frames; wrote "
-            << out.string() << "/{motion.csv,terrain.csv,body.json,motion.bvh,motion.glb,metrics.json}\n";
+            << out.string()
+            << "/{motion.csv,terrain.csv,body.json,motion.bvh,motion.glb,motion3d.csv,ground.obj,metrics.json}\n";
   if (walk.stalled) std::cerr << "fuzzygait: warning: a swing foot never found the ground and was put down\n";
   if (walk.steps_taken < o.steps) {
     throw InputError(Diagnostics{{"", 0, 0, "the walk stopped after " + std::to_string(walk.steps_taken) + " of " +

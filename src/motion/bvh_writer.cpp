@@ -59,9 +59,10 @@ std::string format_bvh(const AnimatedSkeleton& s) {
     const Vec3 root = s.root_position_m[f];
     append_format(out, "%.6f %.6f %.6f", root.x, root.y, root.z);
     for (const std::size_t j : order) {
-      // Every joint turns about X only, so Z and Y are 0; writing the angle itself (not one recovered from
-      // the matrix) keeps a knee past 90 degrees from folding into an equivalent Euler triple.
-      append_format(out, " %.6f %.6f %.6f", 0.0, s.x_deg(f, j), 0.0);
+      // The angles themselves (not ones recovered from the matrix): a knee past 90 degrees does not fold
+      // into an equivalent Euler triple.
+      const EulerZxyDeg& e = s.zxy_deg(f, j);
+      append_format(out, " %.6f %.6f %.6f", e.z, e.x, e.y);
     }
     out += '\n';
   }

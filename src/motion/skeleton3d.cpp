@@ -10,6 +10,8 @@ namespace {
 // Stature fractions (Winter 2009, Fig. 4.1, rounded): hip joint 0.53 H, shoulder 0.82 H, chin 0.87 H,
 // top of head 1.0 H, shoulder width 0.26 H, upper arm 0.186 H, forearm 0.146 H, hand 0.108 H.
 constexpr double kHipHeightRatio = 0.53;
+// The rest pose faces +Z; the walk's world faces +x (skeleton3d.hpp).
+constexpr double kHeadingDeg = 90.0;
 
 struct Builder {
   std::vector<SkeletonJoint>& joints;
@@ -74,50 +76,60 @@ AnimatedSkeleton build_animated_skeleton(const Clip& clip, const Skeleton3dSetti
   AnimatedSkeleton out;
   out.fps = clip.fps;
   const Indices ids = build_joints(clip.body, settings, out.joints);
+  out.heel_from_foot_m = {0.0, -clip.body.ankle_height_m, -clip.body.heel_back_m};
   const std::size_t n = out.joints.size();
   out.root_position_m.reserve(clip.frames.size());
-  out.local_x_deg.assign(clip.frames.size() * n, 0.0);
+  out.local_zxy_deg.assign(clip.frames.size() * n, EulerZxyDeg{});
   for (std::size_t f = 0; f < clip.frames.size(); ++f) {
     const Frame& frame = clip.frames[f];
-    out.root_position_m.push_back({0.0, frame.root.y, frame.root.x});
-    double* x = &out.local_x_deg[f * n];
-    x[0] = frame.trunk_pitch_deg;
+    out.root_position_m.push_back({frame.root.x, frame.root.y, 0.0});
+    EulerZxyDeg* e = &out.local_zxy_deg[f * n];
+    e[0] = {-frame.trunk_pitch_deg, 0.0, kHeadingDeg};
     for (int side = 0; side < 2; ++side) {
       const LegFrame& leg = frame.legs[side];
-      x[ids.up_leg[side]] = -leg.hip_deg;
-      x[ids.leg[side]] = leg.knee_deg;
-      x[ids.foot[side]] = -leg.ankle_deg;
-      x[ids.toe[side]] = -leg.ball_deg;
+      e[ids.up_leg[side]].x = -leg.hip_deg;
+      e[ids.leg[side]].x = leg.knee_deg;
+      e[ids.foot[side]].x = -leg.ankle_deg;
+      e[ids.toe[side]].x = -leg.ball_deg;
       // The same arm swing as motion.glb and the stick figure (gltf_writer.hpp); flexion is forward, so a
       // negative X rotation, as for the hip.
       const ArmSwing swing = arm_swing(leg.hip_deg);
-      x[ids.arm[side]] = -swing.shoulder_flexion_deg;
-      x[ids.fore_arm[side]] = -swing.elbow_flexion_deg;
+      e[ids.arm[side]].x = -swing.shoulder_flexion_deg;
+      e[ids.fore_arm[side]].x = -swing.elbow_flexion_deg;
     }
   }
-  out.local_rotation.reserve(out.local_x_deg.size());
-  for (const double deg : out.local_x_deg)
-    out.local_rotation.push_back(quat_about_axis(0, degrees_to_radians(deg)));
+  out.local_rotation.reserve(out.local_zxy_deg.size());
+  for (const EulerZxyDeg& e : out.local_zxy_deg) {
+    // R = Rz(z) Rx(x) Ry(y), as BVH reads the channels; the zero factors are left out so that a joint
+    // turning about X alone has exactly that quaternion.
+    Quat q = quat_about_axis(0, degrees_to_radians(e.x));
+    if (e.z != 0.0) q = quat_about_axis(2, degrees_to_radians(e.z)) * q;
+    if (e.y != 0.0) q = q * quat_about_axis(1, degrees_to_radians(e.y));
+    out.local_rotation.push_back(q);
+  }
   return out;
 }
 
-std::vector<Vec3> joint_world_positions(const AnimatedSkeleton& skeleton, std::size_t frame) {
+JointWorldPose joint_world_pose(const AnimatedSkeleton& skeleton, std::size_t frame) {
   const std::size_t n = skeleton.joints.size();
-  std::vector<Mat3> world_rotation(n);
-  std::vector<Vec3> position(n);
+  JointWorldPose pose{std::vector<Vec3>(n), std::vector<Mat3>(n)};
   for (std::size_t j = 0; j < n; ++j) {
     const SkeletonJoint& joint = skeleton.joints[j];
     const Mat3 local = to_matrix(skeleton.rotation(frame, j));
     if (joint.parent < 0) {
-      position[j] = skeleton.root_position_m[frame] + joint.offset_m;
-      world_rotation[j] = local;
+      pose.position[j] = skeleton.root_position_m[frame] + joint.offset_m;
+      pose.rotation[j] = local;
     } else {
       const auto p = static_cast<std::size_t>(joint.parent);
-      position[j] = position[p] + world_rotation[p] * joint.offset_m;
-      world_rotation[j] = world_rotation[p] * local;
+      pose.position[j] = pose.position[p] + pose.rotation[p] * joint.offset_m;
+      pose.rotation[j] = pose.rotation[p] * local;
     }
   }
-  return position;
+  return pose;
+}
+
+std::vector<Vec3> joint_world_positions(const AnimatedSkeleton& skeleton, std::size_t frame) {
+  return joint_world_pose(skeleton, frame).position;
 }
 
 }  // namespace fuzzygait::motion

@@ -20,7 +20,8 @@ TEST(WalkCli, DefaultWalkWritesEveryFile) {
   const auto dir = out_dir("default");
   const auto r = run_cli("walk --steps 6 --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* f : {"motion.csv", "terrain.csv", "body.json", "motion.bvh", "metrics.json"}) {
+  for (const char* f : {"motion.csv", "terrain.csv", "body.json", "motion.bvh", "motion.glb", "motion3d.csv", "ground.obj",
+                        "metrics.json"}) {
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
   }
   auto clip = motion::read_motion_csv(dir / "motion.csv");

@@ -55,9 +55,13 @@ TEST(BvhWriter, ReimportedAnglesEqualTheClipsToAHundredthOfADegree) {
     worst = std::max(worst, std::abs(-channel(*bvh, f, "LeftUpLeg", x) - frame.legs[kLeft].hip_deg));
     worst = std::max(worst, std::abs(-channel(*bvh, f, "RightFoot", x) - frame.legs[kRight].ankle_deg));
     worst = std::max(worst, std::abs(-channel(*bvh, f, "RightToeBase", x) - frame.legs[kRight].ball_deg));
-    worst = std::max(worst, std::abs(channel(*bvh, f, "Hips", x) - frame.trunk_pitch_deg));
-    EXPECT_NEAR(channel(*bvh, f, "Hips", BvhChannel::kZposition), frame.root.x, 1e-6);
+    // The Hips face the walk (+x) and pitch with the trunk: Ry(90) Rx(pitch) = Rz(-pitch) Ry(90).
+    worst = std::max(worst, std::abs(-channel(*bvh, f, "Hips", BvhChannel::kZrotation) - frame.trunk_pitch_deg));
+    EXPECT_EQ(channel(*bvh, f, "Hips", x), 0.0);
+    EXPECT_EQ(channel(*bvh, f, "Hips", BvhChannel::kYrotation), 90.0);
+    EXPECT_NEAR(channel(*bvh, f, "Hips", BvhChannel::kXposition), frame.root.x, 1e-6);
     EXPECT_NEAR(channel(*bvh, f, "Hips", BvhChannel::kYposition), frame.root.y, 1e-6);
+    EXPECT_EQ(channel(*bvh, f, "Hips", BvhChannel::kZposition), 0.0);
   }
   EXPECT_LT(worst, 0.01);
 }
@@ -77,9 +81,9 @@ TEST(BvhWriter, ForwardKinematicsOfTheFilePutsKneesAndAnklesWhereTheClipHasThem)
       const Vec3 ankle = pose.joint[static_cast<std::size_t>(bvh->find(prefix + "Foot"))];
       const Vec3 ball = pose.joint[static_cast<std::size_t>(bvh->find(prefix + "ToeBase"))];
       worst =
-          std::max({worst, distance(Vec2{knee.z, knee.y}, leg.knee),
-                    distance(Vec2{ankle.z, ankle.y}, leg.ankle), distance(Vec2{ball.z, ball.y}, leg.ball)});
-      EXPECT_GT(side == kLeft ? knee.x : -knee.x, 0.0);  // the left leg at +X
+          std::max({worst, distance(Vec2{knee.x, knee.y}, leg.knee),
+                    distance(Vec2{ankle.x, ankle.y}, leg.ankle), distance(Vec2{ball.x, ball.y}, leg.ball)});
+      EXPECT_LT(side == kLeft ? knee.z : -knee.z, 0.0);  // forward is +x, the right +z: the left leg at -z
     }
   }
   EXPECT_LT(worst, 1e-5);

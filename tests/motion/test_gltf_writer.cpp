@@ -74,8 +74,11 @@ class LoadedGltf {
       std::vector<double> q = node.rotation;
       const auto animated_q = channel_value(n, "rotation", key);
       if (!animated_q.empty()) q.assign(animated_q.begin(), animated_q.end());
-      const double angle = 2 * std::atan2(q[0], q[3]);  // rotations are about X only (checked elsewhere)
-      const V3 rotated{p.x, std::cos(angle) * p.y - std::sin(angle) * p.z, std::sin(angle) * p.y + std::cos(angle) * p.z};
+      // p rotated by the unit quaternion (x, y, z, w): p + 2 w (u x p) + 2 u x (u x p), u = (x, y, z).
+      const V3 u{q[0], q[1], q[2]};
+      const auto cross = [](V3 a, V3 b) { return V3{a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; };
+      const V3 c1 = cross(u, p), c2 = cross(u, c1);
+      const V3 rotated{p.x + 2 * (q[3] * c1.x + c2.x), p.y + 2 * (q[3] * c1.y + c2.y), p.z + 2 * (q[3] * c1.z + c2.z)};
       p = {rotated.x + t[0], rotated.y + t[1], rotated.z + t[2]};
     }
     return p;
@@ -124,11 +127,25 @@ TEST(GltfWriter, RotationsAreTheBvhSkeletons) {
   }
 }
 
-TEST(GltfWriter, EveryRotationIsAboutTheLateralAxis) {
-  const LoadedGltf file(format_glb(testing::synthetic_walk(0.5)));
+// Every joint below the Hips turns about its lateral axis only; the Hips turn the rest pose (facing +Z) to
+// face +x, then pitch with the trunk: q = Ry(90) Rx(pitch).
+TEST(GltfWriter, EveryRotationIsAboutTheLateralAxisBelowTheHeading) {
+  const auto clip = testing::synthetic_walk(0.5);
+  const LoadedGltf file(format_glb(clip));
   ASSERT_TRUE(file.ok());
+  const double h = std::sqrt(0.5);
+  for (std::size_t key = 0; key < clip.frames.size(); key += 3) {
+    auto q = file.channel_value(file.node("Hips"), "rotation", key);
+    if (q.empty()) q.assign(file.model().nodes[file.node("Hips")].rotation.begin(), file.model().nodes[file.node("Hips")].rotation.end());
+    const double half = 0.5 * degrees_to_radians(clip.frames[key].trunk_pitch_deg);
+    // (h, 0, h, 0) * (cos, sin, 0, 0) as (w, x, y, z): w = h cos, x = h sin, y = h cos, z = -h sin.
+    EXPECT_NEAR(q[0], h * std::sin(half), 1e-6);
+    EXPECT_NEAR(q[1], h * std::cos(half), 1e-6);
+    EXPECT_NEAR(q[2], -h * std::sin(half), 1e-6);
+    EXPECT_NEAR(q[3], h * std::cos(half), 1e-6);
+  }
   for (const auto& channel : file.model().animations[0].channels) {
-    if (channel.target_path != "rotation") continue;
+    if (channel.target_path != "rotation" || channel.target_node == file.node("Hips")) continue;
     const auto& accessor = file.model().accessors[file.model().animations[0].samplers[channel.sampler].output];
     const auto q = file.floats(accessor, 0, accessor.count * 4);
     for (std::size_t i = 0; i < q.size(); i += 4) {
@@ -163,9 +180,9 @@ TEST(GltfWriter, AnimatedJointsLandOnTheClipsPoints) {
       const auto& leg = frame.legs[side];
       for (auto [joint, point] : {std::pair{"Leg", leg.knee}, std::pair{"Foot", leg.ankle}, std::pair{"ToeBase", leg.ball}}) {
         const V3 p = file.world_position(file.node(prefix + joint), key);
-        EXPECT_NEAR(p.z, point.x, 2e-5) << prefix << joint << " frame " << key;  // forward is +Z
+        EXPECT_NEAR(p.x, point.x, 2e-5) << prefix << joint << " frame " << key;  // forward is +x
         EXPECT_NEAR(p.y, point.y, 2e-5) << prefix << joint << " frame " << key;
-        EXPECT_EQ(p.x > 0, side == kLeft);  // the character's left is +X
+        EXPECT_EQ(p.z < 0, side == kLeft);  // the character's right is +z
       }
     }
   }

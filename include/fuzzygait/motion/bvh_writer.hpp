@@ -1,6 +1,7 @@
 #pragma once
 // motion.bvh: the skeleton3d.hpp humanoid (Hips, LeftUpLeg, LeftLeg, LeftFoot, LeftToeBase, the Right
-// ones, Spine, Neck, Head, shoulders and arms), Y up, the walk along +Z, lengths in metres (Blender's
+// ones, Spine, Neck, Head, shoulders and arms), Y up, the rest pose facing +Z and the Hips turning it to
+// walk along +x (skeleton3d.hpp), lengths in metres (Blender's
 // BVH import at scale 1 gives a life-size character). Hips has 6 channels (Xposition Yposition Zposition
 // Zrotation Xrotation Yrotation), every other joint 3 (Zrotation Xrotation Yrotation), degrees.
 #include <filesystem>

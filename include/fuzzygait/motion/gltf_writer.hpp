@@ -1,9 +1,10 @@
 #pragma once
 // glTF 2.0 export of a walk (motion.glb): the skinned humanoid of skeleton3d.hpp (the BVH's skeleton: same
 // joint names, offsets and rotations), its animation (one rotation per joint and frame, the hip
-// translation), and one box per bone so the character is visible when opened. Axes: Y up, the walk along
-// +Z, the character's left on +X, metres (glTF's own conventions: +Z is a model's front). Sagittal angles
-// are rotations about X, so a joint's angle in the file is exactly the clip's.
+// translation), and one box per bone so the character is visible when opened. Axes: Y up, metres, the
+// rest pose facing +Z with the character's left on +X (glTF's own conventions: +Z is a model's front), the
+// Hips turning it to walk along +x (DESIGN.md's world, shared with motion3d.csv and ground.obj). Sagittal
+// angles are rotations about X, so a joint's angle in the file is exactly the clip's.
 #include <filesystem>
 #include <string>
 

@@ -77,6 +77,10 @@ inline Mat3 to_matrix(const Quat& q) {
 struct EulerZxy {
   double z = 0.0, x = 0.0, y = 0.0;
 };
+// The same in degrees, as a BVH file writes them.
+struct EulerZxyDeg {
+  double z = 0.0, x = 0.0, y = 0.0;
+};
 inline EulerZxy to_euler_zxy(const Mat3& r) {
   // R(2,1) = sin x; R(0,1) = -sin z cos x; R(1,1) = cos z cos x; R(2,0) = -cos x sin y; R(2,2) = cos x cos y.
   EulerZxy e;

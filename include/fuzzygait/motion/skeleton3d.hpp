@@ -1,9 +1,13 @@
 #pragma once
-// The 3D humanoid skeleton a sagittal clip becomes, shared by the BVH and glTF writers: joint names,
-// rest offsets and per-frame local rotations. Coordinates: Y up, the walk along +Z, the character's left
-// at +X, metres. The sagittal angles become rotations about the lateral X axis (a positive X rotation
-// turns +Y toward +Z, so forward flexion of a leg segment is a negative X rotation):
-//   Hips       X = trunk_pitch          (the upper body leans with the trunk)
+// The 3D humanoid skeleton a sagittal clip becomes, shared by the BVH, glTF and motion3d.csv writers:
+// joint names, rest offsets and per-frame local rotations. The world is DESIGN.md's frame: metres, x
+// forward at the walk's start, y up, z to the character's right, the frame of motion3d.csv and
+// ground.obj, so that a DCC tool that imports motion.glb and ground.obj with its defaults puts the feet on
+// the ground. The rest pose faces +Z with the character's left at +X (as Mixamo's and most humanoid rigs
+// do, so retargeting needs no turn); the Hips turn it 90 degrees about Y to face +x. The sagittal angles
+// become rotations about the segment's lateral X axis (a positive X rotation turns +Y toward +Z, so
+// forward flexion of a leg segment is a negative X rotation):
+//   Hips       Y = 90 (the heading), then X = trunk_pitch (the upper body leans with the trunk)
 //   *UpLeg     X = -hip                 (hip flexion relative to the trunk)
 //   *Leg       X = +knee                (so a re-imported knee equals motion.csv's knee)
 //   *Foot      X = -ankle               (dorsiflexion lifts the toes)
@@ -39,21 +43,31 @@ struct AnimatedSkeleton {
   double fps = 60.0;
   std::vector<Vec3> root_position_m;  // per frame: the Hips joint (between the hip joint centres)
   std::vector<Quat> local_rotation;   // frame-major: [frame * joints.size() + joint]
-  std::vector<double> local_x_deg;    // the same rotations as X angles (every joint turns about X only)
+  // The same rotations as BVH's "Zrotation Xrotation Yrotation" angles, degrees: every joint but the Hips
+  // turns about X only; the Hips' heading and pitch are R = Ry(90) Rx(pitch) = Rz(-pitch) Ry(90).
+  std::vector<EulerZxyDeg> local_zxy_deg;
+  // The sole's back-bottom (the heel point of motion.csv) from the Foot joint, in the Foot's frame.
+  Vec3 heel_from_foot_m;
 
   std::size_t frame_count() const { return root_position_m.size(); }
   const Quat& rotation(std::size_t frame, std::size_t joint) const {
     return local_rotation[frame * joints.size() + joint];
   }
-  double x_deg(std::size_t frame, std::size_t joint) const {
-    return local_x_deg[frame * joints.size() + joint];
+  const EulerZxyDeg& zxy_deg(std::size_t frame, std::size_t joint) const {
+    return local_zxy_deg[frame * joints.size() + joint];
   }
   int find(const std::string& name) const;  // -1 when absent
 };
 
 AnimatedSkeleton build_animated_skeleton(const Clip& clip, const Skeleton3dSettings& settings = {});
 
-// World positions of every joint at one frame (forward kinematics), for tests and bounds.
+struct JointWorldPose {
+  std::vector<Vec3> position;  // per joint, world metres
+  std::vector<Mat3> rotation;  // per joint, its frame in the world
+};
+// Every joint's world position and frame at one frame (forward kinematics).
+JointWorldPose joint_world_pose(const AnimatedSkeleton& skeleton, std::size_t frame);
+// World positions of every joint at one frame, for tests and bounds.
 std::vector<Vec3> joint_world_positions(const AnimatedSkeleton& skeleton, std::size_t frame);
 
 }  // namespace fuzzygait::motion

@@ -1,0 +1,33 @@
+#pragma once
+// motion3d.csv (DESIGN.md, "Beyond the sagittal plane"): one header line, then one row per frame:
+// frame,time_s, then {point}_x,{point}_y,{point}_z for every point of body_points_3d's list, then
+// L_contact,R_contact. World metres in DESIGN.md's frame (x forward at the start, y up, z to the
+// character's right), 6 decimals. The points are those of the skeleton motion.bvh and motion.glb carry,
+// evaluated by forward kinematics, so a reader of either file finds the same positions; heel, ball and
+// toe are points on the sole (its back-bottom, the ball, the toe tip), so a planted one lies on the
+// ground.
+#include <array>
+#include <filesystem>
+#include <string>
+
+#include "fuzzygait/motion/clip.hpp"
+#include "fuzzygait/motion/skeleton3d.hpp"
+
+namespace fuzzygait::motion {
+
+inline constexpr std::size_t kBodyPoints3d = 22;
+// pelvis, L_hip, L_knee, L_ankle, L_heel, L_ball, L_toe, R_..., chest, neck, head, L_shoulder, L_elbow,
+// L_wrist, R_shoulder, R_elbow, R_wrist.
+const std::array<const char*, kBodyPoints3d>& body_point_names_3d();
+
+// The points at one frame of the skeleton, in body_point_names_3d's order. The chest is the middle of the
+// spine between the Spine and Neck joints, the head the middle of the head segment.
+std::array<Vec3, kBodyPoints3d> body_points_3d(const AnimatedSkeleton& skeleton, std::size_t frame);
+
+// The header line without its line break.
+std::string motion3d_csv_header();
+std::string format_motion3d_csv(const Clip& clip);
+// Empty on success, else a message naming the file and the reason.
+std::string write_motion3d_csv(const std::filesystem::path& path, const Clip& clip);
+
+}  // namespace fuzzygait::motion

@@ -1,0 +1,222 @@
+#pragma once
+// A reader of motion3d.csv and ground.obj written for the tests, independent of the library's writers
+// (only the file formats of DESIGN.md are shared), and the physical checks an outside reader would make
+// from those two files alone: planted feet that neither slide nor turn, no point of the body in the
+// ground, supporting soles on it, swing clearance, and the swinging foot kept off the other leg.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fuzzygait::testing {
+
+struct P3 {
+  double x = 0.0, y = 0.0, z = 0.0;
+};
+inline P3 operator-(P3 a, P3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline P3 operator+(P3 a, P3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+inline P3 operator*(P3 a, double s) { return {a.x * s, a.y * s, a.z * s}; }
+inline double dot(P3 a, P3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline double norm(P3 a) { return std::sqrt(dot(a, a)); }
+
+// DESIGN.md's order of motion3d.csv's points.
+inline const std::array<std::string, 22>& point_names_3d() {
+  static const std::array<std::string, 22> names = {
+      "pelvis", "L_hip", "L_knee", "L_ankle", "L_heel", "L_ball", "L_toe", "R_hip", "R_knee", "R_ankle", "R_heel",
+      "R_ball", "R_toe", "chest", "neck", "head", "L_shoulder", "L_elbow", "L_wrist", "R_shoulder", "R_elbow",
+      "R_wrist"};
+  return names;
+}
+inline std::size_t point_index(const std::string& name) {
+  const auto& n = point_names_3d();
+  return static_cast<std::size_t>(std::find(n.begin(), n.end(), name) - n.begin());
+}
+
+struct Frame3d {
+  double time_s = 0.0;
+  std::array<P3, 22> points;
+  std::array<bool, 2> contact{};
+};
+
+struct Motion3d {
+  std::string header;
+  std::vector<Frame3d> frames;
+  std::string problem;  // empty when the file read as DESIGN.md describes it
+};
+
+inline Motion3d read_motion3d(const std::string& path) {
+  Motion3d m;
+  std::ifstream in(path);
+  if (!std::getline(in, m.header)) {
+    m.problem = path + ": empty";
+    return m;
+  }
+  std::string line;
+  for (int row = 2; std::getline(in, line); ++row) {
+    std::vector<double> values;
+    std::stringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) values.push_back(std::stod(cell));
+    if (values.size() != 2 + 22 * 3 + 2) {
+      m.problem = path + ":" + std::to_string(row) + ": " + std::to_string(values.size()) + " columns";
+      return m;
+    }
+    Frame3d f;
+    f.time_s = values[1];
+    for (std::size_t p = 0; p < 22; ++p) f.points[p] = {values[2 + 3 * p], values[3 + 3 * p], values[4 + 3 * p]};
+    f.contact = {values[68] != 0.0, values[69] != 0.0};
+    m.frames.push_back(f);
+  }
+  return m;
+}
+
+struct Ground {
+  std::vector<P3> vertices;
+  std::vector<std::array<std::size_t, 3>> triangles;  // 0-based
+  std::string problem;
+
+  // The highest triangle above or below (x, z), as a ray straight down from the sky meets it; NaN where
+  // no triangle covers the point.
+  double height_at(double x, double z) const {
+    double best = std::numeric_limits<double>::quiet_NaN();
+    for (const auto& t : triangles) {
+      const P3 a = vertices[t[0]], b = vertices[t[1]], c = vertices[t[2]];
+      const double det = (b.x - a.x) * (c.z - a.z) - (c.x - a.x) * (b.z - a.z);
+      if (std::abs(det) < 1e-12) continue;  // vertical (a riser): no ground seen from above
+      const double u = ((x - a.x) * (c.z - a.z) - (c.x - a.x) * (z - a.z)) / det;
+      const double v = ((b.x - a.x) * (z - a.z) - (x - a.x) * (b.z - a.z)) / det;
+      if (u < -1e-9 || v < -1e-9 || u + v > 1 + 1e-9) continue;
+      const double y = a.y + u * (b.y - a.y) + v * (c.y - a.y);
+      if (!(best >= y)) best = y;
+    }
+    return best;
+  }
+};
+
+inline Ground read_ground_obj(const std::string& path) {
+  Ground g;
+  std::ifstream in(path);
+  std::string line;
+  for (int row = 1; std::getline(in, line); ++row) {
+    std::stringstream words(line);
+    std::string kind;
+    words >> kind;
+    if (kind == "v") {
+      P3 p;
+      words >> p.x >> p.y >> p.z;
+      g.vertices.push_back(p);
+    } else if (kind == "f") {
+      std::array<std::size_t, 3> t{};
+      for (auto& i : t) {
+        long k = 0;
+        words >> k;
+        if (k < 1 || static_cast<std::size_t>(k) > g.vertices.size()) {
+          g.problem = path + ":" + std::to_string(row) + ": face index out of range";
+          return g;
+        }
+        i = static_cast<std::size_t>(k - 1);
+      }
+      g.triangles.push_back(t);
+    }
+  }
+  if (g.triangles.empty()) g.problem = path + ": no triangles";
+  return g;
+}
+
+inline double distance_to_segment(P3 p, P3 a, P3 b) {
+  const P3 ab = b - a;
+  const double len2 = dot(ab, ab);
+  const double t = len2 > 0 ? std::clamp(dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+  return norm(p - (a + ab * t));
+}
+
+struct Checks3d {
+  double max_planted_slide_m = 0.0;     // a grounded sole point of a supporting foot, from where it was grounded
+  double max_planted_turn_deg = 0.0;    // a supporting foot's heading about the vertical, from where it was planted
+  double max_depth_m = 0.0;             // deepest point of the body below the ground
+  double max_support_float_m = 0.0;     // lowest sole point of a supporting foot above the ground
+  double min_swing_clearance_m = std::numeric_limits<double>::infinity();  // the middle 70 % of each swing
+  double min_swing_to_other_leg_m = std::numeric_limits<double>::infinity();
+  int swings = 0;
+  int uncovered = 0;  // body points over no triangle of the ground
+};
+
+inline Checks3d check_files_3d(const Motion3d& m, const Ground& g, double grounded_m = 0.002) {
+  Checks3d k;
+  const auto pt = [](const Frame3d& f, std::size_t s, const char* name) {
+    return f.points[point_index(std::string(s == 0 ? "L_" : "R_") + name)];
+  };
+  const auto above = [&](P3 p) { return p.y - g.height_at(p.x, p.z); };
+  for (const Frame3d& f : m.frames) {
+    for (const P3& p : f.points) {
+      const double h = g.height_at(p.x, p.z);
+      if (std::isnan(h)) {
+        ++k.uncovered;
+        continue;
+      }
+      k.max_depth_m = std::max(k.max_depth_m, h - p.y);
+    }
+  }
+  for (std::size_t s = 0; s < 2; ++s) {
+    // Sliding and turning of a supporting foot.
+    std::array<bool, 3> grounded{};
+    std::array<P3, 3> anchor{};
+    bool planted = false;
+    double heading0 = 0.0;
+    for (const Frame3d& f : m.frames) {
+      const std::array<P3, 3> sole = {pt(f, s, "heel"), pt(f, s, "ball"), pt(f, s, "toe")};
+      if (!f.contact[s]) {
+        grounded = {};
+        planted = false;
+        continue;
+      }
+      double lowest = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < 3; ++i) {
+        const double a = above(sole[i]);
+        lowest = std::min(lowest, a);
+        const bool now = std::abs(a) <= grounded_m;
+        if (now && !grounded[i]) anchor[i] = sole[i];
+        if (now) k.max_planted_slide_m = std::max(k.max_planted_slide_m, norm(sole[i] - anchor[i]));
+        grounded[i] = now;
+      }
+      k.max_support_float_m = std::max(k.max_support_float_m, lowest);
+      const P3 along = sole[2] - sole[0];
+      const double heading = std::atan2(along.z, along.x) * 180.0 / M_PI;
+      if (!planted) heading0 = heading;
+      planted = true;
+      k.max_planted_turn_deg = std::max(k.max_planted_turn_deg, std::abs(heading - heading0));
+    }
+    // Swings: the gaps between contacts, judged over their middle 70 %.
+    const std::size_t other = 1 - s;
+    for (std::size_t i = 1; i < m.frames.size(); ++i) {
+      if (!(m.frames[i - 1].contact[s] && !m.frames[i].contact[s])) continue;
+      std::size_t end = i;
+      while (end < m.frames.size() && !m.frames[end].contact[s]) ++end;
+      if (end == m.frames.size()) break;
+      ++k.swings;
+      const std::size_t n = end - i, from = i + n * 15 / 100, to = end - n * 15 / 100;
+      for (std::size_t j = i; j < end; ++j) {
+        const Frame3d& f = m.frames[j];
+        if (j >= from && j < to) {
+          for (const char* name : {"heel", "ball", "toe"})
+            k.min_swing_clearance_m = std::min(k.min_swing_clearance_m, above(pt(f, s, name)));
+        }
+        const std::array<P3, 5> other_leg = {pt(f, other, "hip"), pt(f, other, "knee"), pt(f, other, "ankle"),
+                                             pt(f, other, "heel"), pt(f, other, "toe")};
+        for (const char* name : {"ankle", "heel", "ball", "toe"}) {
+          const P3 p = pt(f, s, name);
+          for (std::size_t q = 0; q + 1 < other_leg.size(); ++q)
+            k.min_swing_to_other_leg_m =
+                std::min(k.min_swing_to_other_leg_m, distance_to_segment(p, other_leg[q], other_leg[q + 1]));
+        }
+      }
+      i = end;
+    }
+  }
+  return k;
+}
+
+}  // namespace fuzzygait::testing
