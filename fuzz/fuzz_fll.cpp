@@ -1,7 +1,8 @@
 // Fuzzes the FLL reader. Invariants beyond "no crash, no leak, no undefined behaviour": a failure has
 // at least one diagnostic naming the file; an accepted engine writes canonical FLL that reads back and
 // writes the same text again; a small accepted engine builds and evaluates without trouble, and as a walk's
-// style controller (style.fll) it is either refused with a diagnostic naming the file or gives in-range keys.
+// style controller (style.fll) it is either refused with a diagnostic naming the file or gives in-range keys,
+// and so as a set's frontal controller (frontal.fll), whose style and shapes then stay in their ranges.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -11,6 +12,7 @@
 #include "fuzz_support.hpp"
 #include "fuzzygait/fuzzy/controller.hpp"
 #include "fuzzygait/fuzzy/fll.hpp"
+#include "fuzzygait/gait/frontal.hpp"
 #include "fuzzygait/gait/style_controller.hpp"
 
 namespace {
@@ -55,6 +57,23 @@ void build_as_style_controller(const fuzzy::Engine& engine) {
   }
 }
 
+void build_as_frontal_controller(const fuzzy::Engine& engine) {
+  const auto frontal = gait::FrontalController::build(engine, "frontal.fll");
+  if (!frontal) {
+    require(!frontal.errors().empty(), "a refused frontal controller has no diagnostic");
+    for (const auto& d : frontal.errors()) require(d.file == "frontal.fll", "a diagnostic does not name frontal.fll");
+    return;
+  }
+  auto workspace = frontal->make_workspace();
+  for (double x : {-1.0, 0.0, 0.3, 0.7, 1.0, 5.0}) {
+    const auto style = frontal->style_at(x);
+    require(style.step_width_leg_lengths >= 0.02 && style.step_width_leg_lengths <= 0.3, "step width out of range");
+    const auto shape = frontal->shape_at(x, workspace);
+    for (double v : {shape.obliquity, shape.rotation, shape.shift})
+      require(v >= -1.0 && v <= 1.0, "a frontal shape is out of -1..1");
+  }
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -78,6 +97,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (small_enough_to_build(*engine)) {
     evaluate_at_mid_range(*engine);
     build_as_style_controller(*engine);
+    build_as_frontal_controller(*engine);
   }
   return 0;
 }

@@ -16,6 +16,7 @@
 #include "controller_sets.hpp"
 #include "commands.hpp"
 #include "fuzzygait/body/anthropometry.hpp"
+#include "fuzzygait/gait/body3d.hpp"
 #include "fuzzygait/gait/walk.hpp"
 #include "fuzzygait/motion/body_json.hpp"
 #include "fuzzygait/motion/bvh_writer.hpp"
@@ -173,9 +174,11 @@ void run_walk(const WalkOptions& o, bool terrain_given) {
   write_or_fail(motion::write_motion_csv(out / "motion.csv", walk.clip));
   write_or_fail(motion::write_terrain_csv(out / "terrain.csv", vertices));
   write_or_fail(motion::write_body_json(out / "body.json", walk.clip.body));
-  write_or_fail(motion::write_bvh(out / "motion.bvh", walk.clip));
-  write_or_fail(motion::write_gltf(out / "motion.glb", walk.clip));
-  write_or_fail(motion::write_motion3d_csv(out / "motion3d.csv", walk.clip));
+  // The 3D body: the sagittal walk with the set's frontal and transverse motion (frontal.fll) at its speed.
+  const auto body3d = gait::build_body3d(walk.clip, controllers.frontal(), {gait->dimensionless_speed()});
+  write_or_fail(motion::write_bvh(out / "motion.bvh", body3d));
+  write_or_fail(motion::write_gltf(out / "motion.glb", walk.clip, {.skeleton = &body3d}));
+  write_or_fail(motion::write_motion3d_csv(out / "motion3d.csv", walk.clip, body3d));
   // Wide enough for the widest stance of any body, and a metre each side for a small one.
   write_or_fail(motion::write_ground_obj(out / "ground.obj", vertices, std::max(1.0, walk.clip.body.leg_length_m())));
   const motion::TerrainPolyline polyline(vertices);

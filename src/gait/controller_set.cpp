@@ -76,8 +76,20 @@ Result<ControllerSet> ControllerSet::load_with(FileReader read, const void* cont
       style_controller.emplace(std::move(built).value());
     }
   }
+  std::optional<FrontalController> frontal;
+  if (const auto text = read(context, "frontal.fll")) {
+    const std::string file = label + "/frontal.fll";
+    auto engine = fuzzy::read_fll(*text, file);
+    if (!engine) {
+      problems.insert(problems.end(), engine.errors().begin(), engine.errors().end());
+    } else if (auto built = FrontalController::build(*engine, file); !built) {
+      problems.insert(problems.end(), built.errors().begin(), built.errors().end());
+    } else {
+      frontal.emplace(std::move(built).value());
+    }
+  }
   if (!problems.empty()) return problems;
-  return build(engines, style, label, std::move(style_controller), std::move(style_keys));
+  return build(engines, style, label, std::move(style_controller), std::move(style_keys), std::move(frontal));
 }
 
 Result<ControllerSet> ControllerSet::load(const std::filesystem::path& directory) {
@@ -119,10 +131,12 @@ Result<ControllerSet> ControllerSet::load_builtin(std::string_view name) {
 Result<ControllerSet> ControllerSet::build(const std::array<fuzzy::Engine, kControllerCount>& engines,
                                            const Style& style, std::string_view file_label,
                                            std::optional<StyleController> style_controller,
-                                           std::vector<std::string> style_json_keys) {
+                                           std::vector<std::string> style_json_keys,
+                                           std::optional<FrontalController> frontal) {
   ControllerSet set;
   set.style_ = style;
   set.style_controller_ = std::move(style_controller);
+  set.frontal_ = std::move(frontal);
   std::erase(style_json_keys, "step_length_leg_lengths");
   set.style_overrides_ = std::move(style_json_keys);
   Diagnostics problems;

@@ -77,4 +77,8 @@ std::string write_bvh(const std::filesystem::path& path, const Clip& clip) {
   return io::write_file_atomically(path, format_bvh(clip));
 }
 
+std::string write_bvh(const std::filesystem::path& path, const AnimatedSkeleton& skeleton) {
+  return io::write_file_atomically(path, format_bvh(skeleton));
+}
+
 }  // namespace fuzzygait::motion

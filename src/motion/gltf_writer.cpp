@@ -211,7 +211,8 @@ tinygltf::Model build_model(const Clip& clip, const GltfSettings& settings) {
   model.asset.version = "2.0";
   model.asset.generator = "fuzzygait";
   BufferBuilder buffer(model);
-  const AnimatedSkeleton skeleton = build_animated_skeleton(clip);
+  const AnimatedSkeleton own = settings.skeleton ? AnimatedSkeleton{} : build_animated_skeleton(clip);
+  const AnimatedSkeleton& skeleton = settings.skeleton ? *settings.skeleton : own;
   add_skeleton_nodes(model, skeleton);
   add_skin(model, buffer, skeleton, clip.body);
   tinygltf::Scene scene;

@@ -95,7 +95,11 @@ std::string motion3d_csv_header() {
 }
 
 std::string format_motion3d_csv(const Clip& clip) {
-  const AnimatedSkeleton skeleton = build_animated_skeleton(clip);
+  return format_motion3d_csv(clip, build_animated_skeleton(clip));
+}
+
+std::string format_motion3d_csv(const Clip& clip, const AnimatedSkeleton& skeleton) {
+  assert(skeleton.frame_count() == clip.frames.size());
   const JointIndices ids = find_joints(skeleton);
   std::string out = motion3d_csv_header() + "\n";
   out.reserve(out.size() + clip.frames.size() * (kBodyPoints3d * 3 * 11 + 32));
@@ -115,6 +119,10 @@ std::string format_motion3d_csv(const Clip& clip) {
 
 std::string write_motion3d_csv(const std::filesystem::path& path, const Clip& clip) {
   return io::write_file_atomically(path, format_motion3d_csv(clip));
+}
+
+std::string write_motion3d_csv(const std::filesystem::path& path, const Clip& clip, const AnimatedSkeleton& skeleton) {
+  return io::write_file_atomically(path, format_motion3d_csv(clip, skeleton));
 }
 
 }  // namespace fuzzygait::motion

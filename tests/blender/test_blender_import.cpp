@@ -1,5 +1,5 @@
-// Blender's own importers open motion.bvh and motion.glb, and the knees of the imported skeleton match
-// motion.csv within 2 degrees on every frame; motion.glb and ground.obj imported together put the planted
+// Blender's own importers open motion.bvh and motion.glb, and the knees of the imported skeleton match the
+// walk's 3D knees (motion3d.csv) within 0.5 degrees on every frame; motion.glb and ground.obj imported together put the planted
 // feet on the imported ground. Needs `blender` on PATH (Debian package blender, not in the
 // project's packages: it is large); reported as skipped, not passed, without it.
 #include <gtest/gtest.h>
@@ -59,9 +59,13 @@ class BlenderImport : public ::testing::Test {
       ASSERT_EQ(motion::write_gltf(folder_ / "motion.glb", *clip), "");
     }
     clip_ = std::move(clip).value();
+    motion3d_ = testing::read_motion3d((folder_ / "motion3d.csv").string());
+    ASSERT_EQ(motion3d_.problem, "");
   }
 
-  // Imports `file` in Blender and returns the largest knee difference from motion.csv, in degrees.
+  // Imports `file` in Blender and returns the largest knee difference, in degrees, from the knees the walk's
+  // 3D body has (the angle between thigh and shank in motion3d.csv, which the file's skeleton carries; the
+  // 3D legs differ from motion.csv's sagittal ones by the frontal motion).
   static double max_knee_error(const std::string& file) {
     const auto out = folder_ / (file + ".knees.csv");
     const auto run = testing::run_command("blender -b --factory-startup --python-exit-code 1 -P " +
@@ -70,35 +74,44 @@ class BlenderImport : public ::testing::Test {
                                           out.string());
     EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
     const auto knees = read_knees(out);
-    EXPECT_EQ(knees.size(), clip_.frames.size()) << file;
+    EXPECT_EQ(knees.size(), motion3d_.frames.size()) << file;
     double worst = 0.0;
-    for (std::size_t i = 0; i < std::min(knees.size(), clip_.frames.size()); ++i) {
-      worst = std::max(worst, std::abs(knees[i].left - clip_.frames[i].legs[motion::kLeft].knee_deg));
-      worst = std::max(worst, std::abs(knees[i].right - clip_.frames[i].legs[motion::kRight].knee_deg));
+    for (std::size_t i = 0; i < std::min(knees.size(), motion3d_.frames.size()); ++i) {
+      const auto& f = motion3d_.frames[i];
+      for (int side = 0; side < 2; ++side) {
+        const std::string s = side == 0 ? "L_" : "R_";
+        const auto hip = f.points[testing::point_index(s + "hip")], knee = f.points[testing::point_index(s + "knee")],
+                   ankle = f.points[testing::point_index(s + "ankle")];
+        const auto thigh = knee - hip, shank = ankle - knee;
+        const double cosine = testing::dot(thigh, shank) / (testing::norm(thigh) * testing::norm(shank));
+        const double expected = std::acos(std::clamp(cosine, -1.0, 1.0)) * 180.0 / M_PI;
+        worst = std::max(worst, std::abs((side == 0 ? knees[i].left : knees[i].right) - expected));
+      }
     }
     return worst;
   }
 
   static inline fs::path folder_;
   static inline motion::Clip clip_;
+  static inline testing::Motion3d motion3d_;
 };
 
-TEST_F(BlenderImport, BvhKneesMatchMotionCsv) {
+TEST_F(BlenderImport, BvhKneesMatchTheWalks3dKnees) {
   if (!blender_available()) GTEST_SKIP() << "blender is not on PATH (apt-get install blender to run this test)";
   const double worst = max_knee_error("motion.bvh");
   RecordProperty("max_knee_error_deg", std::to_string(worst));
-  std::printf("motion.bvh: largest knee difference from motion.csv over %zu frames: %.4f deg\n",
+  std::printf("motion.bvh: largest knee difference from motion3d.csv over %zu frames: %.4f deg\n",
               clip_.frames.size(), worst);
-  EXPECT_LT(worst, 2.0);
+  EXPECT_LT(worst, 0.5);
 }
 
-TEST_F(BlenderImport, GlbKneesMatchMotionCsv) {
+TEST_F(BlenderImport, GlbKneesMatchTheWalks3dKnees) {
   if (!blender_available()) GTEST_SKIP() << "blender is not on PATH (apt-get install blender to run this test)";
   const double worst = max_knee_error("motion.glb");
   RecordProperty("max_knee_error_deg", std::to_string(worst));
-  std::printf("motion.glb: largest knee difference from motion.csv over %zu frames: %.4f deg\n",
+  std::printf("motion.glb: largest knee difference from motion3d.csv over %zu frames: %.4f deg\n",
               clip_.frames.size(), worst);
-  EXPECT_LT(worst, 2.0);
+  EXPECT_LT(worst, 0.5);
 }
 
 // motion.glb and ground.obj imported with Blender's defaults share one world: on every frame, each ball joint

@@ -1,6 +1,6 @@
 fuzzygait_add_test(test_gait
   SOURCES controller_set_test.cpp style_controller_test.cpp footstep_planner_test.cpp character_test.cpp walk_matrix_test.cpp winter_test.cpp stairs_timing_test.cpp
-          start_pose_test.cpp start_x_test.cpp walk_cli_test.cpp trained_walk_test.cpp pre_swing_test.cpp heel_strike_test.cpp pelvis_pace_test.cpp time_step_test.cpp tempo_test.cpp pelvis_height_test.cpp initiation_test.cpp step_points_test.cpp walk3d_files_test.cpp ../support/allocation_counter.cpp
+          start_pose_test.cpp start_x_test.cpp walk_cli_test.cpp trained_walk_test.cpp pre_swing_test.cpp heel_strike_test.cpp pelvis_pace_test.cpp time_step_test.cpp tempo_test.cpp pelvis_height_test.cpp initiation_test.cpp step_points_test.cpp walk3d_files_test.cpp walk3d_style_test.cpp frontal_test.cpp ../support/allocation_counter.cpp
   LIBS fuzzygait_gait fuzzygait_motion)
 # trained_walk_test runs `fuzzygait train`.
 add_dependencies(test_gait fuzzygait)

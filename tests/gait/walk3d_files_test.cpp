@@ -10,6 +10,7 @@
 #include <string>
 #include <unistd.h>
 
+#include "fuzzygait/gait/body3d.hpp"
 #include "fuzzygait/motion/ground_obj.hpp"
 #include "fuzzygait/motion/motion3d_csv.hpp"
 #include "support/files3d.hpp"
@@ -26,7 +27,10 @@ struct Files3d {
   ft::Ground ground;
 };
 
-Files3d walk_to_files(const body::SegmentLengths& body, const world::SceneDescription& scene, int steps = 12) {
+// A walk of the default set written as `fuzzygait walk` writes it: the 3D body with the set's frontal motion
+// (frontal = false: the sagittal body, every new degree at zero).
+Files3d walk_to_files(const body::SegmentLengths& body, const world::SceneDescription& scene, int steps = 12,
+                      bool frontal = true) {
   Files3d out;
   auto terrain = world::Terrain::build(scene);
   EXPECT_TRUE(terrain.ok()) << to_string(terrain.errors());
@@ -39,7 +43,9 @@ Files3d walk_to_files(const body::SegmentLengths& body, const world::SceneDescri
   const auto dir = std::filesystem::temp_directory_path() /
                    ("fuzzygait_3d_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
   const auto profile = terrain->vertices_between(out.walk.min_x - 0.5, out.walk.max_x + 0.5);
-  EXPECT_EQ(motion::write_motion3d_csv(dir / "motion3d.csv", out.walk.clip), "");
+  const auto& set = builtin_set("default");
+  const auto body3d = build_body3d(out.walk.clip, frontal ? set.frontal() : nullptr, {gait->dimensionless_speed()});
+  EXPECT_EQ(motion::write_motion3d_csv(dir / "motion3d.csv", out.walk.clip, body3d), "");
   EXPECT_EQ(motion::write_ground_obj(dir / "ground.obj", profile, 1.0), "");
   out.motion = ft::read_motion3d((dir / "motion3d.csv").string());
   out.ground = ft::read_ground_obj((dir / "ground.obj").string());
@@ -120,7 +126,7 @@ INSTANTIATE_TEST_SUITE_P(BodiesTerrains, Walk3dFiles, ::testing::ValuesIn(cases(
 // sagittal plane, half the hip width to the side of the pelvis (the left at -z), the pelvis on the midline.
 TEST(Walk3dFiles, LegPointsAreTheSagittalOnesBesideThePelvis) {
   const body::SegmentLengths body = body::from_height(1.75);
-  const Files3d f = walk_to_files(body, spec("stairs:0.17:0.28:5"));
+  const Files3d f = walk_to_files(body, spec("stairs:0.17:0.28:5"), 12, false);
   const auto& clip = f.walk.clip;
   ASSERT_EQ(f.motion.frames.size(), clip.frames.size());
   const double half_hip = 0.5 * 0.17 * body.leg_length_m();
@@ -143,6 +149,26 @@ TEST(Walk3dFiles, LegPointsAreTheSagittalOnesBesideThePelvis) {
       EXPECT_EQ(row.contact[side], leg.contact);
     }
   }
+}
+
+// The frontal motion changes the legs' angles only as the 3D geometry needs: each knee within 5 degrees of the
+// sagittal walk's (motion.csv) on every frame.
+TEST(Walk3dFiles, KneesStayNearTheSagittalWalks) {
+  const Files3d f = walk_to_files(body::from_height(1.75), spec("flat"), 14);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < f.motion.frames.size(); ++i) {
+    for (int side = 0; side < 2; ++side) {
+      const std::string s = side == 0 ? "L_" : "R_";
+      const auto& row = f.motion.frames[i];
+      const auto thigh = row.points[ft::point_index(s + "knee")] - row.points[ft::point_index(s + "hip")];
+      const auto shank = row.points[ft::point_index(s + "ankle")] - row.points[ft::point_index(s + "knee")];
+      const double knee =
+          std::acos(std::clamp(ft::dot(thigh, shank) / (ft::norm(thigh) * ft::norm(shank)), -1.0, 1.0)) * 180.0 / M_PI;
+      worst = std::max(worst, std::abs(knee - f.walk.clip.frames[i].legs[side].knee_deg));
+    }
+  }
+  std::printf("3d knees: at most %.2f deg from the sagittal walk's\n", worst);
+  EXPECT_LE(worst, 5.0);
 }
 
 // The upper body stands over the pelvis and the arms swing opposite the legs: a wrist is ahead of the

@@ -220,3 +220,80 @@ inline Checks3d check_files_3d(const Motion3d& m, const Ground& g, double ground
 }
 
 }  // namespace fuzzygait::testing
+
+namespace fuzzygait::testing {
+
+// The frontal and transverse angles people's gait labs report (Schwartz 2008's conventions), from the
+// points of one frame: pelvis obliquity (+ the left side up) and rotation (+ the left side forward) from the
+// hip joint centres; hip adduction (+ the knee toward the midline) of the thigh in the pelvis's frontal
+// plane; foot progression (+ toes in) of the heel-to-toe line from the walking direction (+x).
+struct FrontalAngles {
+  double obliquity_left = 0.0, rotation_left = 0.0;
+  std::array<double, 2> adduction{}, progression{};
+  std::array<double, 2> shoulder_flexion{}, thigh_flexion{};  // the upper arm and thigh forward of vertical
+};
+
+inline FrontalAngles frontal_angles(const Frame3d& f) {
+  const auto at = [&f](const char* name) { return f.points[point_index(name)]; };
+  const double deg = 180.0 / M_PI;
+  FrontalAngles a;
+  const P3 lh = at("L_hip"), rh = at("R_hip"), across = rh - lh;
+  a.obliquity_left = std::asin((lh.y - rh.y) / norm(across)) * deg;
+  a.rotation_left = std::atan2(lh.x - rh.x, rh.z - lh.z) * deg;
+  const P3 l = across * (1.0 / norm(across));
+  P3 up = P3{0, 1, 0} - l * l.y;
+  up = up * (1.0 / norm(up));
+  for (int side = 0; side < 2; ++side) {
+    const std::string s = side == 0 ? "L_" : "R_";
+    const P3 thigh = at((s + "knee").c_str()) - at((s + "hip").c_str());
+    const double toward_midline = side == 0 ? dot(thigh, l) : -dot(thigh, l);
+    a.adduction[side] = std::atan2(toward_midline, -dot(thigh, up)) * deg;
+    const P3 foot = at((s + "toe").c_str()) - at((s + "heel").c_str());
+    a.progression[side] = std::atan2(side == 0 ? foot.z : -foot.z, foot.x) * deg;
+    const P3 arm = at((s + "elbow").c_str()) - at((s + "shoulder").c_str());
+    a.shoulder_flexion[side] = std::atan2(arm.x, -arm.y) * deg;
+    a.thigh_flexion[side] = std::atan2(thigh.x, -thigh.y) * deg;
+  }
+  return a;
+}
+
+// One side's cycle-normalized mean of `value` over its full strides (heel strike to heel strike), sampled
+// every 2 % (51 values); empty without a full stride. skip: strides left out at the start (from standing).
+inline std::vector<double> cycle_mean(const Motion3d& m, int side, const std::vector<double>& value, int skip = 1) {
+  std::vector<std::size_t> strikes;
+  for (std::size_t i = 1; i < m.frames.size(); ++i)
+    if (m.frames[i].contact[side] && !m.frames[i - 1].contact[side]) strikes.push_back(i);
+  std::vector<double> mean(51, 0.0);
+  int strides = 0;
+  for (std::size_t k = static_cast<std::size_t>(skip); k + 1 < strikes.size(); ++k, ++strides) {
+    const std::size_t a = strikes[k], b = strikes[k + 1];
+    const double t0 = m.frames[a].time_s, t1 = m.frames[b].time_s;
+    std::size_t i = a;
+    for (int p = 0; p <= 50; ++p) {
+      const double t = t0 + (t1 - t0) * p / 50.0;
+      while (i + 1 < b && m.frames[i + 1].time_s <= t) ++i;
+      const double ta = m.frames[i].time_s, tb = m.frames[i + 1].time_s;
+      const double u = tb > ta ? std::clamp((t - ta) / (tb - ta), 0.0, 1.0) : 0.0;
+      mean[static_cast<std::size_t>(p)] += value[i] + u * (value[i + 1] - value[i]);
+    }
+  }
+  if (strides == 0) return {};
+  for (double& v : mean) v /= strides;
+  return mean;
+}
+
+inline double correlation(const std::vector<double>& a, const std::vector<double>& b) {
+  double ma = 0, mb = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) ma += a[i], mb += b[i];
+  ma /= static_cast<double>(a.size());
+  mb /= static_cast<double>(b.size());
+  double sab = 0, saa = 0, sbb = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    sab += (a[i] - ma) * (b[i] - mb);
+    saa += (a[i] - ma) * (a[i] - ma);
+    sbb += (b[i] - mb) * (b[i] - mb);
+  }
+  return sab / std::sqrt(saa * sbb);
+}
+
+}  // namespace fuzzygait::testing

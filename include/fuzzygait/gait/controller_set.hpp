@@ -19,6 +19,7 @@
 #include "fuzzygait/diagnostics.hpp"
 #include "fuzzygait/fuzzy/controller.hpp"
 #include "fuzzygait/fuzzy/engine.hpp"
+#include "fuzzygait/gait/frontal.hpp"
 #include "fuzzygait/gait/speed_curve.hpp"
 #include "fuzzygait/gait/style.hpp"
 #include "fuzzygait/gait/style_controller.hpp"
@@ -68,7 +69,7 @@ class ControllerSet {
     void* source_context_ = nullptr;
   };
 
-  // Reads every controller's FLL file, the optional style.json and the optional style.fll from `directory`, compiles them in the
+  // Reads every controller's FLL file, the optional style.json, style.fll and frontal.fll from `directory`, compiles them in the
   // exact closed form and checks that each gives a positive, finite speed over its whole metric.
   static Result<ControllerSet> load(const std::filesystem::path& directory);
   // One of the shipped sets by name ("default", "light", "heavy"), compiled into the library.
@@ -79,7 +80,8 @@ class ControllerSet {
   static Result<ControllerSet> build(const std::array<fuzzy::Engine, kControllerCount>& engines,
                                      const Style& style, std::string_view file_label,
                                      std::optional<StyleController> style_controller = std::nullopt,
-                                     std::vector<std::string> style_json_keys = {});
+                                     std::vector<std::string> style_json_keys = {},
+                                     std::optional<FrontalController> frontal = std::nullopt);
 
   Workspace make_workspace() const;
 
@@ -108,6 +110,8 @@ class ControllerSet {
            std::find(style_overrides_.begin(), style_overrides_.end(), member) == style_overrides_.end();
   }
   const StyleController* style_controller() const { return style_controller_ ? &*style_controller_ : nullptr; }
+  // The frontal and transverse controller (frontal.fll), or null when the set has none.
+  const FrontalController* frontal() const { return frontal_ ? &*frontal_ : nullptr; }
   const fuzzy::Controller& controller(ControllerId id) const { return controllers_[index(id)]; }
 
  private:
@@ -130,6 +134,7 @@ class ControllerSet {
   Style style_;
   std::optional<StyleController> style_controller_;
   std::vector<std::string> style_overrides_;  // the keys style.json names, but for step_length_leg_lengths
+  std::optional<FrontalController> frontal_;
 };
 
 }  // namespace fuzzygait::gait

@@ -16,5 +16,6 @@ std::string format_bvh(const AnimatedSkeleton& skeleton);
 std::string format_bvh(const Clip& clip);
 // Empty on success, else a message naming the file and the reason.
 std::string write_bvh(const std::filesystem::path& path, const Clip& clip);
+std::string write_bvh(const std::filesystem::path& path, const AnimatedSkeleton& skeleton);
 
 }  // namespace fuzzygait::motion

@@ -12,8 +12,13 @@
 
 namespace fuzzygait::motion {
 
+struct AnimatedSkeleton;
+
 struct GltfSettings {
   bool meshes = true;  // a box per bone, skinned to it
+  // The body to write, frame for frame with the clip (gait::build_body3d's); null: the clip's sagittal body
+  // (build_animated_skeleton). Not owned.
+  const AnimatedSkeleton* skeleton = nullptr;
 };
 
 // The arm swing both the glTF skeleton and the renderer's stick figure use (the clip has no arms): the

@@ -26,8 +26,12 @@ std::array<Vec3, kBodyPoints3d> body_points_3d(const AnimatedSkeleton& skeleton,
 
 // The header line without its line break.
 std::string motion3d_csv_header();
+// The clip's sagittal body (build_animated_skeleton), or the given one (gait::build_body3d's, frame for frame
+// with the clip, whose contacts it writes).
 std::string format_motion3d_csv(const Clip& clip);
+std::string format_motion3d_csv(const Clip& clip, const AnimatedSkeleton& skeleton);
 // Empty on success, else a message naming the file and the reason.
 std::string write_motion3d_csv(const std::filesystem::path& path, const Clip& clip);
+std::string write_motion3d_csv(const std::filesystem::path& path, const Clip& clip, const AnimatedSkeleton& skeleton);
 
 }  // namespace fuzzygait::motion
