@@ -132,6 +132,7 @@ void run_fit_style(const FitStyleArguments& a) {
   });
   write(out / "style.json", gait::write_style_json(*base, style_keys));
   write(out / "style.fll", fit->style_fll);
+  if (files->frontal_fll) write(out / "frontal.fll", *files->frontal_fll);
   // The set must load as the walk loads it.
   auto fitted = gait::ControllerSet::load(out);
   if (!fitted) throw InputError(fitted.errors());

@@ -358,6 +358,7 @@ Result<TrainedSet> train_from_clips(const std::vector<NamedCapture>& captures, c
   TrainedSet trained;
   trained.strides = pooled.strides;
   trained.style_fll = from.style_fll;
+  trained.frontal_fll = from.frontal_fll;
   std::ostringstream report;
   for (std::size_t i = 0; i < all.size(); ++i) {
     const auto& style = all[i].style;
@@ -396,7 +397,7 @@ Result<TrainedSet> train_from_clips(const std::vector<NamedCapture>& captures, c
   }
   // The candidate sets' engines, read as any set's files are (set_files.hpp).
   const auto engines_of = [&](const std::array<std::string, gait::kControllerCount>& texts) {
-    return read_engines(SetFiles{"trained set", texts, std::nullopt, std::nullopt});
+    return read_engines(SetFiles{"trained set", texts, std::nullopt, std::nullopt, std::nullopt});
   };
   std::vector<gait::Style> styles;
   for (const auto& f : all) styles.push_back(f.style);
@@ -502,6 +503,7 @@ std::string write_trained_set(const TrainedSet& trained, const std::filesystem::
   files.emplace_back("style.json", trained.follows_speed ? gait::write_style_json(trained.style, defaults)
                                                          : gait::write_style_json(trained.style));
   if (trained.style_fll) files.emplace_back("style.fll", *trained.style_fll);
+  if (trained.frontal_fll) files.emplace_back("frontal.fll", *trained.frontal_fll);
   files.emplace_back("report.txt", report);
   for (const auto& [name, text] : files)
     if (auto problem = io::write_file_atomically(folder / name, text); !problem.empty()) return problem;

@@ -52,6 +52,7 @@ Result<SetFiles> read_set_files(std::string_view from) {
   if (!problems.empty()) return problems;
   files.style_json = read("style.json");
   files.style_fll = read("style.fll");
+  files.frontal_fll = read("frontal.fll");
   return files;
 }
 

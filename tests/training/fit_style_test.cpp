@@ -40,7 +40,7 @@ TEST_F(FitStyle, AShortFitWritesASetCloserToPeopleAtEverySpeed) {
   const auto run = run_cli("fit-style --groups " + kGroups.string() +
                            " --rounds 1 --level-rounds 1 --heights 1.75 --steps 10 --out " + out.string());
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  for (const char* file : {"style.fll", "style.json", "report.txt", "knee_lift.fll", "hip_swing.fll"})
+  for (const char* file : {"style.fll", "style.json", "report.txt", "knee_lift.fll", "hip_swing.fll", "frontal.fll"})
     EXPECT_TRUE(fs::exists(out / file)) << file;
   EXPECT_NE(run.out.find("very_fast (0.694), 1.75 m: stance"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("wrote " + out.string()), std::string::npos);

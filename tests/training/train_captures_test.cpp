@@ -34,6 +34,8 @@ TEST_F(TrainCaptures, TwoCapturesAtTwoSpeedsGiveAStyleThatFollowsTheSpeed) {
   EXPECT_NE(run.out.find("style controller: the key poses at the captures' speeds"), std::string::npos) << run.out;
   const std::string style = read_text(out / "style.json");
   EXPECT_EQ(style.find("double_support_share"), std::string::npos) << style;
+  // The starting set's frontal controller goes with the trained set, unchanged.
+  EXPECT_EQ(read_text(out / "frontal.fll"), read_text(fuzzygait::testing::source_dir() / "data/controllers/default/frontal.fll"));
   const std::string fll = read_text(out / "style.fll");
   EXPECT_NE(fll.find("rule: if speed is snu_walk_slow_1 then step_length_leg_lengths is snu_walk_slow_1"),
             std::string::npos);

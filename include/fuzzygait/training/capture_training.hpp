@@ -41,6 +41,7 @@ struct TrainedSet {
   std::array<std::string, gait::kControllerCount> fll;  // per ControllerId
   gait::Style style;                                     // style.json: every key
   std::optional<std::string> style_fll;                  // the starting set's style controller, kept
+  std::optional<std::string> frontal_fll;                // the starting set's frontal controller, kept
   std::string report;                                    // report.txt
   std::size_t strides = 0;                               // steady strides measured
   int broken_limits = 0;  // of the calibrated walks (0: within every limit, with margins)

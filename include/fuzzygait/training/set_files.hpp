@@ -17,6 +17,7 @@ struct SetFiles {
   std::string label;                                  // names the set in messages
   std::array<std::string, gait::kControllerCount> fll;  // per ControllerId, the FLL text
   std::optional<std::string> style_json, style_fll;
+  std::optional<std::string> frontal_fll;  // the 3D body's frontal controller, carried over unchanged
 };
 
 // A shipped set (default, light, heavy) or a folder holding one.
