@@ -175,12 +175,17 @@ void run_walk(const WalkOptions& o, bool terrain_given) {
   write_or_fail(motion::write_terrain_csv(out / "terrain.csv", vertices));
   write_or_fail(motion::write_body_json(out / "body.json", walk.clip.body));
   // The 3D body: the sagittal walk with the set's frontal and transverse motion (frontal.fll) at its speed.
-  const auto body3d = gait::build_body3d(walk.clip, controllers.frontal(), {gait->dimensionless_speed()});
+  gait::Body3dSettings body3d_settings;
+  body3d_settings.speed = gait->dimensionless_speed();
+  body3d_settings.cross_slope_deg = terrain->cross_slope_deg();
+  body3d_settings.terrain = &terrain.value();
+  const auto body3d = gait::build_body3d(walk.clip, controllers.frontal(), body3d_settings);
   write_or_fail(motion::write_bvh(out / "motion.bvh", body3d));
   write_or_fail(motion::write_gltf(out / "motion.glb", walk.clip, {.skeleton = &body3d}));
   write_or_fail(motion::write_motion3d_csv(out / "motion3d.csv", walk.clip, body3d));
   // Wide enough for the widest stance of any body, and a metre each side for a small one.
-  write_or_fail(motion::write_ground_obj(out / "ground.obj", vertices, std::max(1.0, walk.clip.body.leg_length_m())));
+  write_or_fail(motion::write_ground_obj(out / "ground.obj", vertices, std::max(1.0, walk.clip.body.leg_length_m()),
+                                         terrain->cross_slope_deg()));
   const motion::TerrainPolyline polyline(vertices);
   write_or_fail(motion::write_metrics_json(out / "metrics.json", motion::make_walk_report(walk.clip, &polyline)));
   if (o.speed)

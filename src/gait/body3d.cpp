@@ -27,6 +27,13 @@ Mat3 transpose(const Mat3& r) {
   return {{r(0, 0), r(1, 0), r(2, 0), r(0, 1), r(1, 1), r(2, 1), r(0, 2), r(1, 2), r(2, 2)}};
 }
 Mat3 yaw(double rad) { return motion::axis_rotation(1, rad); }
+// Right-handed rotation by rad about the unit axis a (Rodrigues).
+Mat3 about(Vec3 a, double rad) {
+  const double c = std::cos(rad), s = std::sin(rad), k = 1.0 - c;
+  return {{c + a.x * a.x * k, a.x * a.y * k - a.z * s, a.x * a.z * k + a.y * s,
+           a.y * a.x * k + a.z * s, c + a.y * a.y * k, a.y * a.z * k - a.x * s,
+           a.z * a.x * k - a.y * s, a.z * a.y * k + a.x * s, c + a.z * a.z * k}};
+}
 double smoothstep(double u) {
   u = std::clamp(u, 0.0, 1.0);
   return u * u * (3.0 - 2.0 * u);
@@ -127,8 +134,9 @@ LegFrames solve_leg(Vec3 hip, Vec3 ankle, const Mat3& foot, double thigh_m, doub
 motion::AnimatedSkeleton build_body3d(const motion::Clip& clip, const FrontalController* frontal,
                                       const Body3dSettings& settings) {
   motion::AnimatedSkeleton out = motion::build_animated_skeleton(clip);
-  if (frontal == nullptr || clip.frames.empty()) return out;
-  const FrontalStyle style = frontal->style_at(settings.speed);
+  if ((frontal == nullptr && settings.cross_slope_deg == 0.0) || clip.frames.empty()) return out;
+  // Without a frontal controller (but on a cross slope): the legs at hip width, the pelvis still.
+  const FrontalStyle style = frontal ? frontal->style_at(settings.speed) : FrontalStyle{0.0, 0.0, 0.0, 0.17, 0.0};
   const body::SegmentLengths& b = clip.body;
   const double leg = b.leg_length_m();
   const Joints j = joints_of(out);
@@ -137,7 +145,7 @@ motion::AnimatedSkeleton build_body3d(const motion::Clip& clip, const FrontalCon
 
   std::array<Stances, 2> stances = {stances_of(clip, motion::kLeft), stances_of(clip, motion::kRight)};
   std::array<std::vector<double>, 2> phase = {stride_phase(clip, stances[0]), stride_phase(clip, stances[1])};
-  const bool timed = !phase[0].empty() && !phase[1].empty();
+  const bool timed = frontal != nullptr && !phase[0].empty() && !phase[1].empty();
   // The motion eases in over the walk's first steps, from standing: fully on once both feet have struck.
   double ramp_end = clip.frames.back().time_s;
   if (timed) {
@@ -151,12 +159,20 @@ motion::AnimatedSkeleton build_body3d(const motion::Clip& clip, const FrontalCon
     ramp_end = latest_first;
   }
   const double t0 = clip.frames.front().time_s;
+  // The ground's upward normal along the walk (in the sagittal plane).
+  const auto normal_at = [&settings](double x) {
+    const double a = settings.terrain ? settings.terrain->surface_angle_at(x) : 0.0;
+    return Vec3{-std::sin(a), std::cos(a), 0.0};
+  };
 
   // Each foot's line, turn and the point it turns about (rigid per stance, so a planted point stays put).
   const std::array<double, 2> foot_z = {-0.5 * style.step_width_leg_lengths * leg, 0.5 * style.step_width_leg_lengths * leg};
   const std::array<double, 2> foot_yaw = {degrees_to_radians(-style.foot_progression_deg),
                                           degrees_to_radians(style.foot_progression_deg)};
-  auto ws = frontal->make_workspace();
+  fuzzy::Controller::Workspace ws = frontal ? frontal->make_workspace() : fuzzy::Controller::Workspace{};
+  // Falling to the right (+z) is a roll about +x that tips the up axis toward +z.
+  const double cross = degrees_to_radians(settings.cross_slope_deg);
+  const Mat3 roll = motion::axis_rotation(0, cross);
 
   for (std::size_t f = 0; f < clip.frames.size(); ++f) {
     const motion::Frame& frame = clip.frames[f];
@@ -186,6 +202,7 @@ motion::AnimatedSkeleton build_body3d(const motion::Clip& clip, const FrontalCon
       std::size_t k = 0;
       while (k + 1 < s.begin.size() && s.begin[k + 1] <= f) ++k;
       Vec3 pivot = lift(clip.frames[s.begin.empty() ? 0 : s.begin[k]].legs[side].heel);
+      Vec3 up = normal_at(pivot.x);
       if (!s.begin.empty() && f >= s.end[k]) {
         // In swing: the pivot follows the heel, easing from the last stance's over to the next one's.
         const double off = clip.frames[s.end[k]].time_s;
@@ -194,13 +211,20 @@ motion::AnimatedSkeleton build_body3d(const motion::Clip& clip, const FrontalCon
         const double strike = k + 1 < s.begin.size() ? clip.frames[s.begin[k + 1]].time_s : off + last_swing;
         const double sigma = smoothstep((t - off) / std::max(strike - off, 1e-9));
         const Vec3 heel_off = lift(clip.frames[s.end[k]].legs[side].heel);
+        const Vec3 next_up = k + 1 < s.begin.size() ? normal_at(clip.frames[s.begin[k + 1]].legs[side].heel.x) : up;
+        up = unit(up * (1.0 - sigma) + next_up * sigma);
         pivot = lift(l.heel) + (pivot - heel_off) * (1.0 - sigma);
       }
-      const Mat3 turn = yaw(foot_yaw[side]);
-      ankle[side] = pivot + turn * (lift(l.ankle) - pivot) + Vec3{0.0, 0.0, foot_z[side]};
+      const Mat3 turn = about(up, foot_yaw[side]);
+      // On its line, turned about the pivot; across a cross slope lowered (or raised) to the line's ground
+      // and rolled with it about the line through the pivot's sole, so a sole point on the profile lies
+      // on the tilted ground (within (1 - cos) / cos of its height above the pivot: under a millimetre).
+      const Vec3 on_line = pivot + turn * (lift(l.ankle) - pivot) + Vec3{0.0, 0.0, foot_z[side]};
+      const Vec3 axis{0.0, pivot.y, foot_z[side]};
+      ankle[side] = axis + roll * (on_line - axis) + Vec3{0.0, -foot_z[side] * std::tan(cross), 0.0};
       const double foot_pitch =
           degrees_to_radians(frame.trunk_pitch_deg - l.hip_deg + l.knee_deg - l.ankle_deg);
-      foot[side] = turn * yaw(0.5 * kPi) * motion::axis_rotation(0, foot_pitch);
+      foot[side] = roll * turn * yaw(0.5 * kPi) * motion::axis_rotation(0, foot_pitch);
       reach[side] = distance(l.hip, l.ankle);
     }
     // Lower (or raise) the pelvis so that neither leg reaches farther than in the sagittal walk.

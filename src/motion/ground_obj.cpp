@@ -1,6 +1,7 @@
 #include "fuzzygait/motion/ground_obj.hpp"
 
 #include <cassert>
+#include <cmath>
 #include <cstdio>
 
 #include "fuzzygait/io/atomic_file.hpp"
@@ -17,15 +18,16 @@ void append_vertex(std::string& out, double x, double y, double z) {
 
 }  // namespace
 
-std::string format_ground_obj(std::span<const Vec2> profile, double half_width_m) {
+std::string format_ground_obj(std::span<const Vec2> profile, double half_width_m, double cross_slope_deg) {
   assert(profile.size() >= 2 && half_width_m > 0.0);
   std::string out = "# fuzzygait ground: the terrain profile extruded across the walk; metres, x forward, y up, "
                     "z to the right\no ground\n";
   // Vertex 2i + 1 is profile[i] on the left edge (z = -half_width), 2i + 2 on the right edge (OBJ counts
   // from 1).
+  const double across = half_width_m * std::tan(degrees_to_radians(cross_slope_deg));
   for (const Vec2 v : profile) {
-    append_vertex(out, v.x, v.y, -half_width_m);
-    append_vertex(out, v.x, v.y, half_width_m);
+    append_vertex(out, v.x, v.y + across, -half_width_m);
+    append_vertex(out, v.x, v.y - across, half_width_m);
   }
   // Each piece of the profile is a quad of two triangles, wound counter-clockwise seen from the side its
   // normal (-dy, dx, 0) points to: up on ground that runs forward, and out of the step on a riser (toward
@@ -39,8 +41,9 @@ std::string format_ground_obj(std::span<const Vec2> profile, double half_width_m
   return out;
 }
 
-std::string write_ground_obj(const std::filesystem::path& path, std::span<const Vec2> profile, double half_width_m) {
-  return io::write_file_atomically(path, format_ground_obj(profile, half_width_m));
+std::string write_ground_obj(const std::filesystem::path& path, std::span<const Vec2> profile, double half_width_m,
+                             double cross_slope_deg) {
+  return io::write_file_atomically(path, format_ground_obj(profile, half_width_m, cross_slope_deg));
 }
 
 }  // namespace fuzzygait::motion

@@ -90,4 +90,12 @@ std::string check_scene_size(const SceneDescription& scene) {
          " are allowed";
 }
 
+std::string check_cross_slope(double degrees) {
+  if (std::isfinite(degrees) && std::abs(degrees) <= kMaxCrossSlopeDeg) return {};
+  std::ostringstream text;
+  text << "expected a cross slope of -" << kMaxCrossSlopeDeg << " to " << kMaxCrossSlopeDeg
+       << " degrees (+ falling to the right), got " << degrees;
+  return text.str();
+}
+
 }  // namespace fuzzygait::world

@@ -120,8 +120,20 @@ class SceneReader {
       return;
     }
     for (const auto& [key, value] : root.items()) {
-      if (key != "segments")
-        add(key, true, "unknown key " + in_quotes(key) + "; a scene has only \"segments\"");
+      if (key != "segments" && key != "cross_slope_deg")
+        add(key, true, "unknown key " + in_quotes(key) + "; a scene has \"segments\" and \"cross_slope_deg\"");
+    }
+    if (const auto cross = root.find("cross_slope_deg"); cross != root.end()) {
+      if (!cross->is_number()) {
+        add("cross_slope_deg", false,
+            std::string("expected a number (the ground's tilt across the walk in degrees, + falling to the right), "
+                        "got ") +
+                cross->type_name());
+      } else if (const std::string wrong = check_cross_slope(cross->get<double>()); !wrong.empty()) {
+        add("cross_slope_deg", false, wrong);
+      } else {
+        scene_.cross_slope_deg = cross->get<double>();
+      }
     }
     const auto segments = root.find("segments");
     if (segments == root.end()) {

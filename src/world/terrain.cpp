@@ -76,6 +76,8 @@ Result<Terrain> Terrain::build(const SceneDescription& scene) {
   if (const std::string size = check_scene_size(scene); problems.empty() && !size.empty()) {
     problems.push_back({"", 0, 0, size});
   }
+  if (const std::string wrong = check_cross_slope(scene.cross_slope_deg); !wrong.empty())
+    problems.push_back({"", 0, 0, "cross_slope_deg: " + wrong});
   if (!problems.empty()) return problems;
   std::vector<Feature> features;
   features.reserve(static_cast<std::size_t>(terrain_feature_count(scene)));
@@ -85,7 +87,9 @@ Result<Terrain> Terrain::build(const SceneDescription& scene) {
     append_segment(features, scene.segments[i], static_cast<int>(i), last.x_end, last.y_end);
   }
   features.push_back(level(features.back().x_end, kInfinity, features.back().y_end));
-  return Terrain(std::move(features));
+  Terrain terrain(std::move(features));
+  terrain.cross_slope_deg_ = scene.cross_slope_deg;
+  return terrain;
 }
 
 double Terrain::signed_distance(Vec2 p) const {

@@ -1,7 +1,8 @@
 // The walk as motion3d.csv and ground.obj give it, judged from those two files alone the way an outside
 // reader would (tests/support/files3d.hpp): planted feet neither slide nor turn, no point of the body is in
 // the ground, supporting soles are on it, the swinging foot clears it and keeps off the other leg. Over six
-// bodies on level ground, slopes, stairs up and down and a mixed scene; and the 3D points agree with
+// bodies on level ground, slopes, stairs up and down, a mixed scene and ground tilted 5 and 10 degrees across
+// (alone, under stairs and under a slope); and the 3D points agree with
 // motion.csv's sagittal ones.
 #include <gtest/gtest.h>
 
@@ -44,9 +45,13 @@ Files3d walk_to_files(const body::SegmentLengths& body, const world::SceneDescri
                    ("fuzzygait_3d_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
   const auto profile = terrain->vertices_between(out.walk.min_x - 0.5, out.walk.max_x + 0.5);
   const auto& set = builtin_set("default");
-  const auto body3d = build_body3d(out.walk.clip, frontal ? set.frontal() : nullptr, {gait->dimensionless_speed()});
+  Body3dSettings body3d_settings;
+  body3d_settings.speed = gait->dimensionless_speed();
+  body3d_settings.cross_slope_deg = terrain->cross_slope_deg();
+  body3d_settings.terrain = &terrain.value();
+  const auto body3d = build_body3d(out.walk.clip, frontal ? set.frontal() : nullptr, body3d_settings);
   EXPECT_EQ(motion::write_motion3d_csv(dir / "motion3d.csv", out.walk.clip, body3d), "");
-  EXPECT_EQ(motion::write_ground_obj(dir / "ground.obj", profile, 1.0), "");
+  EXPECT_EQ(motion::write_ground_obj(dir / "ground.obj", profile, 1.0, terrain->cross_slope_deg()), "");
   out.motion = ft::read_motion3d((dir / "motion3d.csv").string());
   out.ground = ft::read_ground_obj((dir / "ground.obj").string());
   std::filesystem::remove_all(dir);
@@ -72,9 +77,17 @@ body::SegmentLengths body_named(const std::string& name) {
   return body::from_height(1.75);
 }
 
+// "cross:D" level ground tilted D degrees across, "cross:D:SPEC" the terrain spec tilted so; "mixed" the mixed
+// scene; else a terrain spec.
 world::SceneDescription scene_named(const std::string& name) {
-  if (name == "mixed") {
-    auto mixed = world::read_scene_file(fuzzygait::testing::source_dir() / "tests/world/scenes/mixed.json");
+  if (name.rfind("cross:", 0) == 0) {
+    const auto second = name.find(':', 6);
+    world::SceneDescription scene = spec(second == std::string::npos ? "flat" : name.substr(second + 1));
+    scene.cross_slope_deg = std::stod(name.substr(6, second - 6));
+    return scene;
+  }
+  if (name == "mixed" || name == "cross_slope") {
+    auto mixed = world::read_scene_file(fuzzygait::testing::source_dir() / ("tests/world/scenes/" + name + ".json"));
     EXPECT_TRUE(mixed.ok());
     return mixed.ok() ? mixed.value() : world::SceneDescription{};
   }
@@ -85,7 +98,8 @@ std::vector<Case3d> cases() {
   std::vector<Case3d> all;
   for (const char* b : {"child_1_20", "adult_1_50", "adult_1_75", "tall_1_95", "long_thighs", "long_shanks"})
     for (const char* t : {"flat", "slope:8", "slope:-8", "slope:15", "stairs:0.17:0.28:5", "stairs:-0.17:0.28:5",
-                          "mixed"})
+                          "mixed", "cross:5", "cross:10", "cross:-10", "cross:10:stairs:0.17:0.28:5",
+                          "cross:-5:slope:8", "cross_slope"})
       all.push_back({b, t});
   return all;
 }
@@ -169,6 +183,33 @@ TEST(Walk3dFiles, KneesStayNearTheSagittalWalks) {
   }
   std::printf("3d knees: at most %.2f deg from the sagittal walk's\n", worst);
   EXPECT_LE(worst, 5.0);
+}
+
+// Across a cross slope the pelvis stays level (its obliquity is the walk's own, not the ground's) and lower
+// by about the downhill foot's drop, the legs taking up the difference; the feet stand on their lines.
+TEST(Walk3dFiles, PelvisStaysLevelAcrossACrossSlope) {
+  const auto body = body::from_height(1.75);
+  const Files3d flat = walk_to_files(body, spec("flat"), 14);
+  world::SceneDescription tilted = spec("flat");
+  tilted.cross_slope_deg = 10.0;
+  const Files3d cross = walk_to_files(body, tilted, 14);
+  ASSERT_EQ(flat.motion.frames.size(), cross.motion.frames.size());
+  double worst_obliquity = 0.0, mean_drop = 0.0;
+  const std::size_t from = flat.motion.frames.size() / 3;
+  for (std::size_t i = from; i < flat.motion.frames.size(); ++i) {
+    const double a = ft::frontal_angles(flat.motion.frames[i]).obliquity_left;
+    const double b = ft::frontal_angles(cross.motion.frames[i]).obliquity_left;
+    worst_obliquity = std::max(worst_obliquity, std::abs(a - b));
+    mean_drop += flat.motion.frames[i].points[0].y - cross.motion.frames[i].points[0].y;
+  }
+  mean_drop /= static_cast<double>(flat.motion.frames.size() - from);
+  const double downhill = 0.5 * 0.13 * body.leg_length_m() * std::tan(degrees_to_radians(10.0));
+  std::printf("3d cross slope 10 deg: obliquity within %.3f deg of level ground's, pelvis %.1f mm lower (the "
+              "downhill foot's line %.1f mm)\n",
+              worst_obliquity, 1e3 * mean_drop, 1e3 * downhill);
+  EXPECT_LE(worst_obliquity, 0.5);
+  EXPECT_GT(mean_drop, 0.5 * downhill);
+  EXPECT_LT(mean_drop, 2.0 * downhill);
 }
 
 // The upper body stands over the pelvis and the arms swing opposite the legs: a wrist is ahead of the

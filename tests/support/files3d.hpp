@@ -80,8 +80,16 @@ struct Ground {
 
   // The highest triangle above or below (x, z), as a ray straight down from the sky meets it; NaN where
   // no triangle covers the point.
-  double height_at(double x, double z) const {
-    double best = std::numeric_limits<double>::quiet_NaN();
+  double height_at(double x, double z) const { return hit(x, z).y; }
+  // That triangle's upward unit normal ((0, 1, 0) where none covers the point).
+  P3 normal_at(double x, double z) const { return hit(x, z).normal; }
+
+  struct Hit {
+    double y = std::numeric_limits<double>::quiet_NaN();
+    P3 normal{0, 1, 0};
+  };
+  Hit hit(double x, double z) const {
+    Hit best;
     for (const auto& t : triangles) {
       const P3 a = vertices[t[0]], b = vertices[t[1]], c = vertices[t[2]];
       const double det = (b.x - a.x) * (c.z - a.z) - (c.x - a.x) * (b.z - a.z);
@@ -90,7 +98,13 @@ struct Ground {
       const double v = ((b.x - a.x) * (z - a.z) - (x - a.x) * (b.z - a.z)) / det;
       if (u < -1e-9 || v < -1e-9 || u + v > 1 + 1e-9) continue;
       const double y = a.y + u * (b.y - a.y) + v * (c.y - a.y);
-      if (!(best >= y)) best = y;
+      if (!(best.y >= y)) {
+        best.y = y;
+        const P3 e1 = b - a, e2 = c - a;
+        P3 n{e1.y * e2.z - e1.z * e2.y, e1.z * e2.x - e1.x * e2.z, e1.x * e2.y - e1.y * e2.x};
+        if (n.y < 0) n = n * -1.0;
+        best.normal = n * (1.0 / norm(n));
+      }
     }
     return best;
   }
@@ -135,7 +149,10 @@ inline double distance_to_segment(P3 p, P3 a, P3 b) {
 
 struct Checks3d {
   double max_planted_slide_m = 0.0;     // a grounded sole point of a supporting foot, from where it was grounded
-  double max_planted_turn_deg = 0.0;    // a supporting foot's heading about the vertical, from where it was planted
+  // A supporting foot's heading, from where it was planted: its heel-to-toe line in the ground's plane
+  // under the ball, against the walking direction's (+x) trace in that plane; rolling over the ball on
+  // ground tilted across leaves it, turning about the vertical does not.
+  double max_planted_turn_deg = 0.0;
   double max_depth_m = 0.0;             // deepest point of the body below the ground
   double max_support_float_m = 0.0;     // lowest sole point of a supporting foot above the ground
   double min_swing_clearance_m = std::numeric_limits<double>::infinity();  // the middle 70 % of each swing
@@ -183,8 +200,12 @@ inline Checks3d check_files_3d(const Motion3d& m, const Ground& g, double ground
         grounded[i] = now;
       }
       k.max_support_float_m = std::max(k.max_support_float_m, lowest);
+      const P3 n = g.normal_at(sole[1].x, sole[1].z);
+      const P3 forward = P3{1, 0, 0} - n * n.x;
+      const P3 e1 = forward * (1.0 / norm(forward));
+      const P3 e2{n.y * e1.z - n.z * e1.y, n.z * e1.x - n.x * e1.z, n.x * e1.y - n.y * e1.x};
       const P3 along = sole[2] - sole[0];
-      const double heading = std::atan2(along.z, along.x) * 180.0 / M_PI;
+      const double heading = std::atan2(dot(along, e2), dot(along, e1)) * 180.0 / M_PI;
       if (!planted) heading0 = heading;
       planted = true;
       k.max_planted_turn_deg = std::max(k.max_planted_turn_deg, std::abs(heading - heading0));

@@ -18,6 +18,12 @@ Terrain load(const char* name) {
   return terrain.ok() ? *terrain : Terrain();
 }
 
+TEST(ExampleScenes, CrossSlopeSceneTiltsItsStairsAndRamp) {
+  const Terrain t = load("cross_slope.json");
+  EXPECT_EQ(t.cross_slope_deg(), 8.0);
+  EXPECT_NEAR(t.height_at(2.0 + 4 * 0.28 - 0.01), 4 * 0.17, 1e-12);
+}
+
 TEST(ExampleScenes, MixedSceneClimbsAndDescends) {
   const Terrain t = load("mixed.json");
   const double slope_top = 4.0 * std::tan(degrees_to_radians(6.0));

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <string>
+
+#include "fuzzygait/world/terrain.hpp"
 
 namespace fuzzygait::world {
 namespace {
@@ -122,7 +125,30 @@ TEST(SceneJson, ReportsWrongTypesMissingAndUnknownKeys) {
       "s.json:7:3: segments[5]: expected a segment object such as {\"type\": \"flat\", \"length\": 2}, got "
       "array\n"
       "s.json:8:58: segments[6].count: expected a whole number of steps, got 2.5\n"
-      "s.json:9:4: name: unknown key \"name\"; a scene has only \"segments\"\n");
+      "s.json:9:4: name: unknown key \"name\"; a scene has \"segments\" and \"cross_slope_deg\"\n");
+}
+
+TEST(SceneJson, ReadsACrossSlopeAndRefusesOneAWalkCannotTake) {
+  const auto tilted = read_scene_json(R"({"segments": [], "cross_slope_deg": -7.5})", "c.json");
+  ASSERT_TRUE(tilted.ok()) << messages(tilted.errors());
+  EXPECT_EQ(tilted->cross_slope_deg, -7.5);
+  const auto terrain = Terrain::build(*tilted);
+  ASSERT_TRUE(terrain.ok());
+  EXPECT_EQ(terrain->cross_slope_deg(), -7.5);
+  EXPECT_EQ(read_scene_json(R"({"segments": []})", "c.json")->cross_slope_deg, 0.0);
+  const auto steep = read_scene_json("{\"segments\": [],\n \"cross_slope_deg\": 35}", "c.json");
+  ASSERT_FALSE(steep.ok());
+  EXPECT_EQ(messages(steep.errors()),
+            "c.json:2:21: cross_slope_deg: expected a cross slope of -20 to 20 degrees (+ falling to the right), "
+            "got 35\n");
+  const auto text = read_scene_json(R"({"segments": [], "cross_slope_deg": "steep"})", "c.json");
+  ASSERT_FALSE(text.ok());
+  EXPECT_EQ(messages(text.errors()),
+            "c.json:1:37: cross_slope_deg: expected a number (the ground's tilt across the walk in degrees, + falling "
+            "to the right), got string\n");
+  SceneDescription nonsense;
+  nonsense.cross_slope_deg = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(Terrain::build(nonsense).ok());
 }
 
 TEST(SceneJson, RejectsARootThatIsNotASceneObject) {

@@ -12,6 +12,7 @@
 #include "fuzzygait/gait/frontal.hpp"
 #include "fuzzygait/motion/clip.hpp"
 #include "fuzzygait/motion/skeleton3d.hpp"
+#include "fuzzygait/world/terrain.hpp"
 
 namespace fuzzygait::gait {
 
@@ -20,6 +21,12 @@ struct Body3dSettings {
   double speed = 0.43;
   // The trunk's turn in the world, as a share of the pelvis's and against it (thorax counter-rotation).
   double trunk_counter_rotation = 0.5;
+  // The ground's tilt across the walk (world::Terrain::cross_slope_deg): each foot stands on its line's
+  // height and rolls with the surface; the pelvis stays level and the legs take up the difference.
+  double cross_slope_deg = 0.0;
+  // The ground along the walk, for its slopes: each foot turns out about the surface's normal where its heel
+  // struck (so it rolls over heel and ball within the surface); null: about the vertical. Not owned.
+  const world::Terrain* terrain = nullptr;
 };
 
 motion::AnimatedSkeleton build_body3d(const motion::Clip& clip, const FrontalController* frontal,

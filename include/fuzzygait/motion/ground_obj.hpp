@@ -12,9 +12,11 @@
 
 namespace fuzzygait::motion {
 
-// Precondition (asserted): at least two vertices in non-decreasing x, half_width_m > 0.
-std::string format_ground_obj(std::span<const Vec2> profile, double half_width_m);
+// Precondition (asserted): at least two vertices in non-decreasing x, half_width_m > 0. A cross slope
+// (degrees, + falling to the right) tilts the ground across: the height at z is the profile's less z tan.
+std::string format_ground_obj(std::span<const Vec2> profile, double half_width_m, double cross_slope_deg = 0.0);
 // Empty on success, else a message naming the file and the reason.
-std::string write_ground_obj(const std::filesystem::path& path, std::span<const Vec2> profile, double half_width_m);
+std::string write_ground_obj(const std::filesystem::path& path, std::span<const Vec2> profile, double half_width_m,
+                             double cross_slope_deg = 0.0);
 
 }  // namespace fuzzygait::motion

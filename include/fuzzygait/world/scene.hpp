@@ -20,6 +20,9 @@ struct SceneSegment {
 
 struct SceneDescription {
   std::vector<SceneSegment> segments;
+  // The ground tilted across the walking direction, degrees, + falling to the right (DESIGN.md's z): the
+  // height at (x, z) is the profile's at x less z tan(cross_slope). |cross_slope_deg| <= kMaxCrossSlopeDeg.
+  double cross_slope_deg = 0.0;
 };
 
 inline SceneSegment flat_segment(double length_m) {
@@ -34,6 +37,7 @@ inline SceneSegment stairs_segment(double rise_m, double run_m, int count) {
 
 // Limits of what a scene may ask for: beyond them a scene is a typo, not a terrain.
 inline constexpr double kMaxSlopeDeg = 60.0;  // exclusive
+inline constexpr double kMaxCrossSlopeDeg = 20.0;  // inclusive: steeper across, people side-step
 inline constexpr int kMaxStairCount = 10000;
 inline constexpr double kMaxSegmentLengthM = 1.0e5;  // one flat or slope, 100 km
 inline constexpr double kMaxStairRiseM = 2.0;        // |rise|, enough for a giant's stairs
@@ -56,5 +60,7 @@ std::vector<SegmentProblem> check_segment(const SceneSegment& segment);
 long terrain_feature_count(const SceneDescription& scene);
 // Empty when the scene is small enough, else the message saying how large it is and what is allowed.
 std::string check_scene_size(const SceneDescription& scene);
+// Empty when the cross slope is one a walk can take, else what was found and what was expected.
+std::string check_cross_slope(double degrees);
 
 }  // namespace fuzzygait::world

@@ -84,6 +84,9 @@ class Terrain {
   // The profile over [x0, x1] as a polyline in order of increasing x: starts at (x0, h(x0)), ends at
   // (x1, h(x1)), a riser as two vertices with the same x. Requires x0 <= x1, both finite.
   std::vector<Vec2> vertices_between(double x0, double x1) const;
+  // The scene's tilt across the walk, degrees, + falling to the right: the 3D ground's height at (x, z) is
+  // height_at(x) - z tan(cross slope). The sagittal walk runs on the line z = 0, where it is height_at(x).
+  double cross_slope_deg() const { return cross_slope_deg_; }
 
   // Every vertex from the start of the lead-in (-kLeadInM, 0) to the end of the last segment.
   std::span<const Vec2> vertices() const { return vertices_; }
@@ -97,6 +100,7 @@ class Terrain {
   std::vector<Feature> features_;  // contiguous, sorted by x; front() is the lead-in, back() the run-out
   std::vector<double> starts_;     // features_[i].x_begin, searched on every query
   std::vector<Vec2> vertices_;
+  double cross_slope_deg_ = 0.0;
 };
 
 }  // namespace fuzzygait::world
