@@ -47,6 +47,7 @@ if(EXISTS "${CMAKE_SOURCE_DIR}/apps/viewer/CMakeLists.txt")
   add_subdirectory(apps/viewer)
 endif()
 add_subdirectory(examples)
+add_subdirectory(python)
 include(cmake/install.cmake)
 
 if(FUZZYGAIT_BUILD_TESTS)

@@ -1,0 +1,213 @@
+// `import fuzzygait`: the walk from Python. A controller set (a shipped one or a folder), a terrain (a spec or a
+// scene file), the body and the pace as keywords, and the walk back as numpy arrays, its files' text and its
+// metrics. Errors are fuzzygait.Error (a ValueError) carrying the library's messages (file:line:column: what).
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "fuzzygait/body/anthropometry.hpp"
+#include "fuzzygait/gait/body3d.hpp"
+#include "fuzzygait/gait/controller_set.hpp"
+#include "fuzzygait/gait/walk.hpp"
+#include "fuzzygait/motion/bvh_writer.hpp"
+#include "fuzzygait/motion/metrics_json.hpp"
+#include "fuzzygait/motion/motion3d_csv.hpp"
+#include "fuzzygait/motion/motion_csv.hpp"
+#include "fuzzygait/motion/terrain_csv.hpp"
+#include "fuzzygait/world/scene_json.hpp"
+#include "fuzzygait/world/terrain.hpp"
+#include "fuzzygait/world/terrain_spec.hpp"
+
+namespace py = pybind11;
+using namespace fuzzygait;
+
+namespace {
+
+struct Error : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// The library's messages, one per line, without the last line break.
+template <typename T>
+T value_or_raise(Result<T> result) {
+  if (result) return std::move(result).value();
+  std::string text = to_string(result.errors());
+  while (!text.empty() && text.back() == '\n') text.pop_back();
+  throw Error(text);
+}
+
+gait::ControllerSet load_set(const std::string& name) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(name, ec)) return value_or_raise(gait::ControllerSet::load(name));
+  if (gait::ControllerSet::is_builtin(name)) return value_or_raise(gait::ControllerSet::load_builtin(name));
+  throw Error(name + ": neither a shipped set (default, light, heavy) nor a folder");
+}
+
+void require_positive(const std::optional<double>& v, const char* name) {
+  if (v && !(std::isfinite(*v) && *v > 0.0)) throw Error(std::string(name) + ": expected a positive number");
+}
+
+// A finished walk: the clip, its 3D body and the ground it stood on, kept for the arrays and files.
+struct Walk {
+  gait::WalkResult result;
+  motion::AnimatedSkeleton body3d;
+  std::vector<Vec2> profile;
+  double speed = 0.0, step_m = 0.0, tempo = 0.0;
+};
+
+std::shared_ptr<Walk> walk(const std::string& terrain, const std::optional<std::string>& scene,
+                           const std::string& controllers, std::optional<double> height, std::optional<double> speed,
+                           std::optional<double> step, std::optional<double> tempo, int steps, double fps) {
+  require_positive(height, "height");
+  require_positive(speed, "speed");
+  require_positive(step, "step");
+  require_positive(tempo, "tempo");
+  if (steps < 1 || steps > 100000) throw Error("steps: expected 1 to 100000, got " + std::to_string(steps));
+  if (!(std::isfinite(fps) && fps >= 1.0 && fps <= 1000.0)) throw Error("fps: expected 1 to 1000 frames per second");
+  if (speed && step && tempo) throw Error("speed, step, tempo: give at most two (the third follows)");
+  const world::SceneDescription description =
+      scene ? value_or_raise(world::read_scene_file(*scene)) : value_or_raise(world::parse_terrain_spec(terrain));
+  const world::Terrain ground = value_or_raise(world::Terrain::build(description));
+  const gait::ControllerSet set = load_set(controllers);
+  gait::WalkSettings settings;
+  settings.body = value_or_raise(body::build_segments_from_height(height.value_or(1.75)));
+  settings.speed_m_per_s = speed.value_or(0.0);
+  settings.step_length_m = step.value_or(0.0);
+  settings.tempo_steps_per_min = tempo.value_or(0.0);
+  const gait::Gait gait = value_or_raise(gait::Gait::build(settings, ground, set));
+  auto out = std::make_shared<Walk>();
+  {
+    py::gil_scoped_release release;  // a long walk lets other Python threads run
+    out->result = gait::simulate_walk(gait, {steps, fps, {}});
+  }
+  gait::Body3dSettings body3d;
+  body3d.speed = gait.dimensionless_speed();
+  body3d.cross_slope_deg = ground.cross_slope_deg();
+  body3d.terrain = &ground;
+  out->body3d = gait::build_body3d(out->result.clip, set.frontal(), body3d);
+  out->profile = ground.vertices_between(out->result.min_x - 0.5, out->result.max_x + 0.5);
+  out->step_m = gait.step_length_m();
+  out->tempo = 60.0 / gait.step_period_s();
+  out->speed = out->step_m * out->tempo / 60.0;
+  return out;
+}
+
+// frames x columns of doubles from a function of (frame, column).
+template <typename F>
+py::array_t<double> table(std::size_t rows, std::size_t columns, F&& at) {
+  py::array_t<double> a({rows, columns});
+  auto m = a.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < rows; ++i)
+    for (std::size_t j = 0; j < columns; ++j) m(i, j) = at(i, j);
+  return a;
+}
+
+py::array_t<double> angles(const Walk& w) {
+  const auto& frames = w.result.clip.frames;
+  return table(frames.size(), 8, [&](std::size_t i, std::size_t j) {
+    const auto& leg = frames[i].legs[j / 4];
+    const double v[4] = {leg.hip_deg, leg.knee_deg, leg.ankle_deg, leg.ball_deg};
+    return v[j % 4];
+  });
+}
+
+py::array_t<double> points(const Walk& w) {
+  const auto& frames = w.result.clip.frames;
+  py::array_t<double> a({frames.size(), std::size_t{2}, std::size_t{6}, std::size_t{2}});
+  auto m = a.mutable_unchecked<4>();
+  for (std::size_t i = 0; i < frames.size(); ++i)
+    for (std::size_t s = 0; s < 2; ++s) {
+      const auto& l = frames[i].legs[s];
+      const Vec2 p[6] = {l.hip, l.knee, l.ankle, l.heel, l.ball, l.toe};
+      for (std::size_t k = 0; k < 6; ++k) {
+        m(i, s, k, 0) = p[k].x;
+        m(i, s, k, 1) = p[k].y;
+      }
+    }
+  return a;
+}
+
+py::array_t<double> points3d(const Walk& w) {
+  const std::size_t n = w.body3d.frame_count();
+  py::array_t<double> a({n, motion::kBodyPoints3d, std::size_t{3}});
+  auto m = a.mutable_unchecked<3>();
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto p = motion::body_points_3d(w.body3d, i);
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      m(i, k, 0) = p[k].x;
+      m(i, k, 1) = p[k].y;
+      m(i, k, 2) = p[k].z;
+    }
+  }
+  return a;
+}
+
+py::array_t<bool> contacts(const Walk& w) {
+  const auto& frames = w.result.clip.frames;
+  py::array_t<bool> a({frames.size(), std::size_t{2}});
+  auto m = a.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < frames.size(); ++i)
+    for (std::size_t s = 0; s < 2; ++s) m(i, s) = frames[i].legs[s].contact;
+  return a;
+}
+
+std::string metrics_json(const Walk& w) {
+  const motion::TerrainPolyline polyline(w.profile);
+  return motion::format_metrics_json(motion::make_walk_report(w.result.clip, &polyline));
+}
+
+}  // namespace
+
+PYBIND11_MODULE(fuzzygait, m) {
+  m.doc() = "fuzzygait: procedural walking driven by fuzzy controllers an animator can read";
+  py::register_exception<Error>(m, "Error", PyExc_ValueError);
+
+  py::class_<Walk, std::shared_ptr<Walk>>(m, "Walk", "A finished walk: its frames as numpy arrays and its files' text")
+      .def_property_readonly("fps", [](const Walk& w) { return w.result.clip.fps; })
+      .def_property_readonly("steps_taken", [](const Walk& w) { return w.result.steps_taken; })
+      .def_property_readonly("step_m", [](const Walk& w) { return w.step_m; }, "the step length walked, m")
+      .def_property_readonly("tempo", [](const Walk& w) { return w.tempo; }, "steps per minute")
+      .def_property_readonly("speed", [](const Walk& w) { return w.speed; }, "m/s")
+      .def_property_readonly("time", [](const Walk& w) {
+        return table(w.result.clip.frames.size(), 1, [&](std::size_t i, std::size_t) { return w.result.clip.frames[i].time_s; })
+            .reshape({static_cast<py::ssize_t>(w.result.clip.frames.size())});
+      }, "seconds, one per frame")
+      .def_property_readonly("root", [](const Walk& w) {
+        return table(w.result.clip.frames.size(), 2, [&](std::size_t i, std::size_t j) {
+          return j == 0 ? w.result.clip.frames[i].root.x : w.result.clip.frames[i].root.y;
+        });
+      }, "frames x 2: the hip joint centre (x forward, y up), m")
+      .def_property_readonly("angles", &angles,
+                             "frames x 8: L hip, knee, ankle, ball, then R, degrees (motion.csv's conventions)")
+      .def_property_readonly("points", &points, "frames x 2 (L, R) x 6 (hip, knee, ankle, heel, ball, toe) x 2 (x, y), m")
+      .def_property_readonly("points3d", &points3d,
+                             "frames x 22 x 3: motion3d.csv's points (point_names_3d) in x forward, y up, z right, m")
+      .def_property_readonly("contacts", &contacts, "frames x 2 (L, R): the foot supports the body")
+      .def("motion_csv", [](const Walk& w) { return motion::format_motion_csv(w.result.clip); }, "motion.csv's text")
+      .def("motion3d_csv", [](const Walk& w) { return motion::format_motion3d_csv(w.result.clip, w.body3d); },
+           "motion3d.csv's text")
+      .def("bvh", [](const Walk& w) { return motion::format_bvh(w.body3d); }, "motion.bvh's text")
+      .def("metrics_json", &metrics_json, "metrics.json's text");
+
+  m.def("walk", &walk, py::arg("terrain") = "flat", py::arg("scene") = py::none(), py::arg("controllers") = "default",
+        py::arg("height") = py::none(), py::arg("speed") = py::none(), py::arg("step") = py::none(),
+        py::arg("tempo") = py::none(), py::arg("steps") = 12, py::arg("fps") = 60.0,
+        R"(Walks a character as `fuzzygait walk` does and returns the Walk.
+
+terrain: flat | slope:DEG | stairs:RISE:RUN:COUNT; scene: a scene JSON file instead; controllers: default,
+light, heavy or a folder; height: body height in m (default 1.75); speed (m/s), step (m), tempo (steps/min):
+at most two, the third follows; steps; fps. Raises fuzzygait.Error with file:line:column on bad input.)");
+  m.def("point_names_3d", [] {
+    std::vector<std::string> names;
+    for (const char* n : motion::body_point_names_3d()) names.emplace_back(n);
+    return names;
+  }, "the names of points3d's 22 points, in order");
+  m.def("check_controller_set", [](const std::string& name) { load_set(name); },
+        "Loads a controller set (a shipped name or a folder); raises fuzzygait.Error naming every problem");
+}
