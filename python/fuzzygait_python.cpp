@@ -14,6 +14,7 @@
 #include "fuzzygait/body/anthropometry.hpp"
 #include "fuzzygait/gait/body3d.hpp"
 #include "fuzzygait/gait/controller_set.hpp"
+#include "fuzzygait/gait/crowd.hpp"
 #include "fuzzygait/gait/walk.hpp"
 #include "fuzzygait/motion/bvh_writer.hpp"
 #include "fuzzygait/motion/metrics_json.hpp"
@@ -162,6 +163,64 @@ std::string metrics_json(const Walk& w) {
   return motion::format_metrics_json(motion::make_walk_report(w.result.clip, &polyline));
 }
 
+// A crowd stepped from Python: one terrain and set shared by every member, a gait per distinct height; the
+// pose arrays are numpy views of the crowd's own memory (no copy), valid while the crowd lives.
+class PyCrowd {
+ public:
+  PyCrowd(std::size_t count, const std::string& terrain, const std::string& controllers,
+          const std::vector<double>& heights, std::optional<double> speed, double fps, bool random_starts)
+      : terrain_(std::make_unique<world::Terrain>(value_or_raise(
+            world::Terrain::build(value_or_raise(world::parse_terrain_spec(terrain)))))),
+        set_(std::make_unique<gait::ControllerSet>(load_set(controllers))) {
+    if (count < 1 || count > 1000000) throw Error("count: expected 1 to 1000000 characters, got " + std::to_string(count));
+    if (heights.empty()) throw Error("heights: expected at least one body height");
+    require_positive(speed, "speed");
+    if (!(std::isfinite(fps) && fps >= 1.0 && fps <= 1000.0)) throw Error("fps: expected 1 to 1000 frames per second");
+    gait::CrowdDescription d;
+    for (const double h : heights) {
+      gait::WalkSettings settings;
+      settings.body = value_or_raise(body::build_segments_from_height(h));
+      settings.speed_m_per_s = speed.value_or(0.0);
+      d.gaits.push_back(value_or_raise(gait::Gait::build(settings, *terrain_, *set_)));
+    }
+    for (std::size_t i = 0; i < count; ++i)
+      d.members.push_back({static_cast<std::uint32_t>(i % heights.size()), {random_starts && i % 5 == 4, i}});
+    d.frame_time_s = 1.0 / fps;
+    crowd_.emplace(value_or_raise(gait::Crowd::build(std::move(d))));
+  }
+
+  void step_frame() {
+    py::gil_scoped_release release;
+    crowd_->step_frame();
+  }
+  // The same frames stepped in a C++ loop, for the benchmark's side-by-side figure.
+  void step_frames(int frames) {
+    py::gil_scoped_release release;
+    for (int k = 0; k < frames; ++k) crowd_->step_frame();
+  }
+  std::size_t size() const { return crowd_->size(); }
+  double time_s() const { return crowd_->time_s(); }
+
+  // Views: the owner (this object, through `self`) keeps the memory alive.
+  py::array angles(py::object self) const {
+    const auto a = crowd_->joint_angles_deg();
+    return py::array_t<double>({crowd_->size(), gait::kCrowdAngles}, a.data(), self);
+  }
+  py::array positions(py::object self) const {
+    const auto p = crowd_->positions_m();
+    return py::array_t<double>({crowd_->size(), gait::kCrowdPoints, std::size_t{2}}, p.data(), self);
+  }
+  py::array contacts(py::object self) const {
+    const auto c = crowd_->contacts();
+    return py::array_t<std::uint8_t>({crowd_->size()}, c.data(), self);
+  }
+
+ private:
+  std::unique_ptr<world::Terrain> terrain_;
+  std::unique_ptr<gait::ControllerSet> set_;
+  std::optional<gait::Crowd> crowd_;
+};
+
 }  // namespace
 
 PYBIND11_MODULE(fuzzygait, m) {
@@ -203,6 +262,28 @@ PYBIND11_MODULE(fuzzygait, m) {
 terrain: flat | slope:DEG | stairs:RISE:RUN:COUNT; scene: a scene JSON file instead; controllers: default,
 light, heavy or a folder; height: body height in m (default 1.75); speed (m/s), step (m), tempo (steps/min):
 at most two, the third follows; steps; fps. Raises fuzzygait.Error with file:line:column on bad input.)");
+  py::class_<PyCrowd>(m, "Crowd", R"(Many characters stepped together, each bit for bit as it walks alone.
+
+count characters on one terrain spec with one controller set, their bodies taken in turn from heights (m), at
+speed (m/s; None: the set's default step and tempo), fps frames per second; random_starts: every fifth from a
+random pose. angles, positions and contacts are numpy views of the crowd's pose arrays (no copy), rewritten by
+every step_frame().)")
+      .def(py::init<std::size_t, const std::string&, const std::string&, const std::vector<double>&,
+                    std::optional<double>, double, bool>(),
+           py::arg("count"), py::arg("terrain") = "flat", py::arg("controllers") = "default",
+           py::arg("heights") = std::vector<double>{1.75}, py::arg("speed") = py::none(), py::arg("fps") = 60.0,
+           py::arg("random_starts") = false)
+      .def("step_frame", &PyCrowd::step_frame, "advances every character by one frame")
+      .def("step_frames", &PyCrowd::step_frames, py::arg("frames"), "step_frame() that many times, in one call")
+      .def("__len__", &PyCrowd::size)
+      .def_property_readonly("time", &PyCrowd::time_s, "seconds since the start")
+      .def_property_readonly("angles", [](py::object self) { return self.cast<const PyCrowd&>().angles(self); },
+                             "characters x 9: trunk pitch, then L and R hip, knee, ankle, ball (degrees)")
+      .def_property_readonly("positions", [](py::object self) { return self.cast<const PyCrowd&>().positions(self); },
+                             "characters x 13 x 2: the root, then L and R hip, knee, ankle, heel, ball, toe (x, y), m")
+      .def_property_readonly("contacts", [](py::object self) { return self.cast<const PyCrowd&>().contacts(self); },
+                             "characters: bit 0 the left foot supports the body, bit 1 the right");
+
   m.def("point_names_3d", [] {
     std::vector<std::string> names;
     for (const char* n : motion::body_point_names_3d()) names.emplace_back(n);

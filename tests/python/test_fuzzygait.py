@@ -95,3 +95,31 @@ def test_the_example_runs():
     run = subprocess.run([sys.executable, str(SOURCE / "examples" / "python" / "walk_stairs.py")], env=env,
                          capture_output=True, text=True, check=True)
     assert "frames at 60 fps" in run.stdout
+
+
+def test_a_crowd_member_walks_bit_for_bit_as_alone_and_the_views_are_the_crowds_memory():
+    crowd = fuzzygait.Crowd(5, heights=[1.6, 1.8], speed=1.2)
+    assert len(crowd) == 5
+    angles, positions, contacts = crowd.angles, crowd.positions, crowd.contacts
+    assert angles.shape == (5, 9) and positions.shape == (5, 13, 2) and contacts.shape == (5,)
+    for _ in range(40):
+        crowd.step_frame()
+    alone = fuzzygait.walk(height=1.8, speed=1.2, steps=8)
+    # The views taken before stepping show the stepped poses: they are the crowd's arrays, not copies.
+    assert np.array_equal(angles[1, 1:], alone.angles[40])
+    assert np.array_equal(positions[1, 0], alone.root[40])
+    assert contacts[1] == alone.contacts[40][0] * 1 + alone.contacts[40][1] * 2
+    assert np.array_equal(angles[3], crowd.angles[3]) and not angles.flags.owndata
+    crowd.step_frames(5)
+    assert crowd.time == pytest.approx(45 / 60.0)
+
+
+def test_a_bad_crowd_is_refused():
+    with pytest.raises(fuzzygait.Error, match="count: expected 1 to 1000000"):
+        fuzzygait.Crowd(0)
+    with pytest.raises(fuzzygait.Error, match="heights: expected at least one"):
+        fuzzygait.Crowd(3, heights=[])
+    with pytest.raises(fuzzygait.Error, match="body height"):
+        fuzzygait.Crowd(3, heights=[9.0])
+    with pytest.raises(fuzzygait.Error, match="expected stairs:RISE:RUN:COUNT"):
+        fuzzygait.Crowd(3, terrain="stairs:1")
