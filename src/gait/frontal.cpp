@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "closed_form.hpp"
 #include "fuzzygait/fuzzy/fll.hpp"
 
 namespace fuzzygait::gait {
@@ -93,23 +94,9 @@ Result<FrontalController> FrontalController::build(const fuzzy::Engine& engine, 
                               "rotation_peak_deg, shift_peak_leg_lengths, step_width_leg_lengths, foot_progression_deg"});
   }
   if (!problems.empty()) return problems;
-  auto built = fuzzy::Controller::build(engine, {.exact = true});
-  if (!built) {
-    for (auto d : built.errors()) {
-      if (d.file.empty()) d.file = file;
-      problems.push_back(std::move(d));
-    }
-    return problems;
-  }
+  auto built = build_closed_form(engine, file);
+  if (!built) return built.errors();
   frontal.controller_.emplace(std::move(built).value());
-  for (const std::size_t o : frontal.output_) {
-    if (!frontal.controller_->has_exact_form(o))
-      problems.push_back({file, engine.outputs[o].line, 1,
-                          "output " + engine.outputs[o].name +
-                              ": expected a closed form (Takagi-Sugeno constant or linear terms with "
-                              "WeightedAverage, or product implication, sum aggregation and centroid)"});
-  }
-  if (!problems.empty()) return problems;
   frontal.phase_input_ = *phase;
   frontal.speed_input_ = *speed;
   frontal.speed_min_ = speed_input.minimum;

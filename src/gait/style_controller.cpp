@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "closed_form.hpp"
 #include "fuzzygait/fuzzy/fll.hpp"
 
 namespace fuzzygait::gait {
@@ -14,6 +15,27 @@ constexpr const char* kSpeedInput = "speed";
 constexpr int kCheckSamples = 256;
 
 }  // namespace
+
+Result<fuzzy::Controller> build_closed_form(const fuzzy::Engine& engine, const std::string& file) {
+  auto built = fuzzy::Controller::build(engine, {.exact = true});
+  Diagnostics problems;
+  if (!built) {
+    for (auto d : built.errors()) {
+      if (d.file.empty()) d.file = file;
+      problems.push_back(std::move(d));
+    }
+    return problems;
+  }
+  for (std::size_t o = 0; o < engine.outputs.size(); ++o) {
+    if (!built->has_exact_form(o))
+      problems.push_back({file, engine.outputs[o].line, 1,
+                          "output " + engine.outputs[o].name +
+                              ": expected a closed form (Takagi-Sugeno constant or linear terms with "
+                              "WeightedAverage, or product implication, sum aggregation and centroid)"});
+  }
+  if (!problems.empty()) return problems;
+  return built;
+}
 
 double dimensionless_speed(double speed_m_per_s, double leg_length_m) noexcept {
   return speed_m_per_s / std::sqrt(kGravityM_S2 * leg_length_m);
@@ -52,23 +74,9 @@ Result<StyleController> StyleController::build(const fuzzy::Engine& engine, cons
     style.names_.push_back(output.name);
   }
   if (!problems.empty()) return problems;
-  auto built = fuzzy::Controller::build(engine, {.exact = true});
-  if (!built) {
-    for (auto d : built.errors()) {
-      if (d.file.empty()) d.file = file;
-      problems.push_back(std::move(d));
-    }
-    return problems;
-  }
+  auto built = build_closed_form(engine, file);
+  if (!built) return built.errors();
   style.controller_.emplace(std::move(built).value());
-  for (std::size_t o = 0; o < engine.outputs.size(); ++o) {
-    if (!style.controller_->has_exact_form(o))
-      problems.push_back({file, engine.outputs[o].line, 1,
-                          "output " + engine.outputs[o].name +
-                              ": expected a closed form (Takagi-Sugeno constant or linear terms with "
-                              "WeightedAverage, or product implication, sum aggregation and centroid)"});
-  }
-  if (!problems.empty()) return problems;
   style.speed_input_ = *speed;
   style.speed_min_ = input.minimum;
   style.speed_max_ = input.maximum;
