@@ -72,6 +72,7 @@ std::shared_ptr<Walk> walk(const std::string& terrain, const std::optional<std::
   if (steps < 1 || steps > 100000) throw Error("steps: expected 1 to 100000, got " + std::to_string(steps));
   if (!(std::isfinite(fps) && fps >= 1.0 && fps <= 1000.0)) throw Error("fps: expected 1 to 1000 frames per second");
   if (speed && step && tempo) throw Error("speed, step, tempo: give at most two (the third follows)");
+  if (scene && terrain != "flat") throw Error("give either terrain or scene, not both");
   const world::SceneDescription description =
       scene ? value_or_raise(world::read_scene_file(*scene)) : value_or_raise(world::parse_terrain_spec(terrain));
   const world::Terrain ground = value_or_raise(world::Terrain::build(description));

@@ -60,6 +60,7 @@ def test_arrays_are_the_walks_frames():
         (dict(speed=1.0, step=0.7, tempo=100.0), "give at most two"),
         (dict(controllers="no_such_set"), "neither a shipped set"),
         (dict(scene="no_such_scene.json"), "no_such_scene.json"),
+        (dict(scene="a.json", terrain="slope:5"), "give either terrain or scene, not both"),
     ],
 )
 def test_bad_arguments_raise_with_the_librarys_message(keywords, message):
