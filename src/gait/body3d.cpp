@@ -174,6 +174,7 @@ motion::AnimatedSkeleton build_body3d(const motion::Clip& clip, const FrontalCon
   const double cross = degrees_to_radians(settings.cross_slope_deg);
   const Mat3 roll = motion::axis_rotation(0, cross);
 
+  std::array<std::size_t, 2> stance_of{};  // per side, the stance the frame is in or last left
   for (std::size_t f = 0; f < clip.frames.size(); ++f) {
     const motion::Frame& frame = clip.frames[f];
     const double t = frame.time_s;
@@ -198,8 +199,8 @@ motion::AnimatedSkeleton build_body3d(const motion::Clip& clip, const FrontalCon
     for (int side = 0; side < 2; ++side) {
       const motion::LegFrame& l = frame.legs[side];
       const Stances& s = stances[side];
-      // The stance this frame is in or last left, and the heel's place when it began.
-      std::size_t k = 0;
+      // The stance this frame is in or last left (frames come in order), and the heel's place when it began.
+      std::size_t& k = stance_of[static_cast<std::size_t>(side)];
       while (k + 1 < s.begin.size() && s.begin[k + 1] <= f) ++k;
       Vec3 pivot = lift(clip.frames[s.begin.empty() ? 0 : s.begin[k]].legs[side].heel);
       Vec3 up = normal_at(pivot.x);
