@@ -213,7 +213,7 @@ class PyCrowd {
   }
   py::array contacts(py::object self) const {
     const auto c = crowd_->contacts();
-    return py::array_t<std::uint8_t>({crowd_->size()}, c.data(), self);
+    return py::array_t<std::uint8_t>(std::vector<std::size_t>{crowd_->size()}, c.data(), self);
   }
 
  private:
