@@ -88,11 +88,7 @@ std::shared_ptr<Walk> walk(const std::string& terrain, const std::optional<std::
     py::gil_scoped_release release;  // a long walk lets other Python threads run
     out->result = gait::simulate_walk(gait, {steps, fps, {}});
   }
-  gait::Body3dSettings body3d;
-  body3d.speed = gait.dimensionless_speed();
-  body3d.cross_slope_deg = ground.cross_slope_deg();
-  body3d.terrain = &ground;
-  out->body3d = gait::build_body3d(out->result.clip, set.frontal(), body3d);
+  out->body3d = gait::build_body3d(out->result.clip, set.frontal(), gait::body3d_settings_for(gait));
   out->profile = ground.vertices_between(out->result.min_x - 0.5, out->result.max_x + 0.5);
   out->step_m = gait.step_length_m();
   out->tempo = 60.0 / gait.step_period_s();

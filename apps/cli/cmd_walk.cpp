@@ -175,11 +175,7 @@ void run_walk(const WalkOptions& o, bool terrain_given) {
   write_or_fail(motion::write_terrain_csv(out / "terrain.csv", vertices));
   write_or_fail(motion::write_body_json(out / "body.json", walk.clip.body));
   // The 3D body: the sagittal walk with the set's frontal and transverse motion (frontal.fll) at its speed.
-  gait::Body3dSettings body3d_settings;
-  body3d_settings.speed = gait->dimensionless_speed();
-  body3d_settings.cross_slope_deg = terrain->cross_slope_deg();
-  body3d_settings.terrain = &terrain.value();
-  const auto body3d = gait::build_body3d(walk.clip, controllers.frontal(), body3d_settings);
+  const auto body3d = gait::build_body3d(walk.clip, controllers.frontal(), gait::body3d_settings_for(gait.value()));
   write_or_fail(motion::write_bvh(out / "motion.bvh", body3d));
   write_or_fail(motion::write_gltf(out / "motion.glb", walk.clip, {.skeleton = &body3d}));
   write_or_fail(motion::write_motion3d_csv(out / "motion3d.csv", walk.clip, body3d));

@@ -131,6 +131,14 @@ LegFrames solve_leg(Vec3 hip, Vec3 ankle, const Mat3& foot, double thigh_m, doub
 
 }  // namespace
 
+Body3dSettings body3d_settings_for(const Gait& gait) {
+  Body3dSettings settings;
+  settings.speed = gait.dimensionless_speed();
+  settings.cross_slope_deg = gait.terrain().cross_slope_deg();
+  settings.terrain = &gait.terrain();
+  return settings;
+}
+
 motion::AnimatedSkeleton build_body3d(const motion::Clip& clip, const FrontalController* frontal,
                                       const Body3dSettings& settings) {
   motion::AnimatedSkeleton out = motion::build_animated_skeleton(clip);

@@ -33,6 +33,25 @@ std::string fmt(double v) {
   return out.str();
 }
 
+// A set's optional controller file (style.fll, frontal.fll): absent, none; else read and built by T::build,
+// or every problem added to `problems`.
+template <typename T>
+std::optional<T> optional_controller(const std::optional<std::string>& text, const std::string& file,
+                                     Diagnostics& problems) {
+  if (!text) return std::nullopt;
+  auto engine = fuzzy::read_fll(*text, file);
+  if (!engine) {
+    problems.insert(problems.end(), engine.errors().begin(), engine.errors().end());
+    return std::nullopt;
+  }
+  auto built = T::build(*engine, file);
+  if (!built) {
+    problems.insert(problems.end(), built.errors().begin(), built.errors().end());
+    return std::nullopt;
+  }
+  return std::move(built).value();
+}
+
 }  // namespace
 
 const ControllerInfo& controller_info(ControllerId id) { return kControllers[static_cast<std::size_t>(id)]; }
@@ -64,30 +83,8 @@ Result<ControllerSet> ControllerSet::load_with(FileReader read, const void* cont
       style = parsed.value();
     }
   }
-  std::optional<StyleController> style_controller;
-  if (const auto text = read(context, "style.fll")) {
-    const std::string file = label + "/style.fll";
-    auto engine = fuzzy::read_fll(*text, file);
-    if (!engine) {
-      problems.insert(problems.end(), engine.errors().begin(), engine.errors().end());
-    } else if (auto built = StyleController::build(*engine, file); !built) {
-      problems.insert(problems.end(), built.errors().begin(), built.errors().end());
-    } else {
-      style_controller.emplace(std::move(built).value());
-    }
-  }
-  std::optional<FrontalController> frontal;
-  if (const auto text = read(context, "frontal.fll")) {
-    const std::string file = label + "/frontal.fll";
-    auto engine = fuzzy::read_fll(*text, file);
-    if (!engine) {
-      problems.insert(problems.end(), engine.errors().begin(), engine.errors().end());
-    } else if (auto built = FrontalController::build(*engine, file); !built) {
-      problems.insert(problems.end(), built.errors().begin(), built.errors().end());
-    } else {
-      frontal.emplace(std::move(built).value());
-    }
-  }
+  auto style_controller = optional_controller<StyleController>(read(context, "style.fll"), label + "/style.fll", problems);
+  auto frontal = optional_controller<FrontalController>(read(context, "frontal.fll"), label + "/frontal.fll", problems);
   if (!problems.empty()) return problems;
   return build(engines, style, label, std::move(style_controller), std::move(style_keys), std::move(frontal));
 }

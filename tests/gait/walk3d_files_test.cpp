@@ -45,11 +45,7 @@ Files3d walk_to_files(const body::SegmentLengths& body, const world::SceneDescri
                    ("fuzzygait_3d_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
   const auto profile = terrain->vertices_between(out.walk.min_x - 0.5, out.walk.max_x + 0.5);
   const auto& set = builtin_set("default");
-  Body3dSettings body3d_settings;
-  body3d_settings.speed = gait->dimensionless_speed();
-  body3d_settings.cross_slope_deg = terrain->cross_slope_deg();
-  body3d_settings.terrain = &terrain.value();
-  const auto body3d = build_body3d(out.walk.clip, frontal ? set.frontal() : nullptr, body3d_settings);
+  const auto body3d = build_body3d(out.walk.clip, frontal ? set.frontal() : nullptr, body3d_settings_for(gait.value()));
   EXPECT_EQ(motion::write_motion3d_csv(dir / "motion3d.csv", out.walk.clip, body3d), "");
   EXPECT_EQ(motion::write_ground_obj(dir / "ground.obj", profile, 1.0, terrain->cross_slope_deg()), "");
   out.motion = ft::read_motion3d((dir / "motion3d.csv").string());

@@ -64,7 +64,7 @@ ft::Motion3d walk_3d(double dimensionless_speed, double height_m = 1.75) {
   auto gait = Gait::build(settings, terrain.value(), set);
   EXPECT_TRUE(gait.ok()) << to_string(gait.errors());
   const auto walk = simulate_walk(gait.value(), {16, 60.0, {}});
-  const auto body3d = build_body3d(walk.clip, set.frontal(), {gait->dimensionless_speed()});
+  const auto body3d = build_body3d(walk.clip, set.frontal(), body3d_settings_for(gait.value()));
   const auto path = std::filesystem::temp_directory_path() /
                     ("fuzzygait_3d_style_" + std::to_string(::getpid()) + "_" + std::to_string(dimensionless_speed) + ".csv");
   EXPECT_EQ(motion::write_motion3d_csv(path, walk.clip, body3d), "");

@@ -9,6 +9,7 @@
 // in the sagittal walk: a supporting foot stays where the sagittal walk planted it, and the stance knee
 // keeps its curve. The trunk turns against the pelvis and stays level. Without a frontal controller the
 // body is the sagittal one (motion::build_animated_skeleton): the legs at hip width, every new degree at 0.
+#include "fuzzygait/gait/character.hpp"
 #include "fuzzygait/gait/frontal.hpp"
 #include "fuzzygait/motion/clip.hpp"
 #include "fuzzygait/motion/skeleton3d.hpp"
@@ -28,6 +29,9 @@ struct Body3dSettings {
   // struck (so it rolls over heel and ball within the surface); null: about the vertical. Not owned.
   const world::Terrain* terrain = nullptr;
 };
+
+// The settings of a walk made by `gait`: its speed, and its terrain with the terrain's cross slope.
+Body3dSettings body3d_settings_for(const Gait& gait);
 
 motion::AnimatedSkeleton build_body3d(const motion::Clip& clip, const FrontalController* frontal,
                                       const Body3dSettings& settings = {});
