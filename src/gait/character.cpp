@@ -537,6 +537,7 @@ motion::Frame Gait::frame(const CharacterState& s, const StepPoints& points) con
     out.ball = p.ball;
     out.toe = p.toe;
     out.contact = leg.phase != LegPhase::kSwing;
+    out.ground_angle_rad = out.contact ? terrain_->surface_angle_at(leg.pivot.x) : s.target.surface_angle_rad;
   }
   return f;
 }

@@ -13,40 +13,12 @@ constexpr std::array<const char*, kBodyPoints3d> kNames = {
     "R_knee", "R_ankle", "R_heel",     "R_ball",   "R_toe",    "chest",      "neck",     "head",
     "L_shoulder", "L_elbow", "L_wrist", "R_shoulder", "R_elbow", "R_wrist"};
 
-// Where each point's joints sit in the skeleton, found once per clip.
-struct JointIndices {
-  int hips, spine, neck, head;
-  std::array<int, 2> up_leg, leg, foot, toe, arm, fore_arm, hand;
-};
+}  // namespace
 
-JointIndices find_joints(const AnimatedSkeleton& s) {
-  JointIndices ids{};
-  const auto find = [&s](const std::string& name) {
-    const int j = s.find(name);
-    assert(j >= 0 && "build_animated_skeleton names every joint motion3d.csv reads");
-    return j;
-  };
-  ids.hips = find("Hips");
-  ids.spine = find("Spine");
-  ids.neck = find("Neck");
-  ids.head = find("Head");
-  for (int side = 0; side < 2; ++side) {
-    const std::string p = side == kLeft ? "Left" : "Right";
-    ids.up_leg[side] = find(p + "UpLeg");
-    ids.leg[side] = find(p + "Leg");
-    ids.foot[side] = find(p + "Foot");
-    ids.toe[side] = find(p + "ToeBase");
-    ids.arm[side] = find(p + "Arm");
-    ids.fore_arm[side] = find(p + "ForeArm");
-    ids.hand[side] = find(p + "Hand");
-  }
-  return ids;
-}
-
-std::array<Vec3, kBodyPoints3d> points_at(const AnimatedSkeleton& s, const JointIndices& ids, std::size_t frame) {
-  const JointWorldPose pose = joint_world_pose(s, frame);
-  const auto at = [&pose](int j) { return pose.position[static_cast<std::size_t>(j)]; };
-  const auto frame_of = [&pose](int j) { return pose.rotation[static_cast<std::size_t>(j)]; };
+std::array<Vec3, kBodyPoints3d> body_points_3d(const AnimatedSkeleton& s, const SkeletonWorld& world) noexcept {
+  const SkeletonIndices& ids = s.ids;
+  const auto at = [&world](int j) { return world.position[static_cast<std::size_t>(j)]; };
+  const auto frame_of = [&world](int j) { return world.rotation[static_cast<std::size_t>(j)]; };
   const auto end_of = [&](int j) { return at(j) + frame_of(j) * s.joints[static_cast<std::size_t>(j)].end_site_m; };
   std::array<Vec3, kBodyPoints3d> p{};
   p[0] = at(ids.hips);
@@ -71,6 +43,8 @@ std::array<Vec3, kBodyPoints3d> points_at(const AnimatedSkeleton& s, const Joint
   return p;
 }
 
+namespace {
+
 void append_number(std::string& out, double value, int decimals) {
   char buffer[48];
   const int n = std::snprintf(buffer, sizeof buffer, ",%.*f", decimals, value == 0.0 ? 0.0 : value);
@@ -84,7 +58,9 @@ const std::array<const char*, kBodyPoints3d>& body_point_names_3d() {
 }
 
 std::array<Vec3, kBodyPoints3d> body_points_3d(const AnimatedSkeleton& skeleton, std::size_t frame) {
-  return points_at(skeleton, find_joints(skeleton), frame);
+  SkeletonWorld world;
+  skeleton_world(skeleton, skeleton_pose(skeleton, frame), world);
+  return body_points_3d(skeleton, world);
 }
 
 std::string motion3d_csv_header() {
@@ -100,13 +76,12 @@ std::string format_motion3d_csv(const Clip& clip) {
 
 std::string format_motion3d_csv(const Clip& clip, const AnimatedSkeleton& skeleton) {
   assert(skeleton.frame_count() == clip.frames.size());
-  const JointIndices ids = find_joints(skeleton);
   std::string out = motion3d_csv_header() + "\n";
   out.reserve(out.size() + clip.frames.size() * (kBodyPoints3d * 3 * 11 + 32));
   for (std::size_t f = 0; f < clip.frames.size(); ++f) {
     out += std::to_string(f);
     append_number(out, clip.frames[f].time_s, 6);
-    for (const Vec3& p : points_at(skeleton, ids, f)) {
+    for (const Vec3& p : body_points_3d(skeleton, f)) {
       append_number(out, p.x, 6);
       append_number(out, p.y, 6);
       append_number(out, p.z, 6);

@@ -1,6 +1,8 @@
 #include "fuzzygait/motion/skeleton3d.hpp"
 
 #include <array>
+#include <cassert>
+#include <string>
 
 #include "fuzzygait/motion/gltf_writer.hpp"
 
@@ -25,40 +27,36 @@ struct Builder {
   }
 };
 
-struct Indices {
-  std::array<int, 2> up_leg{}, leg{}, foot{}, toe{}, arm{}, fore_arm{};
-};
-
-Indices build_joints(const body::SegmentLengths& b, const Skeleton3dSettings& s,
-                     std::vector<SkeletonJoint>& joints) {
+SkeletonIndices build_joints(const body::SegmentLengths& b, const Skeleton3dSettings& s,
+                             std::vector<SkeletonJoint>& joints) {
   const double height = b.leg_length_m() / kHipHeightRatio;
   const double half_hip = 0.5 * s.hip_width_leg_lengths * b.leg_length_m();
   Builder add{joints};
-  Indices ids;
-  const int hips = add.add("Hips", -1, {});
+  SkeletonIndices ids;
+  ids.hips = add.add("Hips", -1, {});
   for (int side = 0; side < 2; ++side) {
     const double lateral = side == kLeft ? 1.0 : -1.0;
     const std::string prefix = side == kLeft ? "Left" : "Right";
-    ids.up_leg[side] = add.add((prefix + "UpLeg").c_str(), hips, {lateral * half_hip, 0.0, 0.0});
+    ids.up_leg[side] = add.add((prefix + "UpLeg").c_str(), ids.hips, {lateral * half_hip, 0.0, 0.0});
     ids.leg[side] = add.add((prefix + "Leg").c_str(), ids.up_leg[side], {0.0, -b.thigh_m, 0.0});
     ids.foot[side] = add.add((prefix + "Foot").c_str(), ids.leg[side], {0.0, -b.shank_m, 0.0});
     ids.toe[side] =
         add.add((prefix + "ToeBase").c_str(), ids.foot[side], {0.0, -b.ankle_height_m, b.ball_forward_m});
     add.end(ids.toe[side], {0.0, 0.0, b.toe_m});
   }
-  const int spine = add.add("Spine", hips, {0.0, 0.10 * height, 0.0});
-  const int neck = add.add("Neck", spine, {0.0, 0.19 * height, 0.0});
-  const int head = add.add("Head", neck, {0.0, 0.05 * height, 0.0});
-  add.end(head, {0.0, 0.13 * height, 0.0});
+  ids.spine = add.add("Spine", ids.hips, {0.0, 0.10 * height, 0.0});
+  ids.neck = add.add("Neck", ids.spine, {0.0, 0.19 * height, 0.0});
+  ids.head = add.add("Head", ids.neck, {0.0, 0.05 * height, 0.0});
+  add.end(ids.head, {0.0, 0.13 * height, 0.0});
   for (int side = 0; side < 2; ++side) {
     const double lateral = side == kLeft ? 1.0 : -1.0;
     const std::string prefix = side == kLeft ? "Left" : "Right";
-    const int shoulder =
-        add.add((prefix + "Shoulder").c_str(), spine, {lateral * 0.02 * height, 0.18 * height, 0.0});
-    ids.arm[side] = add.add((prefix + "Arm").c_str(), shoulder, {lateral * 0.11 * height, 0.0, 0.0});
+    ids.shoulder[side] =
+        add.add((prefix + "Shoulder").c_str(), ids.spine, {lateral * 0.02 * height, 0.18 * height, 0.0});
+    ids.arm[side] = add.add((prefix + "Arm").c_str(), ids.shoulder[side], {lateral * 0.11 * height, 0.0, 0.0});
     ids.fore_arm[side] = add.add((prefix + "ForeArm").c_str(), ids.arm[side], {0.0, -0.186 * height, 0.0});
-    const int hand = add.add((prefix + "Hand").c_str(), ids.fore_arm[side], {0.0, -0.146 * height, 0.0});
-    add.end(hand, {0.0, -0.108 * height, 0.0});
+    ids.hand[side] = add.add((prefix + "Hand").c_str(), ids.fore_arm[side], {0.0, -0.146 * height, 0.0});
+    add.end(ids.hand[side], {0.0, -0.108 * height, 0.0});
   }
   return ids;
 }
@@ -72,42 +70,75 @@ int AnimatedSkeleton::find(const std::string& name) const {
   return -1;
 }
 
-AnimatedSkeleton build_animated_skeleton(const Clip& clip, const Skeleton3dSettings& settings) {
+AnimatedSkeleton skeleton_layout(const body::SegmentLengths& body, const Skeleton3dSettings& settings) {
   AnimatedSkeleton out;
+  out.ids = build_joints(body, settings, out.joints);
+  assert(out.joints.size() == kSkeletonJoints);
+  out.heel_from_foot_m = {0.0, -body.ankle_height_m, -body.heel_back_m};
+  return out;
+}
+
+void sagittal_local_zxy_deg(const SkeletonIndices& ids, const Frame& frame, EulerZxyDeg* e) noexcept {
+  for (std::size_t j = 0; j < kSkeletonJoints; ++j) e[j] = {};
+  e[ids.hips] = {-frame.trunk_pitch_deg, 0.0, kHeadingDeg};
+  for (int side = 0; side < 2; ++side) {
+    const LegFrame& leg = frame.legs[side];
+    e[ids.up_leg[side]].x = -leg.hip_deg;
+    e[ids.leg[side]].x = leg.knee_deg;
+    e[ids.foot[side]].x = -leg.ankle_deg;
+    e[ids.toe[side]].x = -leg.ball_deg;
+    // The same arm swing as motion.glb and the stick figure (gltf_writer.hpp); flexion is forward, so a
+    // negative X rotation, as for the hip.
+    const ArmSwing swing = arm_swing(leg.hip_deg);
+    e[ids.arm[side]].x = -swing.shoulder_flexion_deg;
+    e[ids.fore_arm[side]].x = -swing.elbow_flexion_deg;
+  }
+}
+
+Quat quat_of_zxy_deg(const EulerZxyDeg& e) noexcept {
+  // The zero factors are left out so that a joint turning about X alone has exactly that quaternion.
+  Quat q = quat_about_axis(0, degrees_to_radians(e.x));
+  if (e.z != 0.0) q = quat_about_axis(2, degrees_to_radians(e.z)) * q;
+  if (e.y != 0.0) q = q * quat_about_axis(1, degrees_to_radians(e.y));
+  return q;
+}
+
+AnimatedSkeleton build_animated_skeleton(const Clip& clip, const Skeleton3dSettings& settings) {
+  AnimatedSkeleton out = skeleton_layout(clip.body, settings);
   out.fps = clip.fps;
-  const Indices ids = build_joints(clip.body, settings, out.joints);
-  out.heel_from_foot_m = {0.0, -clip.body.ankle_height_m, -clip.body.heel_back_m};
   const std::size_t n = out.joints.size();
   out.root_position_m.reserve(clip.frames.size());
   out.local_zxy_deg.assign(clip.frames.size() * n, EulerZxyDeg{});
   for (std::size_t f = 0; f < clip.frames.size(); ++f) {
     const Frame& frame = clip.frames[f];
     out.root_position_m.push_back({frame.root.x, frame.root.y, 0.0});
-    EulerZxyDeg* e = &out.local_zxy_deg[f * n];
-    e[0] = {-frame.trunk_pitch_deg, 0.0, kHeadingDeg};
-    for (int side = 0; side < 2; ++side) {
-      const LegFrame& leg = frame.legs[side];
-      e[ids.up_leg[side]].x = -leg.hip_deg;
-      e[ids.leg[side]].x = leg.knee_deg;
-      e[ids.foot[side]].x = -leg.ankle_deg;
-      e[ids.toe[side]].x = -leg.ball_deg;
-      // The same arm swing as motion.glb and the stick figure (gltf_writer.hpp); flexion is forward, so a
-      // negative X rotation, as for the hip.
-      const ArmSwing swing = arm_swing(leg.hip_deg);
-      e[ids.arm[side]].x = -swing.shoulder_flexion_deg;
-      e[ids.fore_arm[side]].x = -swing.elbow_flexion_deg;
-    }
+    sagittal_local_zxy_deg(out.ids, frame, &out.local_zxy_deg[f * n]);
   }
   out.local_rotation.reserve(out.local_zxy_deg.size());
-  for (const EulerZxyDeg& e : out.local_zxy_deg) {
-    // R = Rz(z) Rx(x) Ry(y), as BVH reads the channels; the zero factors are left out so that a joint
-    // turning about X alone has exactly that quaternion.
-    Quat q = quat_about_axis(0, degrees_to_radians(e.x));
-    if (e.z != 0.0) q = quat_about_axis(2, degrees_to_radians(e.z)) * q;
-    if (e.y != 0.0) q = q * quat_about_axis(1, degrees_to_radians(e.y));
-    out.local_rotation.push_back(q);
-  }
+  for (const EulerZxyDeg& e : out.local_zxy_deg) out.local_rotation.push_back(quat_of_zxy_deg(e));
   return out;
+}
+
+SkeletonPose skeleton_pose(const AnimatedSkeleton& skeleton, std::size_t frame) {
+  SkeletonPose pose;
+  pose.root_m = skeleton.root_position_m[frame];
+  for (std::size_t j = 0; j < kSkeletonJoints; ++j) pose.local[j] = skeleton.rotation(frame, j);
+  return pose;
+}
+
+void skeleton_world(const AnimatedSkeleton& layout, const SkeletonPose& pose, SkeletonWorld& out) noexcept {
+  for (std::size_t j = 0; j < kSkeletonJoints; ++j) {
+    const SkeletonJoint& joint = layout.joints[j];
+    const Mat3 local = to_matrix(pose.local[j]);
+    if (joint.parent < 0) {
+      out.position[j] = pose.root_m + joint.offset_m;
+      out.rotation[j] = local;
+    } else {
+      const auto p = static_cast<std::size_t>(joint.parent);
+      out.position[j] = out.position[p] + out.rotation[p] * joint.offset_m;
+      out.rotation[j] = out.rotation[p] * local;
+    }
+  }
 }
 
 JointWorldPose joint_world_pose(const AnimatedSkeleton& skeleton, std::size_t frame) {

@@ -19,6 +19,9 @@ struct LegFrame {
   double ball_deg = 0.0;   // extension +, toes bent up
   Vec2 hip, knee, ankle, heel, ball, toe;  // world metres
   bool contact = false;    // the foot supports the body
+  // The inclination of the ground the foot stands on or, in the air, the ground of its next footstep
+  // (radians, + uphill): what the 3D body turns the foot within. Not in motion.csv (0 when read back).
+  double ground_angle_rad = 0.0;
 };
 
 struct Frame {

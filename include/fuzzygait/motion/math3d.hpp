@@ -73,6 +73,28 @@ inline Mat3 to_matrix(const Quat& q) {
            1 - 2 * (x * x + y * y)}};
 }
 
+// The unit quaternion of a rotation matrix (Shepperd's method: the largest of w, x, y, z found first, so
+// no division is by a small number), with w >= 0.
+inline Quat quat_from_matrix(const Mat3& r) {
+  const double trace = r(0, 0) + r(1, 1) + r(2, 2);
+  Quat q;
+  if (trace >= r(0, 0) && trace >= r(1, 1) && trace >= r(2, 2)) {
+    const double s = 2.0 * std::sqrt(1.0 + trace);
+    q = {0.25 * s, (r(2, 1) - r(1, 2)) / s, (r(0, 2) - r(2, 0)) / s, (r(1, 0) - r(0, 1)) / s};
+  } else if (r(0, 0) >= r(1, 1) && r(0, 0) >= r(2, 2)) {
+    const double s = 2.0 * std::sqrt(1.0 + r(0, 0) - r(1, 1) - r(2, 2));
+    q = {(r(2, 1) - r(1, 2)) / s, 0.25 * s, (r(0, 1) + r(1, 0)) / s, (r(0, 2) + r(2, 0)) / s};
+  } else if (r(1, 1) >= r(2, 2)) {
+    const double s = 2.0 * std::sqrt(1.0 - r(0, 0) + r(1, 1) - r(2, 2));
+    q = {(r(0, 2) - r(2, 0)) / s, (r(0, 1) + r(1, 0)) / s, 0.25 * s, (r(1, 2) + r(2, 1)) / s};
+  } else {
+    const double s = 2.0 * std::sqrt(1.0 - r(0, 0) - r(1, 1) + r(2, 2));
+    q = {(r(1, 0) - r(0, 1)) / s, (r(0, 2) + r(2, 0)) / s, (r(1, 2) + r(2, 1)) / s, 0.25 * s};
+  }
+  if (q.w < 0.0) q = {-q.w, -q.x, -q.y, -q.z};
+  return q;
+}
+
 // Euler angles (radians) for BVH's "Zrotation Xrotation Yrotation": R = Rz(z) Rx(x) Ry(y).
 struct EulerZxy {
   double z = 0.0, x = 0.0, y = 0.0;

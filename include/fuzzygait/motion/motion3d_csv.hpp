@@ -23,6 +23,8 @@ const std::array<const char*, kBodyPoints3d>& body_point_names_3d();
 // The points at one frame of the skeleton, in body_point_names_3d's order. The chest is the middle of the
 // spine between the Spine and Neck joints, the head the middle of the head segment.
 std::array<Vec3, kBodyPoints3d> body_points_3d(const AnimatedSkeleton& skeleton, std::size_t frame);
+// The same points of one pose's joints in the world (skeleton_world), `skeleton` giving the layout.
+std::array<Vec3, kBodyPoints3d> body_points_3d(const AnimatedSkeleton& skeleton, const SkeletonWorld& world) noexcept;
 
 // The header line without its line break.
 std::string motion3d_csv_header();

@@ -16,9 +16,11 @@
 // 0.53 (Winter's hip height ratio), and the arms swing opposite to the legs as motion::arm_swing() says
 // (the same swing as motion.glb and the stick figure).
 #include <cstddef>
+#include <array>
 #include <string>
 #include <vector>
 
+#include "fuzzygait/body/segments.hpp"
 #include "fuzzygait/motion/clip.hpp"
 #include "fuzzygait/motion/math3d.hpp"
 
@@ -38,8 +40,23 @@ struct Skeleton3dSettings {
   double hip_width_leg_lengths = 0.17;
 };
 
+// The skeleton's joints, in this order: Hips; per side (left, then right) UpLeg, Leg, Foot, ToeBase; Spine,
+// Neck, Head; per side Shoulder, Arm, ForeArm, Hand.
+inline constexpr std::size_t kSkeletonJoints = 20;
+struct SkeletonIndices {
+  int hips = 0, spine = 0, neck = 0, head = 0;
+  std::array<int, 2> up_leg{}, leg{}, foot{}, toe{}, shoulder{}, arm{}, fore_arm{}, hand{};
+};
+
+// One frame of the skeleton: the Hips' position and every joint's local rotation, in the joints' order.
+struct SkeletonPose {
+  Vec3 root_m;
+  std::array<Quat, kSkeletonJoints> local;
+};
+
 struct AnimatedSkeleton {
   std::vector<SkeletonJoint> joints;  // parents before children; joints[0] is Hips
+  SkeletonIndices ids;
   double fps = 60.0;
   std::vector<Vec3> root_position_m;  // per frame: the Hips joint (between the hip joint centres)
   std::vector<Quat> local_rotation;   // frame-major: [frame * joints.size() + joint]
@@ -60,6 +77,20 @@ struct AnimatedSkeleton {
 };
 
 AnimatedSkeleton build_animated_skeleton(const Clip& clip, const Skeleton3dSettings& settings = {});
+// The same skeleton for a body, without frames: its joints, indices and heel point.
+AnimatedSkeleton skeleton_layout(const body::SegmentLengths& body, const Skeleton3dSettings& settings = {});
+// One frame's local rotations of the sagittal body, as build_animated_skeleton writes them: `out` holds
+// kSkeletonJoints angles, the joints build_animated_skeleton leaves still at zero.
+void sagittal_local_zxy_deg(const SkeletonIndices& ids, const Frame& frame, EulerZxyDeg* out) noexcept;
+// BVH's R = Rz(z) Rx(x) Ry(y) as a quaternion; a rotation about X alone is exactly quat_about_axis(0, x).
+Quat quat_of_zxy_deg(const EulerZxyDeg& e) noexcept;
+// A frame of the skeleton as a pose, and a pose's joints in the world (no allocation).
+SkeletonPose skeleton_pose(const AnimatedSkeleton& skeleton, std::size_t frame);
+struct SkeletonWorld {
+  std::array<Vec3, kSkeletonJoints> position;
+  std::array<Mat3, kSkeletonJoints> rotation;
+};
+void skeleton_world(const AnimatedSkeleton& layout, const SkeletonPose& pose, SkeletonWorld& out) noexcept;
 
 struct JointWorldPose {
   std::vector<Vec3> position;  // per joint, world metres
