@@ -1,13 +1,15 @@
 # Install rules and the CMake package: another project says find_package(fuzzygait) and links
 #   fuzzygait::fuzzygait  (libfuzzygait.so, the C API of include/fuzzygait/fuzzygait.h)
-#   fuzzygait::capi, fuzzygait::gait, fuzzygait::world, fuzzygait::body, fuzzygait::fuzzy  (static, C++)
+#   fuzzygait::capi, fuzzygait::gait, fuzzygait::motion, fuzzygait::world, fuzzygait::body, fuzzygait::fuzzy
+#   (static, C++)
 # Components: fuzzygait_sdk (libraries, headers, package files) and fuzzygait_cli (the command line).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 set(FUZZYGAIT_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/fuzzygait")
-# The runtime layers; the tools' layers (motion, learn, render) need more packages and stay in the tree.
-set(fuzzygait_installed_layers fuzzy body world gait)
+# The runtime layers (motion for the 3D body's skeleton, which gait poses); the tools' layers (learn,
+# render) need more packages and stay in the tree.
+set(fuzzygait_installed_layers fuzzy body world motion gait)
 set(fuzzygait_installed_targets fuzzygait_capi fuzzygait_shared)
 foreach(layer IN LISTS fuzzygait_installed_layers)
   if(TARGET fuzzygait_${layer})

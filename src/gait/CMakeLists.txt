@@ -1,5 +1,6 @@
+# gait uses motion for the 3D body's skeleton (motion::skeleton_layout, forward kinematics), which a crowd poses.
 find_package(nlohmann_json 3 REQUIRED)
-fuzzygait_add_layer(gait DEPENDS fuzzy body world LIBS nlohmann_json::nlohmann_json)
+fuzzygait_add_layer(gait DEPENDS fuzzy body world motion LIBS nlohmann_json::nlohmann_json)
 
 # The shipped controller sets (data/controllers/*), compiled in: `fuzzygait walk` needs no data folder.
 set(controller_data "${PROJECT_SOURCE_DIR}/data/controllers")

@@ -54,6 +54,8 @@ Result<Crowd> Crowd::build(CrowdDescription description) {
       problems.push_back({"", 0, 0, "members[" + std::to_string(i) + "]." + wrong});
     }
   }
+  if (description.body3d && !description.poses)
+    problems.push_back({"", 0, 0, "body3d: the 3D poses are written with the poses; expected poses on"});
   if (!problems.empty()) return problems;
 
   Crowd crowd;
@@ -74,11 +76,20 @@ Result<Crowd> Crowd::build(CrowdDescription description) {
     crowd.gait_of_.push_back(member.gait);
     crowd.states_.push_back(crowd.gaits_[member.gait].start(member.start));
   }
+  if (description.body3d) {
+    for (const auto& gait : crowd.gaits_)
+      crowd.body3d_.emplace_back(gait.body(), gait.controllers().frontal(), body3d_settings_for(gait));
+    crowd.states3d_.resize(n);
+    crowd.rotations3d_.resize(n * kCrowdRotations3d * 4);
+    crowd.roots3d_.resize(n * 3);
+    crowd.positions3d_.resize(n * kCrowdPoints3d * 3);
+  }
   if (crowd.poses_) {
     crowd.angles_.resize(n * kCrowdAngles);
     crowd.positions_.resize(n * kCrowdPoints * 2);
     crowd.contacts_.resize(n);
-    crowd.write_poses(0, n);
+    crowd.ensure_scratch(1);
+    crowd.write_poses(0, n, crowd.scratch_[0]);
   }
   return crowd;
 }
@@ -87,6 +98,7 @@ Crowd::Scratch Crowd::make_scratch() const {
   Scratch scratch;
   scratch.workspaces.reserve(sets_.size());
   for (const auto* set : sets_) scratch.workspaces.push_back(set->make_workspace());
+  for (const auto& body : body3d_) scratch.frontal.push_back(body.make_workspace());
   return scratch;
 }
 
@@ -109,6 +121,7 @@ void Crowd::step_range(std::size_t begin, std::size_t end, Scratch& scratch) noe
     StepPoints points;  // none yet: a frame may take no step (a time step longer than the frame)
     while (state.time_s < until - kFrameTimeToleranceS) gait.step(state, workspace, points);  // as simulate_walk
     if (poses_) write_pose(i, points);
+    if (!body3d_.empty()) write_pose_3d(i, points, scratch);
   }
 }
 
@@ -117,10 +130,43 @@ void Crowd::prefetch_character(std::size_t i) const noexcept {
   if (!poses_) return;
   prefetch(&angles_[i * kCrowdAngles], kCrowdAngles * sizeof(double), true);
   prefetch(&positions_[i * kCrowdPoints * 2], kCrowdPoints * 2 * sizeof(double), true);
+  if (body3d_.empty()) return;
+  prefetch(&states3d_[i], sizeof(Body3dState), false);
 }
 
-void Crowd::write_poses(std::size_t begin, std::size_t end) noexcept {
-  for (std::size_t i = begin; i < end; ++i) write_pose(i, StepPoints{});
+void Crowd::write_poses(std::size_t begin, std::size_t end, Scratch& scratch) noexcept {
+  for (std::size_t i = begin; i < end; ++i) {
+    write_pose(i, StepPoints{});
+    if (!body3d_.empty()) write_pose_3d(i, StepPoints{}, scratch);
+  }
+}
+
+// The frame as simulate_walk samples it (its time the frame's, k times the frame time), posed in 3D.
+void Crowd::write_pose_3d(std::size_t i, const StepPoints& stepped, Scratch& scratch) noexcept {
+  const std::uint32_t g = gait_of_[i];
+  motion::Frame frame = gaits_[g].frame(states_[i], stepped);
+  frame.time_s = time_s();
+  motion::SkeletonPose pose;
+  body3d_[g].pose(states3d_[i], frame, scratch.frontal[g], pose);
+  double* q = &rotations3d_[i * kCrowdRotations3d * 4];
+  for (const motion::Quat& r : pose.local) {
+    *q++ = r.x;
+    *q++ = r.y;
+    *q++ = r.z;
+    *q++ = r.w;
+  }
+  double* root = &roots3d_[i * 3];
+  root[0] = pose.root_m.x;
+  root[1] = pose.root_m.y;
+  root[2] = pose.root_m.z;
+  motion::SkeletonWorld world;
+  motion::skeleton_world(body3d_[g].skeleton(), pose, world);
+  double* p = &positions3d_[i * kCrowdPoints3d * 3];
+  for (const motion::Vec3& v : motion::body_points_3d(body3d_[g].skeleton(), world)) {
+    *p++ = v.x;
+    *p++ = v.y;
+    *p++ = v.z;
+  }
 }
 
 // `stepped`: what the character's last step left for its pose. The values of Gait::frame (the same

@@ -4,7 +4,7 @@ fuzzygait_add_test(test_gait
   LIBS fuzzygait_gait fuzzygait_motion)
 # trained_walk_test runs `fuzzygait train`.
 add_dependencies(test_gait fuzzygait)
-fuzzygait_add_test(test_gait_crowd SOURCES crowd_test.cpp crowd_speed_source_test.cpp ../support/allocation_counter.cpp LIBS fuzzygait_gait)
+fuzzygait_add_test(test_gait_crowd SOURCES crowd_test.cpp crowd3d_test.cpp crowd_speed_source_test.cpp ../support/allocation_counter.cpp LIBS fuzzygait_gait)
 fuzzygait_add_test(test_gait_speed SOURCES speed_curve_test.cpp LIBS fuzzygait_gait)
 fuzzygait_add_test(test_gait_knee SOURCES swing_knee_test.cpp LIBS fuzzygait_gait fuzzygait_motion)
 # A probe beyond the matrix (run by hand; docs/benchmarks.md reports what it finds).

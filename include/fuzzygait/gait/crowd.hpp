@@ -17,8 +17,10 @@
 #include <vector>
 
 #include "fuzzygait/diagnostics.hpp"
+#include "fuzzygait/gait/body3d.hpp"
 #include "fuzzygait/gait/character.hpp"
 #include "fuzzygait/motion/clip.hpp"
+#include "fuzzygait/motion/motion3d_csv.hpp"
 
 namespace fuzzygait::gait {
 
@@ -27,6 +29,11 @@ inline constexpr std::size_t kCrowdAngles = 9;
 // Per character, in this order: the root (hip joint centre), then left then right hip, knee, ankle, heel,
 // ball and toe; each as x then y, world metres.
 inline constexpr std::size_t kCrowdPoints = 13;
+// The 3D poses (CrowdDescription::body3d), per character: the skeleton's kSkeletonJoints local rotations
+// (motion::skeleton_layout's order, as motion.bvh and motion.glb name them), each a unit quaternion x, y,
+// z, w; the Hips' position x, y, z; and motion3d.csv's kBodyPoints3d points, each x, y, z, world metres.
+inline constexpr std::size_t kCrowdRotations3d = motion::kSkeletonJoints;
+inline constexpr std::size_t kCrowdPoints3d = motion::kBodyPoints3d;
 // contacts(): bit 0 while the left foot supports the body, bit 1 the right.
 inline constexpr std::uint8_t kLeftContact = 1, kRightContact = 2;
 
@@ -41,6 +48,9 @@ struct CrowdDescription {
   std::vector<CrowdMember> members;
   double frame_time_s = 1.0 / 60.0;
   bool poses = true;  // write the output arrays after every frame (off: the states only)
+  // With poses, pose every character's 3D body too (body3d.hpp, from its gait's controller set's
+  // frontal.fll and its terrain's cross slope), as `fuzzygait walk` writes motion3d.csv and motion.glb.
+  bool body3d = false;
 };
 
 // A fixed set of std::thread workers that runs one job over `workers()` parts, the caller's thread doing
@@ -97,24 +107,39 @@ class Crowd {
   std::span<const double> joint_angles_deg() const { return angles_; }
   std::span<const double> positions_m() const { return positions_; }
   std::span<const std::uint8_t> contacts() const { return contacts_; }
+  // With body3d: size() * kCrowdRotations3d * 4 (x, y, z, w); size() * 3 metres; size() * kCrowdPoints3d * 3
+  // metres. Empty without.
+  std::span<const double> rotations_3d() const { return rotations3d_; }
+  std::span<const double> roots_3d_m() const { return roots3d_; }
+  std::span<const double> positions_3d_m() const { return positions3d_; }
+  bool body3d() const { return !body3d_.empty(); }
+  // The skeleton the 3D rotations are of (the character's gait's body).
+  const motion::AnimatedSkeleton& skeleton_3d(std::size_t character) const {
+    return body3d_[gait_of_[character]].skeleton();
+  }
   // One character's pose as motion.csv has it (made from its state now, poses on or off).
   motion::Frame frame(std::size_t character) const { return gait_of(character).frame(states_[character]); }
 
   // Bytes per character: the stepped state with its gait index, and the pose output.
   static constexpr std::size_t kStateBytes = sizeof(CharacterState) + sizeof(std::uint32_t);
   static constexpr std::size_t kPoseBytes = (kCrowdAngles + 2 * kCrowdPoints) * sizeof(double) + 1;
+  // And with body3d: its state, and the 3D pose output.
+  static constexpr std::size_t kState3dBytes = sizeof(Body3dState);
+  static constexpr std::size_t kPose3dBytes = (4 * kCrowdRotations3d + 3 + 3 * kCrowdPoints3d) * sizeof(double);
 
  private:
   // Scratch of one thread: a workspace per controller set in use.
   struct Scratch {
     std::vector<ControllerSet::Workspace> workspaces;
+    std::vector<fuzzy::Controller::Workspace> frontal;  // per gait, with body3d
   };
   Crowd() = default;
   Scratch make_scratch() const;
   void ensure_scratch(unsigned parts);
   void step_range(std::size_t begin, std::size_t end, Scratch& scratch) noexcept;
-  void write_poses(std::size_t begin, std::size_t end) noexcept;
+  void write_poses(std::size_t begin, std::size_t end, Scratch& scratch) noexcept;
   void write_pose(std::size_t character, const StepPoints& stepped) noexcept;
+  void write_pose_3d(std::size_t character, const StepPoints& stepped, Scratch& scratch) noexcept;
   void prefetch_character(std::size_t character) const noexcept;
   static void run_part(void* context, unsigned part, unsigned parts) noexcept;
 
@@ -126,6 +151,9 @@ class Crowd {
   std::vector<double> angles_;
   std::vector<double> positions_;
   std::vector<std::uint8_t> contacts_;
+  std::vector<Body3d> body3d_;  // per gait, with body3d
+  std::vector<Body3dState> states3d_;
+  std::vector<double> rotations3d_, roots3d_, positions3d_;
   std::vector<Scratch> scratch_;
   double frame_time_ = 1.0 / 60.0;
   double target_time_ = 0.0;  // the frame being stepped toward
