@@ -3,6 +3,10 @@
 // well under a microsecond. The walk is the one bench_gait_setup.hpp shares with character_step/fuzzylite.
 // Every controller of the default set is evaluated through its SpeedCurve (the exact closed form of a
 // one-input additive controller); character_step/fuzzygait_controllers asks the compiled controllers.
+// character_step/fuzzygait3d is the same step followed by the pose in 3D (Gait::frame, then Body3d: the
+// frontal controller at both sides' phases, both legs solved in 3D, every joint's rotation as a quaternion
+// and the skeleton's forward kinematics to motion3d.csv's points), as if every internal step were an
+// output frame: the most a 3D character can cost per step.
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -10,6 +14,8 @@
 #include <vector>
 
 #include "bench_gait_setup.hpp"
+#include "fuzzygait/gait/body3d.hpp"
+#include "fuzzygait/motion/motion3d_csv.hpp"
 
 namespace {
 
@@ -32,6 +38,29 @@ void character_step_fuzzygait(benchmark::State& state) {
   step_warmed_character(state, walk, workspace);
 }
 BENCHMARK(character_step_fuzzygait)->Name("character_step/fuzzygait");
+
+void character_step_fuzzygait3d(benchmark::State& state) {
+  using namespace fuzzygait;
+  const auto& walk = bench::BenchWalk::get();
+  auto workspace = walk.set->make_workspace();
+  const gait::Body3d body3d(walk.gait->body(), walk.set->frontal(), gait::body3d_settings_for(*walk.gait));
+  auto character = bench::warmed_state(*walk.gait, workspace);
+  gait::Body3dState state3d;
+  gait::StepPoints points;
+  motion::SkeletonPose pose;
+  motion::SkeletonWorld world;
+  const auto steps_before = character.steps;
+  for (auto _ : state) {
+    walk.gait->step(character, workspace, points);
+    body3d.pose(state3d, walk.gait->frame(character, points), pose);
+    motion::skeleton_world(body3d.skeleton(), pose, world);
+    auto body_points = motion::body_points_3d(body3d.skeleton(), world);
+    benchmark::DoNotOptimize(body_points);
+  }
+  state.counters["heel_strikes"] = static_cast<double>(character.steps - steps_before);
+  if (character.stalled || !std::isfinite(pose.root_m.z)) state.SkipWithError("the walk stalled");
+}
+BENCHMARK(character_step_fuzzygait3d)->Name("character_step/fuzzygait3d");
 
 // The same step with every speed from the compiled fuzzy::Controller itself, not its SpeedCurve (through
 // the speed-source seam, as character_step/fuzzylite): what the closed form of the curves saves.

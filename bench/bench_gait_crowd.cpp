@@ -6,6 +6,7 @@
 //   crowd_step_states_only/10000  crowd_step without writing the pose arrays
 //   crowd_step_dt60/10000      crowd_step with the gaits' internal step at 1/60 s: one step per frame
 //   crowd_step_threads_dt60/10000  crowd_step_threads at that internal step (wall time)
+//   crowd_step_dt60_3d/10000   crowd_step_dt60 with every character posed in 3D (CrowdDescription::body3d)
 // Counters: ns per character per call, and bytes per character (stepped state, pose output).
 #include <benchmark/benchmark.h>
 
@@ -19,7 +20,7 @@ using namespace fuzzygait;
 // Four walks of the default set on flat ground (bodies 1.55 .. 1.85 m, their own tempos), so that the
 // characters' steps drift out of phase as a crowd's would; every fifth starts from a random pose.
 gait::Crowd make_crowd(std::size_t count, double frame_time_s, bool poses = true,
-                       double time_step_s = 1.0 / 480.0) {
+                       double time_step_s = 1.0 / 480.0, bool body3d = false) {
   const auto& walk = bench::BenchWalk::get();
   gait::CrowdDescription d;
   for (int k = 0; k < 4; ++k) {
@@ -33,6 +34,7 @@ gait::Crowd make_crowd(std::size_t count, double frame_time_s, bool poses = true
     d.members.push_back({static_cast<std::uint32_t>(i % 4), {i % 5 == 4, i}});
   d.frame_time_s = frame_time_s;
   d.poses = poses;
+  d.body3d = body3d;
   auto crowd = gait::Crowd::build(std::move(d));
   if (!crowd) std::abort();
   return std::move(crowd).value();
@@ -45,6 +47,12 @@ void report(benchmark::State& state, std::size_t characters) {
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["state_bytes_per_character"] = static_cast<double>(gait::Crowd::kStateBytes);
   state.counters["pose_bytes_per_character"] = static_cast<double>(gait::Crowd::kPoseBytes);
+}
+
+void report_3d(benchmark::State& state, std::size_t characters) {
+  report(state, characters);
+  state.counters["state_bytes_per_character"] = static_cast<double>(gait::Crowd::kStateBytes + gait::Crowd::kState3dBytes);
+  state.counters["pose_bytes_per_character"] = static_cast<double>(gait::Crowd::kPoseBytes + gait::Crowd::kPose3dBytes);
 }
 
 void run_frames(benchmark::State& state, gait::Crowd& crowd) {
@@ -73,6 +81,17 @@ void crowd_step_dt60(benchmark::State& state) {
   run_frames(state, crowd);
 }
 BENCHMARK(crowd_step_dt60)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+void crowd_step_dt60_3d(benchmark::State& state) {
+  auto crowd = make_crowd(static_cast<std::size_t>(state.range(0)), 1.0 / 60.0, true, 1.0 / 60.0, true);
+  for (int k = 0; k < 30; ++k) crowd.step_frame();
+  for (auto _ : state) {
+    crowd.step_frame();
+    benchmark::ClobberMemory();
+  }
+  report_3d(state, crowd.size());
+}
+BENCHMARK(crowd_step_dt60_3d)->Arg(10000)->Unit(benchmark::kMillisecond);
 
 void run_frames_threaded(benchmark::State& state, gait::Crowd& crowd) {
   gait::CrowdThreads threads(0);

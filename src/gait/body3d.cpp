@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "fuzzygait/math/sincos.hpp"
 #include "fuzzygait/math/vec2.hpp"
 
 namespace fuzzygait::gait {
@@ -26,7 +27,15 @@ Mat3 from_columns(Vec3 x, Vec3 y, Vec3 z) {
 Mat3 transpose(const Mat3& r) {
   return {{r(0, 0), r(1, 0), r(2, 0), r(0, 1), r(1, 1), r(2, 1), r(0, 2), r(1, 2), r(2, 2)}};
 }
-Mat3 yaw(double rad) { return motion::axis_rotation(1, rad); }
+// Turns about Y (up) and X (forward in the world, lateral in the rest pose).
+Mat3 yaw(double rad) {
+  const SinCos a = fuzzygait::sincos(rad);
+  return {{a.cos, 0.0, a.sin, 0.0, 1.0, 0.0, -a.sin, 0.0, a.cos}};
+}
+Mat3 roll(double rad) {
+  const SinCos a = fuzzygait::sincos(rad);
+  return {{1.0, 0.0, 0.0, 0.0, a.cos, -a.sin, 0.0, a.sin, a.cos}};
+}
 double smoothstep(double u) {
   u = std::clamp(u, 0.0, 1.0);
   return u * u * (3.0 - 2.0 * u);
@@ -36,18 +45,23 @@ Vec3 lift(Vec2 p) { return {p.x, p.y, 0.0}; }
 // The ground's upward normal in the walk's plane at inclination a (+ uphill).
 Vec3 normal_of(double a) { return {-std::sin(a), std::cos(a), 0.0}; }
 
-// Right-handed rotation by rad about the unit axis a (Rodrigues).
-Mat3 about(Vec3 a, double rad) {
-  const double c = std::cos(rad), s = std::sin(rad), k = 1.0 - c;
+// Right-handed rotation about the unit axis a by the angle whose cosine and sine are c and s (Rodrigues).
+Mat3 about(Vec3 a, double c, double s) {
+  const double k = 1.0 - c;
   return {{c + a.x * a.x * k, a.x * a.y * k - a.z * s, a.x * a.z * k + a.y * s,
            a.y * a.x * k + a.z * s, c + a.y * a.y * k, a.y * a.z * k - a.x * s,
            a.z * a.x * k - a.y * s, a.z * a.y * k + a.x * s, c + a.z * a.z * k}};
 }
 
-// A leg solved from its hip to its ankle with the foot's frame given: the thigh's and shank's frames.
+// The sagittal body's Hips and feet: the rest pose (facing +Z) turned to face +x, then pitched by p about
+// its lateral axis: Ry(90) Rx(p), from p's cosine and sine.
+Mat3 facing_x_pitched(double c, double s) { return {{0.0, s, c, 0.0, c, -s, -1.0, 0.0, 0.0}}; }
+
+// A leg solved from its hip to its ankle with the foot's frame given: the thigh's and shank's frames, and
+// the knee's flexion as a turn about its X axis.
 struct LegFrames {
   Mat3 thigh, shank;
-  double knee = 0.0;  // radians
+  Quat knee;
 };
 LegFrames solve_leg(Vec3 hip, Vec3 ankle, const Mat3& foot, double thigh_m, double shank_m) {
   const Vec3 to_ankle = ankle - hip;
@@ -59,12 +73,15 @@ LegFrames solve_leg(Vec3 hip, Vec3 ankle, const Mat3& foot, double thigh_m, doub
   const Vec3 ahead = motion::cross(u, n);
   const double cos_knee = (d * d - thigh_m * thigh_m - shank_m * shank_m) / (2.0 * thigh_m * shank_m);
   const double cos_thigh = (thigh_m * thigh_m + d * d - shank_m * shank_m) / (2.0 * thigh_m * d);
-  const double g = std::acos(std::clamp(cos_thigh, -1.0, 1.0));
-  const Vec3 knee = hip + (u * std::cos(g) + ahead * std::sin(g)) * thigh_m;
+  // The thigh's angle off the hip-ankle line lies in [0, pi], so its sine is the positive root; the
+  // knee's half angle's cosine and sine follow from its cosine the same way.
+  const double cos_g = std::clamp(cos_thigh, -1.0, 1.0), sin_g = std::sqrt(1.0 - cos_g * cos_g);
+  const Vec3 knee = hip + (u * cos_g + ahead * sin_g) * thigh_m;
   const Vec3 thigh_up = unit(hip - knee);
   const Vec3 shank_up = unit(knee - (hip + u * d));
+  const double c = std::clamp(cos_knee, -1.0, 1.0);
   return {from_columns(n, thigh_up, motion::cross(n, thigh_up)), from_columns(n, shank_up, motion::cross(n, shank_up)),
-          std::acos(std::clamp(cos_knee, -1.0, 1.0))};
+          Quat{std::sqrt(0.5 * (1.0 + c)), std::sqrt(0.5 * (1.0 - c)), 0.0, 0.0}};
 }
 
 // The stride phase of `side`: from its last heel strike at its last stride's pace (before it is measured,
@@ -96,10 +113,13 @@ Body3d::Body3d(const body::SegmentLengths& body, const FrontalController* fronta
   // Without a frontal controller (but on a cross slope): the legs at hip width, the pelvis still.
   style_ = frontal ? frontal->style_at(settings.speed) : FrontalStyle{0.0, 0.0, 0.0, 0.17, 0.0};
   half_hip_ = skeleton_.joints[static_cast<std::size_t>(skeleton_.ids.up_leg[motion::kLeft])].offset_m.x;
-}
-
-fuzzy::Controller::Workspace Body3d::make_workspace() const {
-  return frontal_ ? frontal_->make_workspace() : fuzzy::Controller::Workspace{};
+  const double cross = degrees_to_radians(settings.cross_slope_deg);
+  // Falling to the right (+z) is a roll about +x that tips the up axis toward +z.
+  roll_ = motion::axis_rotation(0, cross);
+  tan_cross_ = std::tan(cross);
+  const double toe_out = degrees_to_radians(style_.foot_progression_deg);
+  cos_toe_out_ = std::cos(toe_out);
+  sin_toe_out_ = std::sin(toe_out);
 }
 
 // Each foot's ankle and frame, and each leg's sagittal reach.
@@ -149,31 +169,26 @@ void Body3d::place_feet(Body3dState& s, const motion::Frame& frame, Legs& legs) 
     x.strike_s = s.last_strike_s = t;
   }
 
-  const double cross = degrees_to_radians(settings_.cross_slope_deg);
-  // Falling to the right (+z) is a roll about +x that tips the up axis toward +z.
-  const Mat3 roll = motion::axis_rotation(0, cross);
   for (int side = 0; side < 2; ++side) {
     const Body3dSide& x = s.sides[static_cast<std::size_t>(side)];
     const motion::LegFrame& l = frame.legs[side];
     const Turn now = x.standing ? Turn{x.pivot, x.up} : in_air(x, l);
     const double line_z = (side == motion::kLeft ? -0.5 : 0.5) * style_.step_width_leg_lengths * leg;
-    const double toe_out = degrees_to_radians(side == motion::kLeft ? -style_.foot_progression_deg
-                                                                    : style_.foot_progression_deg);
-    const Mat3 turn = about(now.up, toe_out);
+    // The left foot turns out by a turn about -y, the right about +y.
+    const Mat3 turn = about(now.up, cos_toe_out_, side == motion::kLeft ? -sin_toe_out_ : sin_toe_out_);
     // On its line, turned about the pivot; across a cross slope lowered (or raised) to the line's ground
     // and rolled with it about the line through the pivot's sole, so a sole point on the profile lies
     // on the tilted ground (within (1 - cos) / cos of its height above the pivot: under a millimetre).
     const Vec3 on_line = now.pivot + turn * (lift(l.ankle) - now.pivot) + Vec3{0.0, 0.0, line_z};
     const Vec3 axis{0.0, now.pivot.y, line_z};
-    legs.ankle[side] = axis + roll * (on_line - axis) + Vec3{0.0, -line_z * std::tan(cross), 0.0};
-    const double foot_pitch = degrees_to_radians(frame.trunk_pitch_deg - l.hip_deg + l.knee_deg - l.ankle_deg);
-    legs.foot[side] = roll * turn * yaw(0.5 * kPi) * motion::axis_rotation(0, foot_pitch);
+    legs.ankle[side] = axis + roll_ * (on_line - axis) + Vec3{0.0, -line_z * tan_cross_, 0.0};
+    const SinCos pitch = fuzzygait::sincos(degrees_to_radians(frame.trunk_pitch_deg - l.hip_deg + l.knee_deg - l.ankle_deg));
+    legs.foot[side] = roll_ * turn * facing_x_pitched(pitch.cos, pitch.sin);
     legs.reach[side] = distance(l.hip, l.ankle);
   }
 }
 
-void Body3d::pose(Body3dState& s, const motion::Frame& frame, fuzzy::Controller::Workspace& ws,
-                  motion::SkeletonPose& out) const noexcept {
+void Body3d::pose(Body3dState& s, const motion::Frame& frame, motion::SkeletonPose& out) const noexcept {
   const motion::SkeletonIndices& j = skeleton_.ids;
   std::array<EulerZxyDeg, motion::kSkeletonJoints> sagittal;
   motion::sagittal_local_zxy_deg(j, frame, sagittal.data());
@@ -201,15 +216,16 @@ void Body3d::pose(Body3dState& s, const motion::Frame& frame, fuzzy::Controller:
   const double on = frontal_ ? smoothstep((t - s.start_s) / (2.0 * settings_.step_period_s)) : 0.0;
   FrontalShape left, right;
   if (frontal_) {
-    left = frontal_->shape_at(phase_of(s, motion::kLeft, t, step), ws);
-    right = frontal_->shape_at(phase_of(s, motion::kRight, t, step), ws);
+    left = frontal_->curve_at(phase_of(s, motion::kLeft, t, step));
+    right = frontal_->curve_at(phase_of(s, motion::kRight, t, step));
   }
   const double obliquity = on * degrees_to_radians(style_.obliquity_peak_deg) * 0.5 * (left.obliquity - right.obliquity);
   const double rotation = on * degrees_to_radians(style_.rotation_peak_deg) * 0.5 * (left.rotation - right.rotation);
   const double shift_left = on * style_.shift_peak_leg_lengths * leg * 0.5 * (left.shift - right.shift);
   // The left side up is a roll about forward (+x); the left side forward a turn about -y.
-  const Mat3 pelvis_turn = yaw(-rotation) * motion::axis_rotation(0, obliquity);
-  const Mat3 sagittal_hips = motion::to_matrix(motion::quat_of_zxy_deg(sagittal[static_cast<std::size_t>(j.hips)]));
+  const Mat3 pelvis_turn = yaw(-rotation) * roll(obliquity);
+  const SinCos trunk = fuzzygait::sincos(degrees_to_radians(frame.trunk_pitch_deg));
+  const Mat3 sagittal_hips = facing_x_pitched(trunk.cos, trunk.sin);
   const Mat3 pelvis = pelvis_turn * sagittal_hips;
 
   // Lower (or raise) the pelvis so that neither leg reaches farther than in the sagittal walk.
@@ -238,7 +254,7 @@ void Body3d::pose(Body3dState& s, const motion::Frame& frame, fuzzy::Controller:
     const Vec3 hip = root + pelvis * Vec3{lateral, 0.0, 0.0};
     const LegFrames solved = solve_leg(hip, legs.ankle[side], legs.foot[side], body_.thigh_m, body_.shank_m);
     set(j.up_leg[side], transpose(pelvis) * solved.thigh);
-    out.local[static_cast<std::size_t>(j.leg[side])] = motion::quat_about_axis(0, solved.knee);
+    out.local[static_cast<std::size_t>(j.leg[side])] = solved.knee;
     set(j.foot[side], transpose(solved.shank) * legs.foot[side]);
   }
   // The trunk turns against the pelvis and stays level.
@@ -254,10 +270,9 @@ motion::AnimatedSkeleton build_body3d(const motion::Clip& clip, const FrontalCon
   const std::size_t n = out.joints.size();
   const motion::SkeletonIndices& ids = out.ids;
   Body3dState state;
-  auto ws = body3d.make_workspace();
   motion::SkeletonPose pose;
   for (std::size_t f = 0; f < clip.frames.size(); ++f) {
-    body3d.pose(state, clip.frames[f], ws, pose);
+    body3d.pose(state, clip.frames[f], pose);
     out.root_position_m[f] = pose.root_m;
     for (std::size_t k = 0; k < n; ++k) out.local_rotation[f * n + k] = pose.local[k];
     // BVH's angles of the joints the 3D body turns; the knees stay hinges about X.

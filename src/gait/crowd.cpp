@@ -88,8 +88,7 @@ Result<Crowd> Crowd::build(CrowdDescription description) {
     crowd.angles_.resize(n * kCrowdAngles);
     crowd.positions_.resize(n * kCrowdPoints * 2);
     crowd.contacts_.resize(n);
-    crowd.ensure_scratch(1);
-    crowd.write_poses(0, n, crowd.scratch_[0]);
+    crowd.write_poses(0, n);
   }
   return crowd;
 }
@@ -98,7 +97,6 @@ Crowd::Scratch Crowd::make_scratch() const {
   Scratch scratch;
   scratch.workspaces.reserve(sets_.size());
   for (const auto* set : sets_) scratch.workspaces.push_back(set->make_workspace());
-  for (const auto& body : body3d_) scratch.frontal.push_back(body.make_workspace());
   return scratch;
 }
 
@@ -121,7 +119,7 @@ void Crowd::step_range(std::size_t begin, std::size_t end, Scratch& scratch) noe
     StepPoints points;  // none yet: a frame may take no step (a time step longer than the frame)
     while (state.time_s < until - kFrameTimeToleranceS) gait.step(state, workspace, points);  // as simulate_walk
     if (poses_) write_pose(i, points);
-    if (!body3d_.empty()) write_pose_3d(i, points, scratch);
+    if (!body3d_.empty()) write_pose_3d(i, points);
   }
 }
 
@@ -134,20 +132,20 @@ void Crowd::prefetch_character(std::size_t i) const noexcept {
   prefetch(&states3d_[i], sizeof(Body3dState), false);
 }
 
-void Crowd::write_poses(std::size_t begin, std::size_t end, Scratch& scratch) noexcept {
+void Crowd::write_poses(std::size_t begin, std::size_t end) noexcept {
   for (std::size_t i = begin; i < end; ++i) {
     write_pose(i, StepPoints{});
-    if (!body3d_.empty()) write_pose_3d(i, StepPoints{}, scratch);
+    if (!body3d_.empty()) write_pose_3d(i, StepPoints{});
   }
 }
 
 // The frame as simulate_walk samples it (its time the frame's, k times the frame time), posed in 3D.
-void Crowd::write_pose_3d(std::size_t i, const StepPoints& stepped, Scratch& scratch) noexcept {
+void Crowd::write_pose_3d(std::size_t i, const StepPoints& stepped) noexcept {
   const std::uint32_t g = gait_of_[i];
   motion::Frame frame = gaits_[g].frame(states_[i], stepped);
   frame.time_s = time_s();
   motion::SkeletonPose pose;
-  body3d_[g].pose(states3d_[i], frame, scratch.frontal[g], pose);
+  body3d_[g].pose(states3d_[i], frame, pose);
   double* q = &rotations3d_[i * kCrowdRotations3d * 4];
   for (const motion::Quat& r : pose.local) {
     *q++ = r.x;

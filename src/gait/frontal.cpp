@@ -103,6 +103,10 @@ Result<FrontalController> FrontalController::build(const fuzzy::Engine& engine, 
   frontal.speed_max_ = speed_input.maximum;
   check_ranges(engine, *frontal.controller_, *phase, *speed, frontal.output_, file, problems);
   if (!problems.empty()) return problems;
+  auto ws = frontal.controller_->make_workspace();
+  frontal.samples_.reserve(kShapeSamples);
+  for (std::size_t k = 0; k < kShapeSamples; ++k)
+    frontal.samples_.push_back(frontal.shape_at(static_cast<double>(k) / kShapeSamples, ws));
   return frontal;
 }
 
@@ -129,6 +133,25 @@ FrontalShape FrontalController::shape_at(double phase, fuzzy::Controller::Worksp
   controller_->evaluate(in, std::span<double>(out.data(), controller_->output_count()), workspace);
   const auto value = [&](std::size_t k) { return std::isfinite(out[output_[k]]) ? std::clamp(out[output_[k]], -1.0, 1.0) : 0.0; };
   return {value(0), value(1), value(2)};
+}
+
+
+FrontalShape FrontalController::curve_at(double phase) const noexcept {
+  const double u = (phase - std::floor(phase)) * kShapeSamples;
+  const double whole = std::floor(u);
+  const double t = u - whole;
+  const auto k = static_cast<std::size_t>(whole) % kShapeSamples;
+  const auto at = [this, k](std::size_t offset) -> const FrontalShape& {
+    return samples_[(k + offset + kShapeSamples - 1) % kShapeSamples];
+  };
+  const FrontalShape &a = at(0), &b = at(1), &c = at(2), &d = at(3);  // samples k - 1, k, k + 1, k + 2
+  // Catmull-Rom through b (t = 0) and c (t = 1), its slopes from the neighbours.
+  const auto spline = [t](double p0, double p1, double p2, double p3) {
+    const double v = p1 + 0.5 * t * (p2 - p0 + t * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3 + t * (3.0 * (p1 - p2) + p3 - p0)));
+    return std::clamp(v, -1.0, 1.0);
+  };
+  return {spline(a.obliquity, b.obliquity, c.obliquity, d.obliquity), spline(a.rotation, b.rotation, c.rotation, d.rotation),
+          spline(a.shift, b.shift, c.shift, d.shift)};
 }
 
 }  // namespace fuzzygait::gait

@@ -129,15 +129,17 @@ SkeletonPose skeleton_pose(const AnimatedSkeleton& skeleton, std::size_t frame) 
 void skeleton_world(const AnimatedSkeleton& layout, const SkeletonPose& pose, SkeletonWorld& out) noexcept {
   for (std::size_t j = 0; j < kSkeletonJoints; ++j) {
     const SkeletonJoint& joint = layout.joints[j];
-    const Mat3 local = to_matrix(pose.local[j]);
+    const Quat& q = pose.local[j];
     if (joint.parent < 0) {
       out.position[j] = pose.root_m + joint.offset_m;
-      out.rotation[j] = local;
-    } else {
-      const auto p = static_cast<std::size_t>(joint.parent);
-      out.position[j] = out.position[p] + out.rotation[p] * joint.offset_m;
-      out.rotation[j] = out.rotation[p] * local;
+      out.rotation[j] = to_matrix(q);
+      continue;
     }
+    const auto p = static_cast<std::size_t>(joint.parent);
+    out.position[j] = out.position[p] + out.rotation[p] * joint.offset_m;
+    // A third of the joints never turn (neck, head, shoulders, hands): their frame is the parent's.
+    const bool still = q.w == 1.0 && q.x == 0.0 && q.y == 0.0 && q.z == 0.0;
+    out.rotation[j] = still ? out.rotation[p] : out.rotation[p] * to_matrix(q);
   }
 }
 

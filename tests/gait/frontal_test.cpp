@@ -2,7 +2,11 @@
 // next, and a malformed file is refused naming the file, the line and what was expected.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <string>
+#include <utility>
 
 #include "fuzzygait/gait/frontal.hpp"
 #include "support/run_cli.hpp"
@@ -20,6 +24,37 @@ TEST(Frontal, EveryShippedSetHasOneWithPeoplesFiguresAtFreeSpeed) {
     EXPECT_NEAR(s.rotation_peak_deg, 4.4, 1e-9) << name;
     EXPECT_NEAR(s.step_width_leg_lengths, 0.13, 1e-9) << name;
     EXPECT_NEAR(s.foot_progression_deg, -7.0, 1e-9) << name;
+  }
+}
+
+// The 3D body reads the shapes from their samples: they follow the rules within 2e-5 between the samples,
+// equal them at the samples, and within the last sample before the stride's end, where the rules' curve
+// steps back to its start by a little (ShapesRunOnFromOneStrideIntoTheNext), they ease across the step.
+TEST(Frontal, SampledCurveFollowsTheRules) {
+  constexpr double kSample = 1.0 / FrontalController::kShapeSamples;
+  for (const char* name : {"default", "light", "heavy"}) {
+    const FrontalController* frontal = builtin_set(name).frontal();
+    ASSERT_NE(frontal, nullptr);
+    auto ws = frontal->make_workspace();
+    const FrontalShape end = frontal->shape_at(1.0 - 1e-12, ws), start = frontal->shape_at(0.0, ws);
+    const double step = std::max({std::abs(end.obliquity - start.obliquity), std::abs(end.rotation - start.rotation),
+                                  std::abs(end.shift - start.shift)});
+    double inside = 0.0, at_end = 0.0;
+    for (int i = 0; i <= 20000; ++i) {
+      const double phase = -0.5 + 2.0 * i / 20000.0;
+      const FrontalShape rules = frontal->shape_at(phase, ws), curve = frontal->curve_at(phase);
+      const double wrapped = phase - std::floor(phase);
+      double& worst = wrapped > 1.0 - kSample ? at_end : inside;
+      for (auto [a, b] : {std::pair{rules.obliquity, curve.obliquity}, {rules.rotation, curve.rotation},
+                          {rules.shift, curve.shift}})
+        worst = std::max(worst, std::abs(a - b));
+    }
+    EXPECT_LT(inside, 2e-5) << name;
+    EXPECT_LE(at_end, step + 1e-5) << name;
+    const FrontalShape at_sample = frontal->curve_at(7.0 * kSample);
+    EXPECT_EQ(at_sample.obliquity, frontal->shape_at(7.0 * kSample, ws).obliquity);
+    std::printf("frontal %s: sampled curve within %.2g of the rules, %.2g in the last sample (the rules step %.2g)\n",
+                name, inside, at_end, step);
   }
 }
 

@@ -69,10 +69,7 @@ class Body3d {
   Body3d(const body::SegmentLengths& body, const FrontalController* frontal, const Body3dSettings& settings);
 
   // The pose of `frame`, the next frame of the walk (frames in order, from its first). No allocation.
-  void pose(Body3dState& state, const motion::Frame& frame, fuzzy::Controller::Workspace& workspace,
-            motion::SkeletonPose& out) const noexcept;
-  // A workspace for pose() (empty without a frontal controller).
-  fuzzy::Controller::Workspace make_workspace() const;
+  void pose(Body3dState& state, const motion::Frame& frame, motion::SkeletonPose& out) const noexcept;
   // The skeleton the poses are of (joints, indices, heel point; no frames).
   const motion::AnimatedSkeleton& skeleton() const { return skeleton_; }
   // False: the sagittal body (no frontal controller, level across).
@@ -88,6 +85,8 @@ class Body3d {
   FrontalStyle style_;
   Body3dSettings settings_;
   double half_hip_ = 0.0;
+  motion::Mat3 roll_;  // the cross slope's
+  double tan_cross_ = 0.0, cos_toe_out_ = 1.0, sin_toe_out_ = 0.0;
   bool three_d_ = false;
 };
 

@@ -131,15 +131,14 @@ class Crowd {
   // Scratch of one thread: a workspace per controller set in use.
   struct Scratch {
     std::vector<ControllerSet::Workspace> workspaces;
-    std::vector<fuzzy::Controller::Workspace> frontal;  // per gait, with body3d
   };
   Crowd() = default;
   Scratch make_scratch() const;
   void ensure_scratch(unsigned parts);
   void step_range(std::size_t begin, std::size_t end, Scratch& scratch) noexcept;
-  void write_poses(std::size_t begin, std::size_t end, Scratch& scratch) noexcept;
+  void write_poses(std::size_t begin, std::size_t end) noexcept;
   void write_pose(std::size_t character, const StepPoints& stepped) noexcept;
-  void write_pose_3d(std::size_t character, const StepPoints& stepped, Scratch& scratch) noexcept;
+  void write_pose_3d(std::size_t character, const StepPoints& stepped) noexcept;
   void prefetch_character(std::size_t character) const noexcept;
   static void run_part(void* context, unsigned part, unsigned parts) noexcept;
 

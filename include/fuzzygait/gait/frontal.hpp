@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "fuzzygait/diagnostics.hpp"
 #include "fuzzygait/fuzzy/controller.hpp"
@@ -44,13 +45,21 @@ class FrontalController {
   static Result<FrontalController> build(const fuzzy::Engine& engine, const std::string& file);
 
   FrontalStyle style_at(double speed) const;
-  // The shape at phase (wrapped into [0, 1)). No allocation: the caller's workspace.
+  // The shape at phase (wrapped into [0, 1)): the rules evaluated. No allocation: the caller's workspace.
   FrontalShape shape_at(double phase, fuzzy::Controller::Workspace& workspace) const noexcept;
+  // The same shape from its samples, what the 3D body reads every frame: shape_at at kShapeSamples phases
+  // evaluated once at build, a periodic cubic (Catmull-Rom) between them. On the shipped sets within 2e-5
+  // of shape_at (a ten-thousandth of a degree of pelvis tilt), and in the last sample before the stride's
+  // end easing over the rules' own small step back to the start; a few nanoseconds where the rules (a
+  // Gaussian term per gait phase) take a hundred and fifty.
+  FrontalShape curve_at(double phase) const noexcept;
+  static constexpr std::size_t kShapeSamples = 512;
   fuzzy::Controller::Workspace make_workspace() const { return controller_->make_workspace(); }
 
  private:
   static constexpr std::size_t kOutputCount = 8;
   std::optional<fuzzy::Controller> controller_;  // always set once built
+  std::vector<FrontalShape> samples_;  // kShapeSamples, at phase k / kShapeSamples
   std::size_t phase_input_ = 0, speed_input_ = 0;
   std::array<std::size_t, kOutputCount> output_{};  // per output of the list above, its index in the engine
   double speed_min_ = 0.0, speed_max_ = 1.0;
