@@ -62,6 +62,36 @@ void character_step_fuzzygait3d(benchmark::State& state) {
 }
 BENCHMARK(character_step_fuzzygait3d)->Name("character_step/fuzzygait3d");
 
+// The 3D pose alone (Body3d::pose, forward kinematics, motion3d.csv's points) over a recorded second of the
+// walk's frames at the internal step's rate, replayed in order: what character_step/fuzzygait3d adds.
+void body3d_pose(benchmark::State& state) {
+  using namespace fuzzygait;
+  const auto& walk = bench::BenchWalk::get();
+  auto workspace = walk.set->make_workspace();
+  const gait::Body3d body3d(walk.gait->body(), walk.set->frontal(), gait::body3d_settings_for(*walk.gait));
+  auto character = bench::warmed_state(*walk.gait, workspace);
+  std::vector<motion::Frame> frames;
+  for (int k = 0; k < 480; ++k) {
+    walk.gait->step(character, workspace);
+    frames.push_back(walk.gait->frame(character));
+  }
+  gait::Body3dState state3d;
+  motion::SkeletonPose pose;
+  motion::SkeletonWorld world;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    body3d.pose(state3d, frames[k], pose);
+    motion::skeleton_world(body3d.skeleton(), pose, world);
+    auto body_points = motion::body_points_3d(body3d.skeleton(), world);
+    benchmark::DoNotOptimize(body_points);
+    if (++k == frames.size()) {
+      k = 0;
+      state3d = {};  // the replay starts the walk again
+    }
+  }
+}
+BENCHMARK(body3d_pose)->Name("character_step/body3d_pose");
+
 // The same step with every speed from the compiled fuzzy::Controller itself, not its SpeedCurve (through
 // the speed-source seam, as character_step/fuzzylite): what the closed form of the curves saves.
 struct CompiledControllers {

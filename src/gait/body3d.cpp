@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "fuzzygait/math/sincos.hpp"
+#include "fuzzygait/math/sincos_pair.hpp"
 #include "fuzzygait/math/vec2.hpp"
 
 namespace fuzzygait::gait {
@@ -27,15 +27,9 @@ Mat3 from_columns(Vec3 x, Vec3 y, Vec3 z) {
 Mat3 transpose(const Mat3& r) {
   return {{r(0, 0), r(1, 0), r(2, 0), r(0, 1), r(1, 1), r(2, 1), r(0, 2), r(1, 2), r(2, 2)}};
 }
-// Turns about Y (up) and X (forward in the world, lateral in the rest pose).
-Mat3 yaw(double rad) {
-  const SinCos a = fuzzygait::sincos(rad);
-  return {{a.cos, 0.0, a.sin, 0.0, 1.0, 0.0, -a.sin, 0.0, a.cos}};
-}
-Mat3 roll(double rad) {
-  const SinCos a = fuzzygait::sincos(rad);
-  return {{1.0, 0.0, 0.0, 0.0, a.cos, -a.sin, 0.0, a.sin, a.cos}};
-}
+// Turns about Y (up) and X (forward in the world, lateral in the rest pose), from the angle's sine and cosine.
+Mat3 yaw(const SinCos& a) { return {{a.cos, 0.0, a.sin, 0.0, 1.0, 0.0, -a.sin, 0.0, a.cos}}; }
+Mat3 roll(const SinCos& a) { return {{1.0, 0.0, 0.0, 0.0, a.cos, -a.sin, 0.0, a.sin, a.cos}}; }
 double smoothstep(double u) {
   u = std::clamp(u, 0.0, 1.0);
   return u * u * (3.0 - 2.0 * u);
@@ -77,7 +71,8 @@ LegFrames solve_leg(Vec3 hip, Vec3 ankle, const Mat3& foot, double thigh_m, doub
   // knee's half angle's cosine and sine follow from its cosine the same way.
   const double cos_g = std::clamp(cos_thigh, -1.0, 1.0), sin_g = std::sqrt(1.0 - cos_g * cos_g);
   const Vec3 knee = hip + (u * cos_g + ahead * sin_g) * thigh_m;
-  const Vec3 thigh_up = unit(hip - knee);
+  // The knee lies a thigh from the hip (u and ahead are square unit vectors).
+  const Vec3 thigh_up = (hip - knee) * (1.0 / thigh_m);
   const Vec3 shank_up = unit(knee - (hip + u * d));
   const double c = std::clamp(cos_knee, -1.0, 1.0);
   return {from_columns(n, thigh_up, motion::cross(n, thigh_up)), from_columns(n, shank_up, motion::cross(n, shank_up)),
@@ -169,6 +164,11 @@ void Body3d::place_feet(Body3dState& s, const motion::Frame& frame, Legs& legs) 
     x.strike_s = s.last_strike_s = t;
   }
 
+  const auto foot_pitch = [&frame](int side) {
+    const motion::LegFrame& l = frame.legs[side];
+    return degrees_to_radians(frame.trunk_pitch_deg - l.hip_deg + l.knee_deg - l.ankle_deg);
+  };
+  const auto pitches = sincos_pair(foot_pitch(motion::kLeft), foot_pitch(motion::kRight));
   for (int side = 0; side < 2; ++side) {
     const Body3dSide& x = s.sides[static_cast<std::size_t>(side)];
     const motion::LegFrame& l = frame.legs[side];
@@ -182,18 +182,19 @@ void Body3d::place_feet(Body3dState& s, const motion::Frame& frame, Legs& legs) 
     const Vec3 on_line = now.pivot + turn * (lift(l.ankle) - now.pivot) + Vec3{0.0, 0.0, line_z};
     const Vec3 axis{0.0, now.pivot.y, line_z};
     legs.ankle[side] = axis + roll_ * (on_line - axis) + Vec3{0.0, -line_z * tan_cross_, 0.0};
-    const SinCos pitch = fuzzygait::sincos(degrees_to_radians(frame.trunk_pitch_deg - l.hip_deg + l.knee_deg - l.ankle_deg));
-    legs.foot[side] = roll_ * turn * facing_x_pitched(pitch.cos, pitch.sin);
+    const SinCos& pitch = pitches[static_cast<std::size_t>(side)];
+    const Mat3 foot = turn * facing_x_pitched(pitch.cos, pitch.sin);
+    legs.foot[side] = settings_.cross_slope_deg != 0.0 ? roll_ * foot : foot;
     legs.reach[side] = distance(l.hip, l.ankle);
   }
 }
 
 void Body3d::pose(Body3dState& s, const motion::Frame& frame, motion::SkeletonPose& out) const noexcept {
   const motion::SkeletonIndices& j = skeleton_.ids;
-  std::array<EulerZxyDeg, motion::kSkeletonJoints> sagittal;
-  motion::sagittal_local_zxy_deg(j, frame, sagittal.data());
-  out.root_m = {frame.root.x, frame.root.y, 0.0};
   if (!three_d_) {
+    std::array<EulerZxyDeg, motion::kSkeletonJoints> sagittal;
+    motion::sagittal_local_zxy_deg(j, frame, sagittal.data());
+    out.root_m = {frame.root.x, frame.root.y, 0.0};
     for (std::size_t k = 0; k < motion::kSkeletonJoints; ++k) out.local[k] = motion::quat_of_zxy_deg(sagittal[k]);
     return;
   }
@@ -223,9 +224,11 @@ void Body3d::pose(Body3dState& s, const motion::Frame& frame, motion::SkeletonPo
   const double rotation = on * degrees_to_radians(style_.rotation_peak_deg) * 0.5 * (left.rotation - right.rotation);
   const double shift_left = on * style_.shift_peak_leg_lengths * leg * 0.5 * (left.shift - right.shift);
   // The left side up is a roll about forward (+x); the left side forward a turn about -y.
-  const Mat3 pelvis_turn = yaw(-rotation) * roll(obliquity);
-  const SinCos trunk = fuzzygait::sincos(degrees_to_radians(frame.trunk_pitch_deg));
-  const Mat3 sagittal_hips = facing_x_pitched(trunk.cos, trunk.sin);
+  const auto turns = sincos_pair(-rotation, obliquity);
+  const Mat3 pelvis_turn = yaw(turns[0]) * roll(turns[1]);
+  // The thorax's turn (against the pelvis's) and the trunk's pitch.
+  const auto upper = sincos_pair(settings_.trunk_counter_rotation * rotation, degrees_to_radians(frame.trunk_pitch_deg));
+  const Mat3 sagittal_hips = facing_x_pitched(upper[1].cos, upper[1].sin);
   const Mat3 pelvis = pelvis_turn * sagittal_hips;
 
   // Lower (or raise) the pelvis so that neither leg reaches farther than in the sagittal walk.
@@ -242,9 +245,15 @@ void Body3d::pose(Body3dState& s, const motion::Frame& frame, motion::SkeletonPo
 
   // The joints the 3D body leaves as they are: the toes and arms turn about X alone, the rest not at all.
   out.local.fill(Quat{});
-  for (int side = 0; side < 2; ++side)
-    for (const int joint : {j.toe[side], j.arm[side], j.fore_arm[side]})
-      out.local[static_cast<std::size_t>(joint)] = motion::quat_of_zxy_deg(sagittal[static_cast<std::size_t>(joint)]);
+  const motion::SagittalLimbsDeg limbs = motion::sagittal_limbs_x_deg(frame);
+  const auto about_x = [&out](int joint, const SinCos& half) {
+    out.local[static_cast<std::size_t>(joint)] = Quat{half.cos, half.sin, 0.0, 0.0};
+  };
+  for (const auto& [joints, deg] : {std::pair{j.toe, limbs.toe}, {j.arm, limbs.arm}, {j.fore_arm, limbs.fore_arm}}) {
+    const auto half = sincos_pair(degrees_to_radians(0.5 * deg[0]), degrees_to_radians(0.5 * deg[1]));
+    about_x(joints[0], half[0]);
+    about_x(joints[1], half[1]);
+  }
   const auto set = [&out](int joint, const Mat3& r) {
     out.local[static_cast<std::size_t>(joint)] = motion::quat_from_matrix(r);
   };
@@ -258,7 +267,7 @@ void Body3d::pose(Body3dState& s, const motion::Frame& frame, motion::SkeletonPo
     set(j.foot[side], transpose(solved.shank) * legs.foot[side]);
   }
   // The trunk turns against the pelvis and stays level.
-  const Mat3 thorax = yaw(settings_.trunk_counter_rotation * rotation) * sagittal_hips;
+  const Mat3 thorax = yaw(upper[0]) * sagittal_hips;
   set(j.spine, transpose(pelvis) * thorax);
 }
 

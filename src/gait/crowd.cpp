@@ -118,8 +118,11 @@ void Crowd::step_range(std::size_t begin, std::size_t end, Scratch& scratch) noe
     CharacterState& state = states_[i];
     StepPoints points;  // none yet: a frame may take no step (a time step longer than the frame)
     while (state.time_s < until - kFrameTimeToleranceS) gait.step(state, workspace, points);  // as simulate_walk
-    if (poses_) write_pose(i, points);
-    if (!body3d_.empty()) write_pose_3d(i, points);
+    if (!body3d_.empty()) {
+      write_pose_3d(i, points);
+    } else if (poses_) {
+      write_pose(i, points);
+    }
   }
 }
 
@@ -129,21 +132,43 @@ void Crowd::prefetch_character(std::size_t i) const noexcept {
   prefetch(&angles_[i * kCrowdAngles], kCrowdAngles * sizeof(double), true);
   prefetch(&positions_[i * kCrowdPoints * 2], kCrowdPoints * 2 * sizeof(double), true);
   if (body3d_.empty()) return;
-  prefetch(&states3d_[i], sizeof(Body3dState), false);
+  prefetch(&states3d_[i], sizeof(Body3dState), true);
 }
 
 void Crowd::write_poses(std::size_t begin, std::size_t end) noexcept {
   for (std::size_t i = begin; i < end; ++i) {
-    write_pose(i, StepPoints{});
-    if (!body3d_.empty()) write_pose_3d(i, StepPoints{});
+    if (body3d_.empty()) {
+      write_pose(i, StepPoints{});
+    } else {
+      write_pose_3d(i, StepPoints{});
+    }
   }
 }
 
-// The frame as simulate_walk samples it (its time the frame's, k times the frame time), posed in 3D.
+// With body3d: the frame as simulate_walk samples it (its time the frame's, k times the frame time), once
+// for both outputs: the sagittal arrays take its values (Gait::frame's conversions of the same state, so
+// the same bits as write_pose's), the 3D body poses it.
 void Crowd::write_pose_3d(std::size_t i, const StepPoints& stepped) noexcept {
   const std::uint32_t g = gait_of_[i];
   motion::Frame frame = gaits_[g].frame(states_[i], stepped);
   frame.time_s = time_s();
+  double* angles = &angles_[i * kCrowdAngles];
+  double* points = &positions_[i * kCrowdPoints * 2];
+  *angles++ = frame.trunk_pitch_deg;
+  *points++ = frame.root.x;
+  *points++ = frame.root.y;
+  std::uint8_t contact = 0;
+  for (std::size_t side = 0; side < 2; ++side) {
+    const motion::LegFrame& leg = frame.legs[side];
+    for (double a : {leg.hip_deg, leg.knee_deg, leg.ankle_deg, leg.ball_deg}) *angles++ = a;
+    for (Vec2 q : {leg.hip, leg.knee, leg.ankle, leg.heel, leg.ball, leg.toe}) {
+      *points++ = q.x;
+      *points++ = q.y;
+    }
+    if (leg.contact) contact = static_cast<std::uint8_t>(contact | (side == 0 ? kLeftContact : kRightContact));
+  }
+  contacts_[i] = contact;
+
   motion::SkeletonPose pose;
   body3d_[g].pose(states3d_[i], frame, pose);
   double* q = &rotations3d_[i * kCrowdRotations3d * 4];

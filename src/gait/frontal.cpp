@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "closed_form.hpp"
@@ -137,12 +138,17 @@ FrontalShape FrontalController::shape_at(double phase, fuzzy::Controller::Worksp
 
 
 FrontalShape FrontalController::curve_at(double phase) const noexcept {
-  const double u = (phase - std::floor(phase)) * kShapeSamples;
-  const double whole = std::floor(u);
-  const double t = u - whole;
-  const auto k = static_cast<std::size_t>(whole) % kShapeSamples;
+  static_assert((kShapeSamples & (kShapeSamples - 1)) == 0, "a power of two: the wrap is a mask");
+  constexpr std::size_t kMask = kShapeSamples - 1;
+  // The sample below and the share of the way to the next, by integer truncation (std::floor is a library
+  // call on x86-64's baseline): the phase is a stride or two from its heel strike, far inside 64 bits.
+  const double u = std::isfinite(phase) && std::abs(phase) < 1e9 ? phase * kShapeSamples : 0.0;
+  auto whole = static_cast<std::int64_t>(u);
+  if (static_cast<double>(whole) > u) --whole;
+  const double t = u - static_cast<double>(whole);
+  const auto k = static_cast<std::size_t>(whole) & kMask;
   const auto at = [this, k](std::size_t offset) -> const FrontalShape& {
-    return samples_[(k + offset + kShapeSamples - 1) % kShapeSamples];
+    return samples_[(k + offset + kMask) & kMask];
   };
   const FrontalShape &a = at(0), &b = at(1), &c = at(2), &d = at(3);  // samples k - 1, k, k + 1, k + 2
   // Catmull-Rom through b (t = 0) and c (t = 1), its slopes from the neighbours.

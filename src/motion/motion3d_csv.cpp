@@ -18,8 +18,8 @@ constexpr std::array<const char*, kBodyPoints3d> kNames = {
 std::array<Vec3, kBodyPoints3d> body_points_3d(const AnimatedSkeleton& s, const SkeletonWorld& world) noexcept {
   const SkeletonIndices& ids = s.ids;
   const auto at = [&world](int j) { return world.position[static_cast<std::size_t>(j)]; };
-  const auto frame_of = [&world](int j) { return world.rotation[static_cast<std::size_t>(j)]; };
-  const auto end_of = [&](int j) { return at(j) + frame_of(j) * s.joints[static_cast<std::size_t>(j)].end_site_m; };
+  const auto turned = [&world](int j, Vec3 v) { return rotate(world.rotation[static_cast<std::size_t>(j)], v); };
+  const auto end_of = [&](int j) { return at(j) + turned(j, s.joints[static_cast<std::size_t>(j)].end_site_m); };
   std::array<Vec3, kBodyPoints3d> p{};
   p[0] = at(ids.hips);
   for (int side = 0; side < 2; ++side) {
@@ -27,7 +27,7 @@ std::array<Vec3, kBodyPoints3d> body_points_3d(const AnimatedSkeleton& s, const 
     p[b] = at(ids.up_leg[side]);
     p[b + 1] = at(ids.leg[side]);
     p[b + 2] = at(ids.foot[side]);
-    p[b + 3] = at(ids.foot[side]) + frame_of(ids.foot[side]) * s.heel_from_foot_m;
+    p[b + 3] = at(ids.foot[side]) + turned(ids.foot[side], s.heel_from_foot_m);
     p[b + 4] = at(ids.toe[side]);
     p[b + 5] = end_of(ids.toe[side]);
   }

@@ -78,20 +78,32 @@ AnimatedSkeleton skeleton_layout(const body::SegmentLengths& body, const Skeleto
   return out;
 }
 
+SagittalLimbsDeg sagittal_limbs_x_deg(const Frame& frame) noexcept {
+  SagittalLimbsDeg limbs;
+  for (int side = 0; side < 2; ++side) {
+    const LegFrame& leg = frame.legs[side];
+    limbs.toe[side] = -leg.ball_deg;
+    // The same arm swing as motion.glb and the stick figure (gltf_writer.hpp); flexion is forward, so a
+    // negative X rotation, as for the hip.
+    const ArmSwing swing = arm_swing(leg.hip_deg);
+    limbs.arm[side] = -swing.shoulder_flexion_deg;
+    limbs.fore_arm[side] = -swing.elbow_flexion_deg;
+  }
+  return limbs;
+}
+
 void sagittal_local_zxy_deg(const SkeletonIndices& ids, const Frame& frame, EulerZxyDeg* e) noexcept {
   for (std::size_t j = 0; j < kSkeletonJoints; ++j) e[j] = {};
   e[ids.hips] = {-frame.trunk_pitch_deg, 0.0, kHeadingDeg};
+  const SagittalLimbsDeg limbs = sagittal_limbs_x_deg(frame);
   for (int side = 0; side < 2; ++side) {
     const LegFrame& leg = frame.legs[side];
     e[ids.up_leg[side]].x = -leg.hip_deg;
     e[ids.leg[side]].x = leg.knee_deg;
     e[ids.foot[side]].x = -leg.ankle_deg;
-    e[ids.toe[side]].x = -leg.ball_deg;
-    // The same arm swing as motion.glb and the stick figure (gltf_writer.hpp); flexion is forward, so a
-    // negative X rotation, as for the hip.
-    const ArmSwing swing = arm_swing(leg.hip_deg);
-    e[ids.arm[side]].x = -swing.shoulder_flexion_deg;
-    e[ids.fore_arm[side]].x = -swing.elbow_flexion_deg;
+    e[ids.toe[side]].x = limbs.toe[side];
+    e[ids.arm[side]].x = limbs.arm[side];
+    e[ids.fore_arm[side]].x = limbs.fore_arm[side];
   }
 }
 
@@ -132,14 +144,14 @@ void skeleton_world(const AnimatedSkeleton& layout, const SkeletonPose& pose, Sk
     const Quat& q = pose.local[j];
     if (joint.parent < 0) {
       out.position[j] = pose.root_m + joint.offset_m;
-      out.rotation[j] = to_matrix(q);
+      out.rotation[j] = q;
       continue;
     }
     const auto p = static_cast<std::size_t>(joint.parent);
-    out.position[j] = out.position[p] + out.rotation[p] * joint.offset_m;
+    out.position[j] = out.position[p] + rotate(out.rotation[p], joint.offset_m);
     // A third of the joints never turn (neck, head, shoulders, hands): their frame is the parent's.
     const bool still = q.w == 1.0 && q.x == 0.0 && q.y == 0.0 && q.z == 0.0;
-    out.rotation[j] = still ? out.rotation[p] : out.rotation[p] * to_matrix(q);
+    out.rotation[j] = still ? out.rotation[p] : out.rotation[p] * q;
   }
 }
 

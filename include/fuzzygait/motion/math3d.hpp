@@ -66,6 +66,13 @@ inline Quat operator*(const Quat& a, const Quat& b) {
           a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
 }
 
+// v turned by the unit quaternion q: v + w t + (q's vector) x t, t = 2 (q's vector) x v.
+inline Vec3 rotate(const Quat& q, Vec3 v) {
+  const Vec3 u{q.x, q.y, q.z};
+  const Vec3 t = cross(u, v) * 2.0;
+  return v + t * q.w + cross(u, t);
+}
+
 inline Mat3 to_matrix(const Quat& q) {
   const double w = q.w, x = q.x, y = q.y, z = q.z;
   return {{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y), 2 * (x * y + w * z),

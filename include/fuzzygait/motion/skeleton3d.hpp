@@ -79,6 +79,12 @@ struct AnimatedSkeleton {
 AnimatedSkeleton build_animated_skeleton(const Clip& clip, const Skeleton3dSettings& settings = {});
 // The same skeleton for a body, without frames: its joints, indices and heel point.
 AnimatedSkeleton skeleton_layout(const body::SegmentLengths& body, const Skeleton3dSettings& settings = {});
+// The limbs' turns about X of the sagittal body (degrees, BVH's X angle), per side: the toes (-ball), the
+// upper arm (-shoulder flexion) and forearm (-elbow flexion) of motion::arm_swing.
+struct SagittalLimbsDeg {
+  std::array<double, 2> toe{}, arm{}, fore_arm{};
+};
+SagittalLimbsDeg sagittal_limbs_x_deg(const Frame& frame) noexcept;
 // One frame's local rotations of the sagittal body, as build_animated_skeleton writes them: `out` holds
 // kSkeletonJoints angles, the joints build_animated_skeleton leaves still at zero.
 void sagittal_local_zxy_deg(const SkeletonIndices& ids, const Frame& frame, EulerZxyDeg* out) noexcept;
@@ -88,7 +94,7 @@ Quat quat_of_zxy_deg(const EulerZxyDeg& e) noexcept;
 SkeletonPose skeleton_pose(const AnimatedSkeleton& skeleton, std::size_t frame);
 struct SkeletonWorld {
   std::array<Vec3, kSkeletonJoints> position;
-  std::array<Mat3, kSkeletonJoints> rotation;
+  std::array<Quat, kSkeletonJoints> rotation;  // each joint's frame in the world
 };
 void skeleton_world(const AnimatedSkeleton& layout, const SkeletonPose& pose, SkeletonWorld& out) noexcept;
 
