@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
   }
   fg_crowd_settings settings = fg_default_crowd_settings();
   settings.threads = (unsigned)threads;
+  settings.write_poses_3d = 1; /* the 3D body too: joint rotations and world points */
   fg_crowd* crowd = fg_crowd_create(&settings, members, (size_t)characters, &error);
   free(members);
   /* The crowd keeps what it needs: the sets and terrains can go now. */
@@ -107,6 +108,12 @@ int main(int argc, char** argv) {
   printf("feet on the ground now: %lu of %zu characters\n", supported, n);
   printf("character 0: hip %.1f deg, knee %.1f deg, ankle %.1f deg (left), root (%.3f, %.3f) m\n",
          first.left.hip_deg, first.left.knee_deg, first.left.ankle_deg, first.root.x_m, first.root.y_m);
+  /* The 3D body: the pelvis sways over the supporting foot, the feet stand apart on their own lines. */
+  fg_pose3d body;
+  fg_crowd_pose_3d(crowd, 0, &body);
+  printf("character 0 in 3D: pelvis (%.3f, %.3f, %.3f) m, heels %.3f m apart across, %s rotation (%.3f, %.3f, %.3f, %.3f)\n",
+         body.points[0].x_m, body.points[0].y_m, body.points[0].z_m, body.points[10].z_m - body.points[4].z_m,
+         fg_joint_name_3d(0), body.rotation[0].x, body.rotation[0].y, body.rotation[0].z, body.rotation[0].w);
   printf("walked: %zu of %zu\n", walked, n);
   fg_crowd_destroy(crowd);
   free(start_x);

@@ -107,6 +107,29 @@ typedef struct fg_pose {
   uint32_t heel_strikes; /* steps taken so far */
 } fg_pose;
 
+/* ---- the 3D body: the skeleton motion.bvh and motion.glb carry (x forward at the start, y up, z right) ---- */
+#define FG_JOINTS_3D 20 /* Hips; left then right UpLeg, Leg, Foot, ToeBase; Spine, Neck, Head; left then
+                         * right Shoulder, Arm, ForeArm, Hand */
+#define FG_POINTS_3D 22 /* motion3d.csv's points: pelvis; left then right hip, knee, ankle, heel, ball, toe;
+                         * chest, neck, head; left then right shoulder, elbow, wrist */
+FG_API const char* fg_joint_name_3d(size_t joint); /* "Hips", "LeftUpLeg", ...; NULL past the last */
+FG_API int fg_joint_parent_3d(size_t joint);       /* an earlier joint's index; -1 for the Hips and past the last */
+FG_API const char* fg_point_name_3d(size_t point); /* "pelvis", "L_hip", ...; NULL past the last */
+
+typedef struct fg_vec3 {
+  double x_m, y_m, z_m;
+} fg_vec3;
+typedef struct fg_quat {
+  double x, y, z, w; /* unit; as glTF stores a rotation */
+} fg_quat;
+typedef struct fg_pose3d {
+  double time_s;
+  fg_vec3 root;                     /* the Hips joint, world */
+  fg_quat rotation[FG_JOINTS_3D];   /* each joint's turn from its rest frame, in its parent's (as motion.glb) */
+  fg_vec3 points[FG_POINTS_3D];     /* world */
+  int left_contact, right_contact;  /* 1 while that foot supports the body */
+} fg_pose3d;
+
 /* ---- one character ---- */
 /* The set and terrain are kept alive by the character. */
 FG_API fg_character* fg_character_create(const fg_controller_set* set, const fg_terrain* terrain,
@@ -114,6 +137,13 @@ FG_API fg_character* fg_character_create(const fg_controller_set* set, const fg_
 /* Advances the character's clock by `seconds` (> 0, at most 60) in internal steps; no allocation. */
 FG_API fg_status fg_character_advance(fg_character* character, double seconds);
 FG_API fg_status fg_character_pose(const fg_character* character, fg_pose* out_pose);
+/* The 3D pose at the end of the last fg_character_advance (or at the start, before any): the frontal and
+ * transverse motion of the set's frontal.fll and the terrain's cross slope around the walk above, each
+ * advance one frame of it, as `fuzzygait walk` writes motion.glb frame by frame. */
+FG_API fg_status fg_character_pose_3d(const fg_character* character, fg_pose3d* out_pose);
+/* The character's skeleton at rest (its body's proportions): each joint's offset from its parent, metres,
+ * in the parent's rest frame (facing +z, the left at +x); out holds FG_JOINTS_3D. */
+FG_API fg_status fg_character_rest_offsets_3d(const fg_character* character, fg_vec3* out_offsets);
 FG_API void fg_character_destroy(fg_character* character);
 
 /* ---- a crowd: many characters stepped together, each exactly as it would walk alone ---- */
@@ -128,6 +158,7 @@ typedef struct fg_crowd_settings {
   double frame_time_s; /* how far one fg_crowd_step advances every character (1/60 s; at most 1 s) */
   unsigned threads;    /* threads that share a frame, the caller's included (1; 0: all hardware threads) */
   int write_poses;     /* 1: fill the pose arrays every frame; 0: states only (fg_crowd_pose still works) */
+  int write_poses_3d;  /* 1: pose every character in 3D too, and fill the 3D arrays (needs write_poses) */
 } fg_crowd_settings;
 FG_API fg_crowd_settings fg_default_crowd_settings(void);
 
@@ -147,6 +178,14 @@ FG_API fg_status fg_crowd_pose(const fg_crowd* crowd, size_t character, fg_pose*
 FG_API const double* fg_crowd_joint_angles_deg(const fg_crowd* crowd); /* size * FG_POSE_ANGLES */
 FG_API const double* fg_crowd_positions_m(const fg_crowd* crowd);      /* size * FG_POSE_POINTS * 2 */
 FG_API const uint8_t* fg_crowd_contacts(const fg_crowd* crowd);        /* size; bit 0 left, bit 1 right */
+/* With write_poses_3d, the frame's 3D poses, each character's as fg_character_pose_3d gives a character
+ * advanced by frame_time_s per frame; NULL without. */
+FG_API const double* fg_crowd_rotations_3d(const fg_crowd* crowd);   /* size * FG_JOINTS_3D * 4: x, y, z, w */
+FG_API const double* fg_crowd_roots_3d_m(const fg_crowd* crowd);     /* size * 3: the Hips, x, y, z */
+FG_API const double* fg_crowd_positions_3d_m(const fg_crowd* crowd); /* size * FG_POINTS_3D * 3 */
+/* One character's 3D pose from those arrays; FG_INVALID_ARGUMENT without write_poses_3d. */
+FG_API fg_status fg_crowd_pose_3d(const fg_crowd* crowd, size_t character, fg_pose3d* out_pose);
+FG_API fg_status fg_crowd_rest_offsets_3d(const fg_crowd* crowd, size_t character, fg_vec3* out_offsets);
 FG_API void fg_crowd_destroy(fg_crowd* crowd);
 
 #ifdef __cplusplus

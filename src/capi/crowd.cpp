@@ -87,6 +87,7 @@ fg_crowd_settings fg_default_crowd_settings(void) {
   s.frame_time_s = 1.0 / 60.0;
   s.threads = 1;
   s.write_poses = 1;
+  s.write_poses_3d = 0;
   return s;
 }
 
@@ -109,6 +110,8 @@ fg_crowd* fg_crowd_create(const fg_crowd_settings* settings, const fg_crowd_memb
           {"", 0, 0,
            "threads: expected 0 (all hardware threads) to 256, got " + std::to_string(settings->threads)});
     }
+    if (settings->write_poses_3d != 0 && settings->write_poses == 0)
+      problems.push_back({"", 0, 0, "write_poses_3d: the 3D poses are written with the poses; expected write_poses 1"});
     auto out = std::make_unique<fg_crowd>();
     auto description = describe(*out, members, count);
     if (!description)
@@ -119,6 +122,7 @@ fg_crowd* fg_crowd_create(const fg_crowd_settings* settings, const fg_crowd_memb
     }
     description->frame_time_s = settings->frame_time_s;
     description->poses = settings->write_poses != 0;
+    description->body3d = settings->write_poses_3d != 0;
     auto crowd = gait::Crowd::build(std::move(description).value());
     if (!crowd) {
       capi::set_error(error, FG_INVALID_ARGUMENT, crowd.errors());

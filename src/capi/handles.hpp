@@ -7,6 +7,7 @@
 
 #include "fuzzygait/diagnostics.hpp"
 #include "fuzzygait/fuzzygait.h"
+#include "fuzzygait/gait/body3d.hpp"
 #include "fuzzygait/gait/character.hpp"
 #include "fuzzygait/gait/crowd.hpp"
 #include "fuzzygait/world/terrain.hpp"
@@ -27,6 +28,9 @@ struct fg_character {
   fuzzygait::gait::ControllerSet::Workspace workspace;
   fuzzygait::gait::CharacterState state;
   double until_s = 0.0;  // the clock the character has been asked to reach
+  fuzzygait::gait::Body3d body3d;  // the 3D body, posed at the end of every advance
+  fuzzygait::gait::Body3dState state3d;
+  fuzzygait::motion::SkeletonPose pose3d;
 };
 
 struct fg_crowd {
@@ -51,5 +55,11 @@ gait::StartPose start_pose(const fg_walk_settings& settings);
 // Adds "start_x_m: expected ..." when the start is not on the terrain.
 void check_start(const fg_walk_settings& settings, const world::Terrain& terrain, Diagnostics& problems);
 void fill_pose(const motion::Frame& frame, std::uint32_t heel_strikes, fg_pose& out);
+// A 3D pose from its parts: rotations x, y, z, w per joint; the Hips; the points, x, y, z each.
+void fill_pose_3d(double time_s, const double* rotations, const double* root, const double* points,
+                  std::uint8_t contacts, fg_pose3d& out);
+void fill_rest_offsets(const motion::AnimatedSkeleton& skeleton, fg_vec3* out);
+// Poses the character's 3D body at the end of its last advance (walk.cpp).
+void pose_3d(fg_character& character) noexcept;
 
 }  // namespace fuzzygait::capi

@@ -87,6 +87,13 @@ void fill_pose(const motion::Frame& frame, std::uint32_t heel_strikes, fg_pose& 
   out.heel_strikes = heel_strikes;
 }
 
+// The character's 3D body at its clock's frame (the time it was asked to reach), as a crowd poses it.
+void pose_3d(fg_character& c) noexcept {
+  motion::Frame frame = c.gait.frame(c.state);
+  frame.time_s = c.until_s;
+  c.body3d.pose(c.state3d, frame, c.pose3d);
+}
+
 }  // namespace fuzzygait::capi
 
 extern "C" {
@@ -122,8 +129,11 @@ fg_character* fg_character_create(const fg_controller_set* set, const fg_terrain
     }
     auto workspace = set->set->make_workspace();
     auto state = gait->start(capi::start_pose(*settings));
-    return new fg_character{set->set, terrain->terrain, std::move(gait).value(), std::move(workspace), state,
-                            0.0};
+    gait::Body3d body3d(gait->body(), set->set->frontal(), gait::body3d_settings_for(*gait));
+    auto* character = new fg_character{set->set, terrain->terrain, std::move(gait).value(), std::move(workspace),
+                                       state, 0.0, std::move(body3d), {}, {}};
+    capi::pose_3d(*character);
+    return character;
   } catch (...) {
     capi::set_error_from_exception(error);
     return nullptr;
@@ -135,6 +145,7 @@ fg_status fg_character_advance(fg_character* character, double seconds) {
   character->until_s += seconds;
   while (character->state.time_s < character->until_s - fuzzygait::gait::kFrameTimeToleranceS)  // as Crowd
     character->gait.step(character->state, character->workspace);
+  fuzzygait::capi::pose_3d(*character);
   return FG_OK;
 }
 

@@ -1,4 +1,4 @@
-fuzzygait_add_test(test_capi SOURCES capi_test.cpp start_x_test.cpp speed_test.cpp ../support/allocation_counter.cpp LIBS fuzzygait_capi)
+fuzzygait_add_test(test_capi SOURCES capi_test.cpp pose3d_test.cpp start_x_test.cpp speed_test.cpp ../support/allocation_counter.cpp LIBS fuzzygait_capi)
 
 # The C example, run as a plugin would run it: it must walk the whole crowd, on one thread and on three.
 add_test(NAME capi.crowd_walk_example COMMAND crowd_walk 60 120 1)

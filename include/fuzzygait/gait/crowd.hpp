@@ -113,7 +113,7 @@ class Crowd {
   std::span<const double> roots_3d_m() const { return roots3d_; }
   std::span<const double> positions_3d_m() const { return positions3d_; }
   bool body3d() const { return !body3d_.empty(); }
-  // The skeleton the 3D rotations are of (the character's gait's body).
+  // With body3d: the skeleton the 3D rotations are of (the character's gait's body).
   const motion::AnimatedSkeleton& skeleton_3d(std::size_t character) const {
     return body3d_[gait_of_[character]].skeleton();
   }
