@@ -165,7 +165,8 @@ std::string metrics_json(const Walk& w) {
 class PyCrowd {
  public:
   PyCrowd(std::size_t count, const std::string& terrain, const std::string& controllers,
-          const std::vector<double>& heights, std::optional<double> speed, double fps, bool random_starts)
+          const std::vector<double>& heights, std::optional<double> speed, double fps, bool random_starts,
+          bool body3d)
       : terrain_(std::make_unique<world::Terrain>(value_or_raise(
             world::Terrain::build(value_or_raise(world::parse_terrain_spec(terrain)))))),
         set_(std::make_unique<gait::ControllerSet>(load_set(controllers))) {
@@ -183,6 +184,7 @@ class PyCrowd {
     for (std::size_t i = 0; i < count; ++i)
       d.members.push_back({static_cast<std::uint32_t>(i % heights.size()), {random_starts && i % 5 == 4, i}});
     d.frame_time_s = 1.0 / fps;
+    d.body3d = body3d;
     crowd_.emplace(value_or_raise(gait::Crowd::build(std::move(d))));
   }
 
@@ -211,8 +213,24 @@ class PyCrowd {
     const auto c = crowd_->contacts();
     return py::array_t<std::uint8_t>(std::vector<std::size_t>{crowd_->size()}, c.data(), self);
   }
+  py::array rotations3d(py::object self) const {
+    require_3d("rotations3d");
+    return py::array_t<double>({crowd_->size(), gait::kCrowdRotations3d, std::size_t{4}}, crowd_->rotations_3d().data(), self);
+  }
+  py::array roots3d(py::object self) const {
+    require_3d("roots3d");
+    return py::array_t<double>({crowd_->size(), std::size_t{3}}, crowd_->roots_3d_m().data(), self);
+  }
+  py::array points3d(py::object self) const {
+    require_3d("points3d");
+    return py::array_t<double>({crowd_->size(), gait::kCrowdPoints3d, std::size_t{3}}, crowd_->positions_3d_m().data(), self);
+  }
 
  private:
+  void require_3d(const char* what) const {
+    if (!crowd_->body3d()) throw Error(std::string(what) + ": the crowd poses no 3D body; make it with body3d=True");
+  }
+
   std::unique_ptr<world::Terrain> terrain_;
   std::unique_ptr<gait::ControllerSet> set_;
   std::optional<gait::Crowd> crowd_;
@@ -263,13 +281,14 @@ at most two, the third follows; steps; fps. Raises fuzzygait.Error with file:lin
 
 count characters on one terrain spec with one controller set, their bodies taken in turn from heights (m), at
 speed (m/s; None: the set's default step and tempo), fps frames per second; random_starts: every fifth from a
-random pose. angles, positions and contacts are numpy views of the crowd's pose arrays (no copy), rewritten by
-every step_frame().)")
+random pose; body3d: pose every character's 3D body too (rotations3d, roots3d, points3d, as Walk's points3d and
+motion.bvh's joints). angles, positions, contacts and the 3D arrays are numpy views of the crowd's pose arrays
+(no copy), rewritten by every step_frame().)")
       .def(py::init<std::size_t, const std::string&, const std::string&, const std::vector<double>&,
-                    std::optional<double>, double, bool>(),
+                    std::optional<double>, double, bool, bool>(),
            py::arg("count"), py::arg("terrain") = "flat", py::arg("controllers") = "default",
            py::arg("heights") = std::vector<double>{1.75}, py::arg("speed") = py::none(), py::arg("fps") = 60.0,
-           py::arg("random_starts") = false)
+           py::arg("random_starts") = false, py::arg("body3d") = false)
       .def("step_frame", &PyCrowd::step_frame, "advances every character by one frame")
       .def("step_frames", &PyCrowd::step_frames, py::arg("frames"), "step_frame() that many times, in one call")
       .def("__len__", &PyCrowd::size)
@@ -279,13 +298,24 @@ every step_frame().)")
       .def_property_readonly("positions", [](py::object self) { return self.cast<const PyCrowd&>().positions(self); },
                              "characters x 13 x 2: the root, then L and R hip, knee, ankle, heel, ball, toe (x, y), m")
       .def_property_readonly("contacts", [](py::object self) { return self.cast<const PyCrowd&>().contacts(self); },
-                             "characters: bit 0 the left foot supports the body, bit 1 the right");
+                             "characters: bit 0 the left foot supports the body, bit 1 the right")
+      .def_property_readonly("rotations3d", [](py::object self) { return self.cast<const PyCrowd&>().rotations3d(self); },
+                             "characters x 20 x 4: each joint's (joint_names_3d) local rotation, a quaternion x, y, z, w")
+      .def_property_readonly("roots3d", [](py::object self) { return self.cast<const PyCrowd&>().roots3d(self); },
+                             "characters x 3: the Hips' position (x forward, y up, z right), m")
+      .def_property_readonly("points3d", [](py::object self) { return self.cast<const PyCrowd&>().points3d(self); },
+                             "characters x 22 x 3: motion3d.csv's points (point_names_3d), m");
 
   m.def("point_names_3d", [] {
     std::vector<std::string> names;
     for (const char* n : motion::body_point_names_3d()) names.emplace_back(n);
     return names;
   }, "the names of points3d's 22 points, in order");
+  m.def("joint_names_3d", [] {
+    std::vector<std::string> names;
+    for (const auto& joint : motion::skeleton_layout(body::from_height(1.75)).joints) names.push_back(joint.name);
+    return names;
+  }, "the names of the skeleton's 20 joints (motion.bvh's, Crowd.rotations3d's), parents first");
   m.def("check_controller_set", [](const std::string& name) { load_set(name); },
         "Loads a controller set (a shipped name or a folder); raises fuzzygait.Error naming every problem");
 }

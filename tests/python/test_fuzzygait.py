@@ -115,6 +115,28 @@ def test_a_crowd_member_walks_bit_for_bit_as_alone_and_the_views_are_the_crowds_
     assert crowd.time == pytest.approx(45 / 60.0)
 
 
+def test_a_crowd_poses_each_member_in_3d_as_its_walk_alone():
+    crowd = fuzzygait.Crowd(4, terrain="stairs:0.16:0.29:5", heights=[1.6, 1.9], body3d=True)
+    rotations, roots, points = crowd.rotations3d, crowd.roots3d, crowd.points3d
+    assert rotations.shape == (4, 20, 4) and roots.shape == (4, 3) and points.shape == (4, 22, 3)
+    assert len(fuzzygait.joint_names_3d()) == 20 and fuzzygait.joint_names_3d()[0] == "Hips"
+    for _ in range(50):
+        crowd.step_frame()
+    alone = fuzzygait.walk(terrain="stairs:0.16:0.29:5", height=1.9, steps=8)
+    assert np.array_equal(points[3], alone.points3d[50])  # the views show the stepped frame
+    assert np.array_equal(roots[1], points[1, 0])  # the pelvis point is the Hips
+    assert np.allclose(np.linalg.norm(rotations, axis=2), 1.0)
+    assert np.abs(points[:, 0, 2]).max() > 0.005  # the pelvis sways off the walking line
+
+
+def test_a_crowd_without_3d_has_no_3d_arrays():
+    crowd = fuzzygait.Crowd(2)
+    with pytest.raises(fuzzygait.Error, match="body3d=True"):
+        crowd.points3d
+    with pytest.raises(fuzzygait.Error, match="body3d=True"):
+        crowd.rotations3d
+
+
 def test_a_bad_crowd_is_refused():
     with pytest.raises(fuzzygait.Error, match="count: expected 1 to 1000000"):
         fuzzygait.Crowd(0)
