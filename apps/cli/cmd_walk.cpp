@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "cli_errors.hpp"
 #include "controller_sets.hpp"
@@ -38,6 +39,7 @@ struct WalkOptions {
   std::string terrain = "flat";
   std::string scene;
   std::optional<double> height, thigh, shank, foot;
+  std::optional<double> hip_width, shoulder_width, upper_arm, forearm;
   std::optional<double> speed, step, tempo, knee_lift, toe_clearance;
   int steps = 12;
   double fps = 60.0;
@@ -54,7 +56,19 @@ void require_positive(const std::optional<double>& value, const char* option) {
   }
 }
 
-body::SegmentLengths body_from(const WalkOptions& o) {
+// The 3D body's widths and arms, where given.
+body::SegmentLengths with_widths(body::SegmentLengths body, const WalkOptions& o) {
+  const std::pair<const std::optional<double>&, double body::SegmentLengths::*> widths[] = {
+      {o.hip_width, &body::SegmentLengths::hip_width_m},
+      {o.shoulder_width, &body::SegmentLengths::shoulder_width_m},
+      {o.upper_arm, &body::SegmentLengths::upper_arm_m},
+      {o.forearm, &body::SegmentLengths::forearm_m}};
+  for (const auto& [given, member] : widths)
+    if (given) body.*member = *given;
+  return body;
+}
+
+body::SegmentLengths legs_from(const WalkOptions& o) {
   const bool any_length = o.thigh || o.shank || o.foot;
   if (any_length && o.height) throw UsageError("give either --height or --thigh/--shank/--foot, not both");
   if (any_length) {
@@ -66,6 +80,19 @@ body::SegmentLengths body_from(const WalkOptions& o) {
   auto built = body::build_segments_from_height(o.height.value_or(1.75));
   if (!built) throw UsageError(to_string(built.errors()));
   return built.value();
+}
+
+body::SegmentLengths body_from(const WalkOptions& o) {
+  const std::pair<const std::optional<double>&, const char*> widths[] = {{o.hip_width, "--hip-width"},
+                                                                        {o.shoulder_width, "--shoulder-width"},
+                                                                        {o.upper_arm, "--upper-arm"},
+                                                                        {o.forearm, "--forearm"}};
+  for (const auto& [given, option] : widths) {
+    if (given && !(std::isfinite(*given) && *given >= body::kMinWidthM && *given <= body::kMaxWidthM)) {
+      throw UsageError(std::string(option) + ": expected 0.01 to 3 m, got " + std::to_string(*given));
+    }
+  }
+  return with_widths(legs_from(o), o);
 }
 
 world::SceneDescription scene_from(const WalkOptions& o, bool terrain_given) {
@@ -209,6 +236,12 @@ void add_walk_commands(CLI::App& app) {
   walk->add_option("--thigh", options->thigh, "thigh length (hip to knee), metres");
   walk->add_option("--shank", options->shank, "shank length (knee to ankle), metres");
   walk->add_option("--foot", options->foot, "foot length (heel to toe tip), metres");
+  walk->add_option("--hip-width", options->hip_width,
+                   "between the hip joint centres, metres (default: 0.17 leg lengths)");
+  walk->add_option("--shoulder-width", options->shoulder_width,
+                   "between the shoulder joints, metres (default: 0.26 of the stature, leg length / 0.53)");
+  walk->add_option("--upper-arm", options->upper_arm, "shoulder to elbow, metres (default: 0.186 of the stature)");
+  walk->add_option("--forearm", options->forearm, "elbow to wrist, metres (default: 0.146 of the stature)");
   walk->add_option("--speed", options->speed,
                    "walking speed, m/s: the set picks the step length and cadence people choose at it (with --step "
                    "or --tempo, the other follows)");

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <utility>
 
 namespace fuzzygait::body {
 namespace {
@@ -71,7 +72,27 @@ Diagnostics check_segments(const SegmentLengths& s) {
   check_range(problems, "heel_back_m", s.heel_back_m, tiny, kMaxSegmentM);
   check_range(problems, "ball_forward_m", s.ball_forward_m, tiny, kMaxSegmentM);
   check_range(problems, "toe_m", s.toe_m, tiny, kMaxSegmentM);
+  for (const auto& [name, value] : {std::pair{"hip_width_m", s.hip_width_m}, {"shoulder_width_m", s.shoulder_width_m},
+                                    {"upper_arm_m", s.upper_arm_m}, {"forearm_m", s.forearm_m}}) {
+    if (value == 0.0 || in_range(value, kMinWidthM, kMaxWidthM)) continue;
+    problems.push_back({"", 0, 0,
+                        std::string(name) + ": expected 0 (from the body's proportions) or " + metres(kMinWidthM) +
+                            " to " + metres(kMaxWidthM) + ", got " +
+                            (std::isfinite(value) ? metres(value) : std::string("a non-finite number"))});
+  }
   return problems;
+}
+
+UpperBody upper_body_of(const SegmentLengths& s) {
+  UpperBody u;
+  u.stature_m = s.leg_length_m() / kHipJointHeightRatio;
+  const auto given_or = [](double given, double made) { return given != 0.0 ? given : made; };
+  u.hip_width_m = given_or(s.hip_width_m, kHipWidthLegLengths * s.leg_length_m());
+  u.shoulder_width_m = given_or(s.shoulder_width_m, kShoulderWidthRatio * u.stature_m);
+  u.upper_arm_m = given_or(s.upper_arm_m, kUpperArmRatio * u.stature_m);
+  u.forearm_m = given_or(s.forearm_m, kForearmRatio * u.stature_m);
+  u.hand_m = kHandRatio * u.stature_m;
+  return u;
 }
 
 }  // namespace fuzzygait::body

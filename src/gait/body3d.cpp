@@ -106,8 +106,9 @@ Body3d::Body3d(const body::SegmentLengths& body, const FrontalController* fronta
     : skeleton_(motion::skeleton_layout(body)), body_(body), frontal_(frontal), settings_(settings) {
   three_d_ = frontal != nullptr || settings.cross_slope_deg != 0.0;
   // Without a frontal controller (but on a cross slope): the legs at hip width, the pelvis still.
-  style_ = frontal ? frontal->style_at(settings.speed) : FrontalStyle{0.0, 0.0, 0.0, 0.17, 0.0};
   half_hip_ = skeleton_.joints[static_cast<std::size_t>(skeleton_.ids.up_leg[motion::kLeft])].offset_m.x;
+  style_ = frontal ? frontal->style_at(settings.speed)
+                   : FrontalStyle{0.0, 0.0, 0.0, 2.0 * half_hip_ / body.leg_length_m(), 0.0};
   const double cross = degrees_to_radians(settings.cross_slope_deg);
   // Falling to the right (+z) is a roll about +x that tips the up axis toward +z.
   roll_ = motion::axis_rotation(0, cross);

@@ -22,6 +22,14 @@ const std::array<std::pair<const char*, Member>, 6> kMembers = {{
     {"ball_forward_m", &body::SegmentLengths::ball_forward_m},
     {"toe_m", &body::SegmentLengths::toe_m},
 }};
+// The 3D body's widths and arms: written as the body has them (its proportions' where not given), optional
+// when read (absent: from the proportions).
+const std::array<std::pair<const char*, Member>, 4> kWidths = {{
+    {"hip_width_m", &body::SegmentLengths::hip_width_m},
+    {"shoulder_width_m", &body::SegmentLengths::shoulder_width_m},
+    {"upper_arm_m", &body::SegmentLengths::upper_arm_m},
+    {"forearm_m", &body::SegmentLengths::forearm_m},
+}};
 
 // Where a key's value starts ("thigh_m": 0.4 -> the 0), for diagnostics; the object's start when absent.
 Diagnostic at_key(const std::string& file, std::string_view text, const std::string& key,
@@ -67,6 +75,11 @@ std::string format_body_json(const body::SegmentLengths& body) {
   for (const auto& [name, member] : kMembers) json[name] = body.*member;
   json["leg_length_m"] = body.leg_length_m();
   json["foot_length_m"] = body.foot_length_m();
+  const body::UpperBody upper = body::upper_body_of(body);
+  json["hip_width_m"] = upper.hip_width_m;
+  json["shoulder_width_m"] = upper.shoulder_width_m;
+  json["upper_arm_m"] = upper.upper_arm_m;
+  json["forearm_m"] = upper.forearm_m;
   return json.dump(2) + "\n";
 }
 
@@ -100,6 +113,16 @@ Result<body::SegmentLengths> parse_body_json(std::string_view text, const std::s
       errors.push_back(
           at_key(file_name, text, name, std::string("expected a key \"") + name + "\" (metres)"));
     } else if (!it->is_number()) {
+      errors.push_back(
+          at_key(file_name, text, name, std::string("expected \"") + name + "\" to be a number (metres)"));
+    } else {
+      body.*member = it->get<double>();
+    }
+  }
+  for (const auto& [name, member] : kWidths) {
+    const auto it = json.find(name);
+    if (it == json.end()) continue;
+    if (!it->is_number()) {
       errors.push_back(
           at_key(file_name, text, name, std::string("expected \"") + name + "\" to be a number (metres)"));
     } else {

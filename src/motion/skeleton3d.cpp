@@ -4,14 +4,16 @@
 #include <cassert>
 #include <string>
 
+#include "fuzzygait/body/anthropometry.hpp"
 #include "fuzzygait/motion/gltf_writer.hpp"
 
 namespace fuzzygait::motion {
 namespace {
 
-// Stature fractions (Winter 2009, Fig. 4.1, rounded): hip joint 0.53 H, shoulder 0.82 H, chin 0.87 H,
-// top of head 1.0 H, shoulder width 0.26 H, upper arm 0.186 H, forearm 0.146 H, hand 0.108 H.
-constexpr double kHipHeightRatio = 0.53;
+// Stature fractions (Winter 2009, Fig. 4.1, rounded) for the trunk and head: the spine's base 0.10 H above
+// the hip joints, the neck 0.29 H (the shoulders 0.82 H), the chin 0.87 H and the head's top 1.0 H; the
+// shoulder joints 0.18 H above the spine's base, a sixth of each half shoulder width in from the clavicle's
+// end. Widths and arms: body::upper_body_of.
 // The rest pose faces +Z; the walk's world faces +x (skeleton3d.hpp).
 constexpr double kHeadingDeg = 90.0;
 
@@ -27,10 +29,12 @@ struct Builder {
   }
 };
 
-SkeletonIndices build_joints(const body::SegmentLengths& b, const Skeleton3dSettings& s,
+SkeletonIndices build_joints(const body::SegmentLengths& b,
                              std::vector<SkeletonJoint>& joints) {
-  const double height = b.leg_length_m() / kHipHeightRatio;
-  const double half_hip = 0.5 * s.hip_width_leg_lengths * b.leg_length_m();
+  const body::UpperBody upper = body::upper_body_of(b);
+  const double height = upper.stature_m;
+  const double half_hip = 0.5 * upper.hip_width_m;
+  const double half_shoulder = 0.5 * upper.shoulder_width_m;
   Builder add{joints};
   SkeletonIndices ids;
   ids.hips = add.add("Hips", -1, {});
@@ -52,11 +56,11 @@ SkeletonIndices build_joints(const body::SegmentLengths& b, const Skeleton3dSett
     const double lateral = side == kLeft ? 1.0 : -1.0;
     const std::string prefix = side == kLeft ? "Left" : "Right";
     ids.shoulder[side] =
-        add.add((prefix + "Shoulder").c_str(), ids.spine, {lateral * 0.02 * height, 0.18 * height, 0.0});
-    ids.arm[side] = add.add((prefix + "Arm").c_str(), ids.shoulder[side], {lateral * 0.11 * height, 0.0, 0.0});
-    ids.fore_arm[side] = add.add((prefix + "ForeArm").c_str(), ids.arm[side], {0.0, -0.186 * height, 0.0});
-    ids.hand[side] = add.add((prefix + "Hand").c_str(), ids.fore_arm[side], {0.0, -0.146 * height, 0.0});
-    add.end(ids.hand[side], {0.0, -0.108 * height, 0.0});
+        add.add((prefix + "Shoulder").c_str(), ids.spine, {lateral * half_shoulder / 6.5, 0.18 * height, 0.0});
+    ids.arm[side] = add.add((prefix + "Arm").c_str(), ids.shoulder[side], {lateral * half_shoulder * (5.5 / 6.5), 0.0, 0.0});
+    ids.fore_arm[side] = add.add((prefix + "ForeArm").c_str(), ids.arm[side], {0.0, -upper.upper_arm_m, 0.0});
+    ids.hand[side] = add.add((prefix + "Hand").c_str(), ids.fore_arm[side], {0.0, -upper.forearm_m, 0.0});
+    add.end(ids.hand[side], {0.0, -upper.hand_m, 0.0});
   }
   return ids;
 }
@@ -70,9 +74,9 @@ int AnimatedSkeleton::find(const std::string& name) const {
   return -1;
 }
 
-AnimatedSkeleton skeleton_layout(const body::SegmentLengths& body, const Skeleton3dSettings& settings) {
+AnimatedSkeleton skeleton_layout(const body::SegmentLengths& body) {
   AnimatedSkeleton out;
-  out.ids = build_joints(body, settings, out.joints);
+  out.ids = build_joints(body, out.joints);
   assert(out.joints.size() == kSkeletonJoints);
   out.heel_from_foot_m = {0.0, -body.ankle_height_m, -body.heel_back_m};
   return out;
@@ -115,8 +119,8 @@ Quat quat_of_zxy_deg(const EulerZxyDeg& e) noexcept {
   return q;
 }
 
-AnimatedSkeleton build_animated_skeleton(const Clip& clip, const Skeleton3dSettings& settings) {
-  AnimatedSkeleton out = skeleton_layout(clip.body, settings);
+AnimatedSkeleton build_animated_skeleton(const Clip& clip) {
+  AnimatedSkeleton out = skeleton_layout(clip.body);
   out.fps = clip.fps;
   const std::size_t n = out.joints.size();
   out.root_position_m.reserve(clip.frames.size());

@@ -3,10 +3,14 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
 #include <unistd.h>
 
+#include "fuzzygait/body/anthropometry.hpp"
 #include "fuzzygait/motion/motion_csv.hpp"
 #include "fuzzygait/motion/terrain_csv.hpp"
+#include "support/files3d.hpp"
 #include "support/run_cli.hpp"
 
 namespace fuzzygait::testing {
@@ -48,6 +52,38 @@ TEST(WalkCli, EveryOptionIsAccepted) {
 
 // --start-x moves the walk along the terrain: on level ground the same walk, 2.5 m further on; past the
 // terrain's end, a usage error that says where a walk may start.
+// The 3D body's widths and arms as given: motion3d.csv's points stand that far apart whatever the pose
+// (each pair on one rigid segment), body.json records them, and the default body has Winter's proportions.
+TEST(WalkCli, WidthsAndArmsShapeTheBody) {
+  const auto dir = out_dir("widths");
+  const auto r = run_cli("walk --steps 4 --hip-width 0.3 --shoulder-width 0.5 --upper-arm 0.33 --forearm 0.27 --out " +
+                         dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto m = read_motion3d((dir / "motion3d.csv").string());
+  ASSERT_TRUE(m.problem.empty()) << m.problem;
+    for (const std::size_t f : {std::size_t{0}, m.frames.size() / 2, m.frames.size() - 1}) {
+    const auto& p = m.frames[f].points;
+    const auto apart = [&](const char* a, const char* b) { return norm(p[point_index(a)] - p[point_index(b)]); };
+    EXPECT_NEAR(apart("L_hip", "R_hip"), 0.3, 2e-6) << f;
+    EXPECT_NEAR(apart("L_shoulder", "R_shoulder"), 0.5, 2e-6) << f;
+    EXPECT_NEAR(apart("L_shoulder", "L_elbow"), 0.33, 2e-6) << f;
+    EXPECT_NEAR(apart("R_elbow", "R_wrist"), 0.27, 2e-6) << f;
+  }
+  std::ifstream body_file(dir / "body.json");
+  const std::string body((std::istreambuf_iterator<char>(body_file)), std::istreambuf_iterator<char>());
+  EXPECT_NE(body.find("\"shoulder_width_m\": 0.5"), std::string::npos) << body;
+
+  const auto plain = run_cli("walk --steps 2 --height 1.8 --out " + dir.string());
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  const auto d = read_motion3d((dir / "motion3d.csv").string());
+  const auto& p = d.frames[0].points;
+  const auto apart = [&](const char* a, const char* b) { return norm(p[point_index(a)] - p[point_index(b)]); };
+  const double stature = fuzzygait::body::from_height(1.8).leg_length_m() / 0.53;
+  EXPECT_NEAR(apart("L_shoulder", "R_shoulder"), 0.26 * stature, 2e-6);
+  EXPECT_NEAR(apart("L_shoulder", "L_elbow"), 0.186 * stature, 2e-6);
+  EXPECT_NEAR(apart("L_hip", "R_hip"), 0.17 * fuzzygait::body::from_height(1.8).leg_length_m(), 2e-6);
+}
+
 TEST(WalkCli, StartXBeginsTheWalkThere) {
   const auto dir = out_dir("start_x");
   const auto here = run_cli("walk --steps 4 --out " + dir.string());
@@ -79,7 +115,9 @@ TEST(WalkCli, NonsenseArgumentsExitTwoWithAMessage) {
                           Bad{"--tempo -5", "--tempo"}, Bad{"--terrain slope:abc", "slope:abc"},
                           Bad{"--terrain stairs:0.17:0.28", "stairs"}, Bad{"--scene /no/such.json", "/no/such.json"},
                           Bad{"--controllers /no/such/set", "/no/such/set"}, Bad{"--start-pose random:x", "random:x"}, Bad{"--start-x -1", "--start-x"}, Bad{"--start-x nan", "--start-x"},
-                          Bad{"--thigh 0.4", "--shank"}, Bad{"--steps 100000 --fps 1000", "lower --steps or --fps"}, Bad{"--height 1.7 --thigh 0.4 --shank 0.4 --foot 0.25", "either"}}) {
+                          Bad{"--thigh 0.4", "--shank"}, Bad{"--steps 100000 --fps 1000", "lower --steps or --fps"}, Bad{"--height 1.7 --thigh 0.4 --shank 0.4 --foot 0.25", "either"},
+                          Bad{"--hip-width 5", "--hip-width: expected 0.01 to 3 m"}, Bad{"--forearm 0", "--forearm"},
+                          Bad{"--shoulder-width nan", "--shoulder-width"}, Bad{"--upper-arm -0.3", "--upper-arm"}}) {
     const auto r = run_cli(std::string("walk ") + bad.args + " --out " + dir);
     EXPECT_EQ(r.exit_code, 2) << bad.args << ": " << r.err;
     EXPECT_NE(r.err.find(bad.says), std::string::npos) << bad.args << ": " << r.err;

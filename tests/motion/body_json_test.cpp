@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "fuzzygait/body/anthropometry.hpp"
+
 namespace fuzzygait::motion {
 namespace {
 
@@ -19,6 +21,44 @@ TEST(BodyJson, RoundTripsEveryMeasurementWithUnitsInTheKeys) {
   EXPECT_DOUBLE_EQ(back->thigh_m, body.thigh_m);
   EXPECT_DOUBLE_EQ(back->toe_m, body.toe_m);
   EXPECT_DOUBLE_EQ(back->leg_length_m(), body.leg_length_m());
+}
+
+// The 3D body's widths and arms: written as the body has them (its proportions' where not given), read
+// back as given, absent from an older file (then from the proportions), refused out of range at their value.
+TEST(BodyJson, WidthsAndArmsAreWrittenReadAndChecked) {
+  body::SegmentLengths body;
+  body.shoulder_width_m = 0.47;
+  const std::string text = format_body_json(body);
+  const auto back = parse_body_json(text, "body.json");
+  ASSERT_TRUE(back.ok()) << to_string(back.errors());
+  EXPECT_DOUBLE_EQ(back->shoulder_width_m, 0.47);
+  EXPECT_DOUBLE_EQ(back->hip_width_m, body::upper_body_of(body).hip_width_m);
+  EXPECT_DOUBLE_EQ(body::upper_body_of(*back).upper_arm_m, body::upper_body_of(body).upper_arm_m);
+
+  const auto older = parse_body_json(
+      "{\"thigh_m\": 0.43, \"shank_m\": 0.43, \"ankle_height_m\": 0.07, \"heel_back_m\": 0.07,\n"
+      " \"ball_forward_m\": 0.13, \"toe_m\": 0.07}",
+      "old.json");
+  ASSERT_TRUE(older.ok()) << to_string(older.errors());
+  EXPECT_EQ(older->forearm_m, 0.0);
+  EXPECT_NEAR(body::upper_body_of(*older).forearm_m, 0.146 * older->leg_length_m() / 0.53, 1e-12);
+
+  std::string wide = text;
+  const std::size_t at = wide.find("\"upper_arm_m\": ") + 15;
+  wide.replace(at, wide.find(',', at) - at, "4.0");
+  const auto refused = parse_body_json(wide, "walk/body.json");
+  ASSERT_FALSE(refused.ok());
+  const Diagnostic& d = refused.errors().front();
+  EXPECT_NE(d.message.find("upper_arm_m: expected 0 (from the body's proportions) or 0.01 m to 3 m, got 4 m"),
+            std::string::npos)
+      << d.message;
+  EXPECT_GT(d.line, 8u);
+  std::string named = text;
+  named.replace(named.find("\"hip_width_m\": ") + 15, 1, "\"x\", \"y\": 0");
+  const auto typed = parse_body_json(named, "b.json");
+  ASSERT_FALSE(typed.ok());
+  EXPECT_NE(to_string(typed.errors()).find("expected \"hip_width_m\" to be a number"), std::string::npos)
+      << to_string(typed.errors());
 }
 
 TEST(BodyJson, ReportsEveryMissingOrBadMemberAtItsLineAndColumn) {

@@ -23,6 +23,27 @@ struct AnthropometricRatios {
 
 inline constexpr AnthropometricRatios kWinterRatios{};
 
+// The 3D body's proportions. Stature is estimated from the leg as H = L / 0.53 (Winter's hip joint height),
+// so a body of measured legs gets arms to match. Shoulder width (between the shoulder joints) 0.26 H, upper
+// arm 0.186 H, forearm 0.146 H, hand 0.108 H (Winter, Fig. 4.1); the hip joint centres 0.17 L apart, about
+// 0.09 H (Winter's tables put them 0.09-0.10 H apart).
+inline constexpr double kHipJointHeightRatio = 0.53;
+inline constexpr double kHipWidthLegLengths = 0.17;
+inline constexpr double kShoulderWidthRatio = 0.26;
+inline constexpr double kUpperArmRatio = 0.186;
+inline constexpr double kForearmRatio = 0.146;
+inline constexpr double kHandRatio = 0.108;
+// What a body gives or the ratios make: each of SegmentLengths' widths and arms, resolved.
+struct UpperBody {
+  double stature_m = 0.0;  // the estimate, L / 0.53
+  double hip_width_m = 0.0, shoulder_width_m = 0.0, upper_arm_m = 0.0, forearm_m = 0.0, hand_m = 0.0;
+};
+UpperBody upper_body_of(const SegmentLengths& segments);
+// A width or arm length given (not 0) must lie in this range, metres: wide enough for what the proportions
+// make of any accepted leg (a child's 0.1 m leg to a giant's 6 m).
+inline constexpr double kMinWidthM = 0.01;
+inline constexpr double kMaxWidthM = 3.0;
+
 // The bodies we accept: a small child to a cartoon giant.
 inline constexpr double kMinBodyHeightM = 0.5;
 inline constexpr double kMaxBodyHeightM = 3.0;
@@ -43,7 +64,8 @@ Result<SegmentLengths> build_segments_from_height(double height_m);
 Result<SegmentLengths> build_segments_from_lengths(double thigh_m, double shank_m, double foot_m);
 
 // Checks a complete set (say, one read back from body.json): every length finite and positive, thigh and
-// shank in the plausible range, no part of the foot longer than kMaxSegmentM. Empty when valid.
+// shank in the plausible range, no part of the foot longer than kMaxSegmentM, each width and arm 0 (from
+// the proportions) or kMinWidthM to kMaxWidthM. Empty when valid.
 Diagnostics check_segments(const SegmentLengths& segments);
 
 }  // namespace fuzzygait::body

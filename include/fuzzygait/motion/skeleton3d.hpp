@@ -12,8 +12,9 @@
 //   *Leg       X = +knee                (so a re-imported knee equals motion.csv's knee)
 //   *Foot      X = -ankle               (dorsiflexion lifts the toes)
 //   *ToeBase   X = -ball
-// The upper body (Spine, Neck, Head, shoulders, arms) is sized from a stature estimate, leg length /
-// 0.53 (Winter's hip height ratio), and the arms swing opposite to the legs as motion::arm_swing() says
+// The hips, shoulders and arms are the body's (SegmentLengths' widths and arms, or its proportions:
+// body::upper_body_of), the trunk and head sized from its stature estimate, and the arms swing opposite
+// to the legs as motion::arm_swing() says
 // (the same swing as motion.glb and the stick figure).
 #include <cstddef>
 #include <array>
@@ -34,11 +35,6 @@ struct SkeletonJoint {
   Vec3 end_site_m;
 };
 
-struct Skeleton3dSettings {
-  // Distance between the hip joint centres, in leg lengths: 0.17 L is about 0.09 of stature
-  // (Winter's tables put the hip joint centres about 0.09-0.10 H apart).
-  double hip_width_leg_lengths = 0.17;
-};
 
 // The skeleton's joints, in this order: Hips; per side (left, then right) UpLeg, Leg, Foot, ToeBase; Spine,
 // Neck, Head; per side Shoulder, Arm, ForeArm, Hand.
@@ -76,9 +72,9 @@ struct AnimatedSkeleton {
   int find(const std::string& name) const;  // -1 when absent
 };
 
-AnimatedSkeleton build_animated_skeleton(const Clip& clip, const Skeleton3dSettings& settings = {});
+AnimatedSkeleton build_animated_skeleton(const Clip& clip);
 // The same skeleton for a body, without frames: its joints, indices and heel point.
-AnimatedSkeleton skeleton_layout(const body::SegmentLengths& body, const Skeleton3dSettings& settings = {});
+AnimatedSkeleton skeleton_layout(const body::SegmentLengths& body);
 // The limbs' turns about X of the sagittal body (degrees, BVH's X angle), per side: the toes (-ball), the
 // upper arm (-shoulder flexion) and forearm (-elbow flexion) of motion::arm_swing.
 struct SagittalLimbsDeg {
