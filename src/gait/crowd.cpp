@@ -133,6 +133,9 @@ void Crowd::prefetch_character(std::size_t i) const noexcept {
   prefetch(&positions_[i * kCrowdPoints * 2], kCrowdPoints * 2 * sizeof(double), true);
   if (body3d_.empty()) return;
   prefetch(&states3d_[i], sizeof(Body3dState), true);
+  prefetch(&rotations3d_[i * kCrowdRotations3d * 4], kCrowdRotations3d * 4 * sizeof(double), true);
+  prefetch(&roots3d_[i * 3], 3 * sizeof(double), true);
+  prefetch(&positions3d_[i * kCrowdPoints3d * 3], kCrowdPoints3d * 3 * sizeof(double), true);
 }
 
 void Crowd::write_poses(std::size_t begin, std::size_t end) noexcept {
