@@ -206,6 +206,7 @@ void Body3d::pose(Body3dState& s, const motion::Frame& frame, motion::SkeletonPo
       Body3dSide& x = s.sides[static_cast<std::size_t>(side)];
       x.standing = frame.legs[side].contact ? 1 : 0;
       x.pivot = lift(frame.legs[side].heel);
+      x.up = normal_of(frame.legs[side].ground_angle_rad);
       x.off_s = t;
     }
   }

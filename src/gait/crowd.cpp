@@ -152,9 +152,34 @@ void Crowd::write_poses(std::size_t begin, std::size_t end) noexcept {
 // for both outputs: the sagittal arrays take its values (Gait::frame's conversions of the same state, so
 // the same bits as write_pose's), the 3D body poses it.
 void Crowd::write_pose_3d(std::size_t i, const StepPoints& stepped) noexcept {
-  const std::uint32_t g = gait_of_[i];
-  motion::Frame frame = gaits_[g].frame(states_[i], stepped);
+  motion::Frame frame = gaits_[gait_of_[i]].frame(states_[i], stepped);
   frame.time_s = time_s();
+  write_sagittal(i, frame);
+  motion::SkeletonPose pose;
+  const Body3d& body = body3d_[gait_of_[i]];
+  body.pose(states3d_[i], frame, pose);
+  double* q = &rotations3d_[i * kCrowdRotations3d * 4];
+  for (const motion::Quat& r : pose.local) {
+    *q++ = r.x;
+    *q++ = r.y;
+    *q++ = r.z;
+    *q++ = r.w;
+  }
+  double* root = &roots3d_[i * 3];
+  root[0] = pose.root_m.x;
+  root[1] = pose.root_m.y;
+  root[2] = pose.root_m.z;
+  motion::SkeletonWorld world;
+  motion::skeleton_world(body.skeleton(), pose, world);
+  double* p = &positions3d_[i * kCrowdPoints3d * 3];
+  for (const motion::Vec3& v : motion::body_points_3d(body.skeleton(), world)) {
+    *p++ = v.x;
+    *p++ = v.y;
+    *p++ = v.z;
+  }
+}
+
+void Crowd::write_sagittal(std::size_t i, const motion::Frame& frame) noexcept {
   double* angles = &angles_[i * kCrowdAngles];
   double* points = &positions_[i * kCrowdPoints * 2];
   *angles++ = frame.trunk_pitch_deg;
@@ -171,28 +196,6 @@ void Crowd::write_pose_3d(std::size_t i, const StepPoints& stepped) noexcept {
     if (leg.contact) contact = static_cast<std::uint8_t>(contact | (side == 0 ? kLeftContact : kRightContact));
   }
   contacts_[i] = contact;
-
-  motion::SkeletonPose pose;
-  body3d_[g].pose(states3d_[i], frame, pose);
-  double* q = &rotations3d_[i * kCrowdRotations3d * 4];
-  for (const motion::Quat& r : pose.local) {
-    *q++ = r.x;
-    *q++ = r.y;
-    *q++ = r.z;
-    *q++ = r.w;
-  }
-  double* root = &roots3d_[i * 3];
-  root[0] = pose.root_m.x;
-  root[1] = pose.root_m.y;
-  root[2] = pose.root_m.z;
-  motion::SkeletonWorld world;
-  motion::skeleton_world(body3d_[g].skeleton(), pose, world);
-  double* p = &positions3d_[i * kCrowdPoints3d * 3];
-  for (const motion::Vec3& v : motion::body_points_3d(body3d_[g].skeleton(), world)) {
-    *p++ = v.x;
-    *p++ = v.y;
-    *p++ = v.z;
-  }
 }
 
 // `stepped`: what the character's last step left for its pose. The values of Gait::frame (the same

@@ -139,6 +139,7 @@ class Crowd {
   void write_poses(std::size_t begin, std::size_t end) noexcept;
   void write_pose(std::size_t character, const StepPoints& stepped) noexcept;
   void write_pose_3d(std::size_t character, const StepPoints& stepped) noexcept;
+  void write_sagittal(std::size_t character, const motion::Frame& frame) noexcept;
   void prefetch_character(std::size_t character) const noexcept;
   static void run_part(void* context, unsigned part, unsigned parts) noexcept;
 
