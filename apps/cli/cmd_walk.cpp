@@ -56,18 +56,6 @@ void require_positive(const std::optional<double>& value, const char* option) {
   }
 }
 
-// The 3D body's widths and arms, where given.
-body::SegmentLengths with_widths(body::SegmentLengths body, const WalkOptions& o) {
-  const std::pair<const std::optional<double>&, double body::SegmentLengths::*> widths[] = {
-      {o.hip_width, &body::SegmentLengths::hip_width_m},
-      {o.shoulder_width, &body::SegmentLengths::shoulder_width_m},
-      {o.upper_arm, &body::SegmentLengths::upper_arm_m},
-      {o.forearm, &body::SegmentLengths::forearm_m}};
-  for (const auto& [given, member] : widths)
-    if (given) body.*member = *given;
-  return body;
-}
-
 body::SegmentLengths legs_from(const WalkOptions& o) {
   const bool any_length = o.thigh || o.shank || o.foot;
   if (any_length && o.height) throw UsageError("give either --height or --thigh/--shank/--foot, not both");
@@ -82,17 +70,26 @@ body::SegmentLengths legs_from(const WalkOptions& o) {
   return built.value();
 }
 
+// The legs, then the 3D body's widths and arms where given, each checked.
 body::SegmentLengths body_from(const WalkOptions& o) {
-  const std::pair<const std::optional<double>&, const char*> widths[] = {{o.hip_width, "--hip-width"},
-                                                                        {o.shoulder_width, "--shoulder-width"},
-                                                                        {o.upper_arm, "--upper-arm"},
-                                                                        {o.forearm, "--forearm"}};
-  for (const auto& [given, option] : widths) {
-    if (given && !(std::isfinite(*given) && *given >= body::kMinWidthM && *given <= body::kMaxWidthM)) {
-      throw UsageError(std::string(option) + ": expected 0.01 to 3 m, got " + std::to_string(*given));
+  struct Width {
+    const std::optional<double>& given;
+    const char* option;
+    double body::SegmentLengths::*member;
+  };
+  const Width widths[] = {{o.hip_width, "--hip-width", &body::SegmentLengths::hip_width_m},
+                          {o.shoulder_width, "--shoulder-width", &body::SegmentLengths::shoulder_width_m},
+                          {o.upper_arm, "--upper-arm", &body::SegmentLengths::upper_arm_m},
+                          {o.forearm, "--forearm", &body::SegmentLengths::forearm_m}};
+  for (const Width& w : widths) {
+    if (w.given && !(std::isfinite(*w.given) && *w.given >= body::kMinWidthM && *w.given <= body::kMaxWidthM)) {
+      throw UsageError(std::string(w.option) + ": expected 0.01 to 3 m, got " + std::to_string(*w.given));
     }
   }
-  return with_widths(legs_from(o), o);
+  body::SegmentLengths body = legs_from(o);
+  for (const Width& w : widths)
+    if (w.given) body.*w.member = *w.given;
+  return body;
 }
 
 world::SceneDescription scene_from(const WalkOptions& o, bool terrain_given) {

@@ -159,26 +159,4 @@ void skeleton_world(const AnimatedSkeleton& layout, const SkeletonPose& pose, Sk
   }
 }
 
-JointWorldPose joint_world_pose(const AnimatedSkeleton& skeleton, std::size_t frame) {
-  const std::size_t n = skeleton.joints.size();
-  JointWorldPose pose{std::vector<Vec3>(n), std::vector<Mat3>(n)};
-  for (std::size_t j = 0; j < n; ++j) {
-    const SkeletonJoint& joint = skeleton.joints[j];
-    const Mat3 local = to_matrix(skeleton.rotation(frame, j));
-    if (joint.parent < 0) {
-      pose.position[j] = skeleton.root_position_m[frame] + joint.offset_m;
-      pose.rotation[j] = local;
-    } else {
-      const auto p = static_cast<std::size_t>(joint.parent);
-      pose.position[j] = pose.position[p] + pose.rotation[p] * joint.offset_m;
-      pose.rotation[j] = pose.rotation[p] * local;
-    }
-  }
-  return pose;
-}
-
-std::vector<Vec3> joint_world_positions(const AnimatedSkeleton& skeleton, std::size_t frame) {
-  return joint_world_pose(skeleton, frame).position;
-}
-
 }  // namespace fuzzygait::motion

@@ -94,13 +94,4 @@ struct SkeletonWorld {
 };
 void skeleton_world(const AnimatedSkeleton& layout, const SkeletonPose& pose, SkeletonWorld& out) noexcept;
 
-struct JointWorldPose {
-  std::vector<Vec3> position;  // per joint, world metres
-  std::vector<Mat3> rotation;  // per joint, its frame in the world
-};
-// Every joint's world position and frame at one frame (forward kinematics).
-JointWorldPose joint_world_pose(const AnimatedSkeleton& skeleton, std::size_t frame);
-// World positions of every joint at one frame, for tests and bounds.
-std::vector<Vec3> joint_world_positions(const AnimatedSkeleton& skeleton, std::size_t frame);
-
 }  // namespace fuzzygait::motion
