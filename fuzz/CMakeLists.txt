@@ -35,6 +35,8 @@ fuzzygait_add_fuzzer(fuzz_speed_groups LIBS fuzzygait_motion)
 fuzzygait_add_fuzzer(fuzz_fis LIBS fuzzygait_fuzzy)
 fuzzygait_add_fuzzer(fuzz_fcl LIBS fuzzygait_fuzzy)
 fuzzygait_add_fuzzer(fuzz_body_json LIBS fuzzygait_motion)
+fuzzygait_add_fuzzer(fuzz_motion3d_csv LIBS fuzzygait_motion)
+fuzzygait_add_fuzzer(fuzz_ground_obj LIBS fuzzygait_motion)
 
 add_custom_target(fuzzers DEPENDS fuzz_fll fuzz_expression fuzz_bvh fuzz_scene fuzz_speed_groups fuzz_fis fuzz_fcl
-                          fuzz_body_json)
+                          fuzz_body_json fuzz_motion3d_csv fuzz_ground_obj)

@@ -9,7 +9,7 @@ build_dir="${1:?usage: fuzz/run.sh BUILD_DIR RUNS [TARGET...]}"
 runs="${2:?usage: fuzz/run.sh BUILD_DIR RUNS [TARGET...]}"
 shift 2
 targets=("$@")
-((${#targets[@]})) || targets=(fll expression bvh scene speed_groups fis fcl body_json)
+((${#targets[@]})) || targets=(fll expression bvh scene speed_groups fis fcl body_json motion3d_csv ground_obj)
 
 findings="$build_dir/fuzz-findings"
 mkdir -p "$findings"

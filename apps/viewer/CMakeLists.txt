@@ -11,7 +11,7 @@ target_include_directories(fuzzygait_viewer_model PUBLIC ${CMAKE_CURRENT_SOURCE_
 target_link_libraries(fuzzygait_viewer_model PUBLIC fuzzygait_gait fuzzygait_render fuzzygait_fuzzy fuzzygait_world)
 fuzzygait_target_defaults(fuzzygait_viewer_model)
 
-add_executable(fuzzygait-viewer main.cpp scene_window.cpp controls_window.cpp membership_editor.cpp joint_plots.cpp
+add_executable(fuzzygait-viewer main.cpp scene_window.cpp view3d_window.cpp controls_window.cpp membership_editor.cpp joint_plots.cpp
                                 screenshot.cpp)
 # imgui's headers are third-party: included as system headers so our strict warnings do not apply to them.
 target_include_directories(fuzzygait-viewer SYSTEM PRIVATE ${IMGUI_INCLUDE_DIRS} ${CLI11_INCLUDE_DIR})

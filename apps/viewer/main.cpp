@@ -85,6 +85,7 @@ int run(const Options& o, viewer::ViewerModel& model) {
     model.advance(o.screenshot.empty() ? ImGui::GetIO().DeltaTime : 1.0 / 60.0);
     const auto layout = viewer::layout_for(ImGui::GetIO().DisplaySize);
     viewer::draw_scene_window(model, layout.scene);
+    viewer::draw_view3d_window(model, ui, layout.view3d);
     viewer::draw_controls_window(model, ui, layout.controls);
     viewer::draw_membership_editor(model, ui, layout.editor);
     viewer::draw_joint_plots(model, layout.plots);

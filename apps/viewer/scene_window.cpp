@@ -89,8 +89,8 @@ void draw_scene_window(const ViewerModel& model, const Rect& rect) {
   ImGui::Begin("Walk", nullptr, ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse);
   const auto& clip = model.clip();
   const std::size_t frame = model.current_frame();
-  ImGui::Text("t = %.2f s   frame %zu / %zu   (magenta: footstep target, green: foot in contact)", model.time_s(),
-              frame, clip.frames.empty() ? 0 : clip.frames.size() - 1);
+  ImGui::Text("t = %.2f s   frame %zu / %zu", model.time_s(), frame, clip.frames.empty() ? 0 : clip.frames.size() - 1);
+  ImGui::TextDisabled("magenta: footstep target, green: foot in contact");
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const ImVec2 size = ImGui::GetContentRegionAvail();
   ImDrawList* draw = ImGui::GetWindowDrawList();
@@ -113,8 +113,10 @@ void draw_scene_window(const ViewerModel& model, const Rect& rect) {
 Layout layout_for(ImVec2 display) {
   const float top_h = std::floor(display.y * 0.54f);
   const float scene_w = std::floor(display.x * 0.64f);
+  const float side_w = std::floor(scene_w * 0.5f);
   const float half_w = std::floor(display.x * 0.5f);
-  return {{{0, 0}, {scene_w, top_h}},
+  return {{{0, 0}, {side_w, top_h}},
+          {{side_w, 0}, {scene_w - side_w, top_h}},
           {{scene_w, 0}, {display.x - scene_w, top_h}},
           {{0, top_h}, {half_w, display.y - top_h}},
           {{half_w, top_h}, {display.x - half_w, display.y - top_h}}};

@@ -7,6 +7,7 @@
 
 #include "fuzzygait/body/anthropometry.hpp"
 #include "fuzzygait/fuzzy/fll.hpp"
+#include "fuzzygait/gait/body3d.hpp"
 #include "fuzzygait/gait/builtin_controllers.hpp"
 #include "fuzzygait/io/atomic_file.hpp"
 #include "fuzzygait/world/scene.hpp"
@@ -75,9 +76,11 @@ Result<ControllerDescriptions> read_controller_descriptions(const std::string& s
       descriptions.style = *style;
     }
   }
-  if (const auto text = read("style.fll")) {
-    descriptions.style_fll = *text;
-    if (auto engine = fuzzy::read_fll(*text, descriptions.label + "/style.fll"); !engine)
+  for (auto [name, kept] : {std::pair{"style.fll", &descriptions.style_fll}, {"frontal.fll", &descriptions.frontal_fll}}) {
+    const auto text = read(name);
+    if (!text) continue;
+    *kept = *text;
+    if (auto engine = fuzzy::read_fll(*text, descriptions.label + "/" + name); !engine)
       problems.insert(problems.end(), engine.errors().begin(), engine.errors().end());
   }
   if (!problems.empty()) return problems;
@@ -93,18 +96,34 @@ Result<ViewerModel> ViewerModel::create(ControllerDescriptions controllers, cons
   return model;
 }
 
+namespace {
+
+// A set's optional controller (style.fll, frontal.fll) from the text kept: none where there is none.
+template <typename Controller>
+Diagnostics build_optional(const std::optional<std::string>& text, const std::string& file,
+                           std::optional<Controller>& built) {
+  if (!text) return {};
+  auto engine = fuzzy::read_fll(*text, file);
+  if (!engine) return engine.errors();
+  auto controller = Controller::build(*engine, file);
+  if (!controller) return controller.errors();
+  built.emplace(std::move(controller).value());
+  return {};
+}
+
+}  // namespace
+
 Diagnostics ViewerModel::rebuild() {
   std::optional<gait::StyleController> by_speed;
-  if (controllers_.style_fll) {
-    const std::string file = controllers_.label + "/style.fll";
-    auto engine = fuzzy::read_fll(*controllers_.style_fll, file);
-    if (!engine) return problems_ = engine.errors();
-    auto built = gait::StyleController::build(*engine, file);
-    if (!built) return problems_ = built.errors();
-    by_speed.emplace(std::move(built).value());
-  }
+  if (auto problems = build_optional(controllers_.style_fll, controllers_.label + "/style.fll", by_speed);
+      !problems.empty())
+    return problems_ = problems;
+  std::optional<gait::FrontalController> frontal;
+  if (auto problems = build_optional(controllers_.frontal_fll, controllers_.label + "/frontal.fll", frontal);
+      !problems.empty())
+    return problems_ = problems;
   auto set = gait::ControllerSet::build(controllers_.engines, controllers_.style, controllers_.label,
-                                        std::move(by_speed), controllers_.style_json_keys);
+                                        std::move(by_speed), controllers_.style_json_keys, std::move(frontal));
   if (!set) return problems_ = set.errors();
   auto terrain = world::Terrain::build(scene_for(choice_.terrain));
   if (!terrain) return problems_ = terrain.errors();
@@ -157,6 +176,9 @@ Diagnostics ViewerModel::simulate(const gait::ControllerSet& set, const world::T
         x1 = std::max(x1, p.x);
       }
   terrain_vertices_ = terrain.vertices_between(x0 - 5.0, x1 + 5.0);  // beyond what the camera shows
+  const auto body3d = gait::build_body3d(clip, set.frontal(), gait::body3d_settings_for(gait.value()));
+  motion3d_ = motion::motion3d_of(clip, body3d);
+  ground_ = motion::ground_mesh(terrain_vertices_, std::max(1.0, clip.body.leg_length_m()), terrain.cross_slope_deg());
   clip_ = std::move(clip);
   targets_ = std::move(targets);
   time_s_ = std::min(time_s_, clip_.frames.back().time_s);
@@ -186,8 +208,9 @@ std::string ViewerModel::save_controllers(const fs::path& folder) const {
     const std::string error = io::write_file_atomically(folder / file, fuzzy::write_fll(controllers_.engines[k]));
     if (!error.empty()) return error;
   }
-  if (controllers_.style_fll) {
-    const std::string error = io::write_file_atomically(folder / "style.fll", *controllers_.style_fll);
+  for (auto [name, kept] : {std::pair{"style.fll", &controllers_.style_fll}, {"frontal.fll", &controllers_.frontal_fll}}) {
+    if (!*kept) continue;
+    const std::string error = io::write_file_atomically(folder / name, **kept);
     if (!error.empty()) return error;
   }
   if (controllers_.style_json) return io::write_file_atomically(folder / "style.json", *controllers_.style_json);

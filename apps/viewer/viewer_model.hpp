@@ -14,6 +14,8 @@
 #include "fuzzygait/gait/controller_set.hpp"
 #include "fuzzygait/gait/style.hpp"
 #include "fuzzygait/motion/clip.hpp"
+#include "fuzzygait/motion/ground_obj.hpp"
+#include "fuzzygait/motion/motion3d_csv.hpp"
 #include "fuzzygait/world/terrain.hpp"
 
 namespace fuzzygait::viewer {
@@ -47,6 +49,7 @@ struct ControllerDescriptions {
   std::optional<std::string> style_json;  // the set's style.json as read, saved back with the controllers
   std::vector<std::string> style_json_keys;  // the keys it names
   std::optional<std::string> style_fll;   // the set's style controller as read, saved back with them
+  std::optional<std::string> frontal_fll;  // its frontal and transverse controller (the 3D body), likewise
   std::string label;  // where they came from, for messages
 };
 
@@ -69,13 +72,18 @@ class ViewerModel {
   // range; returns false when the indices do not exist.
   bool set_term_parameter(gait::ControllerId id, bool output, std::size_t term, std::size_t parameter, double value);
 
-  // Every controller as canonical FLL (the files' comments are not kept), plus style.json as read; empty on success, else the reason.
+  // Every controller as canonical FLL (the files' comments are not kept), plus style.json, style.fll and
+  // frontal.fll as read; empty on success, else the reason.
   std::string save_controllers(const std::filesystem::path& folder) const;
 
   // The current walk.
   const motion::Clip& clip() const { return clip_; }
   const std::vector<Vec2>& footstep_targets() const { return targets_; }  // per frame: the swing foot's target
   const std::vector<Vec2>& terrain_vertices() const { return terrain_vertices_; }
+  // The same walk in 3D, frame for frame with clip(): motion3d.csv's points and ground.obj's mesh, as
+  // `fuzzygait walk` writes them.
+  const motion::Motion3d& motion3d() const { return motion3d_; }
+  const motion::GroundMesh& ground() const { return ground_; }
   const gait::ControllerSet& controller_set() const { return *set_; }
 
   // Playback.
@@ -99,6 +107,8 @@ class ViewerModel {
   motion::Clip clip_;
   std::vector<Vec2> targets_;
   std::vector<Vec2> terrain_vertices_;
+  motion::Motion3d motion3d_;
+  motion::GroundMesh ground_;
   Diagnostics problems_;
   double time_s_ = 0.0;
 };

@@ -3,7 +3,6 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <optional>
 
 #include "fuzzygait/io/atomic_file.hpp"
 #include "fuzzygait/motion/text_file.hpp"
@@ -123,31 +122,6 @@ struct RowReader {
   }
 };
 
-// The first header field that differs from DESIGN.md's column list, if any.
-std::optional<Diagnostic> header_problem(const detail::TextLine& line, const std::string& file) {
-  const std::string header = motion_csv_header();
-  const auto expected = detail::split_commas(header);
-  const auto found = detail::split_commas(line.text);
-  for (std::size_t c = 0; c < expected.size(); ++c) {
-    if (c >= found.size()) {
-      return Diagnostic{file, line.number, line.text.size() + 1,
-                        "header ends early: expected column " + std::to_string(c + 1) + " '" +
-                            std::string(expected[c].text) + "' (motion.csv has 39 columns)"};
-    }
-    if (found[c].text != expected[c].text) {
-      std::string message = "expected header column ";
-      message.append(std::to_string(c + 1)).append(" '").append(expected[c].text).append("', found '");
-      message.append(found[c].text.substr(0, 40)).append("'");
-      return Diagnostic{file, line.number, found[c].column, message};
-    }
-  }
-  if (found.size() > expected.size()) {
-    return Diagnostic{file, line.number, found[expected.size()].column,
-                      "expected the header to end after 'R_contact' (39 columns)"};
-  }
-  return std::nullopt;
-}
-
 }  // namespace
 
 std::string motion_csv_header() {
@@ -190,7 +164,8 @@ Result<Clip> parse_motion_csv(std::string_view text, const std::string& file_nam
   const auto lines = detail::split_lines(text);
   if (lines.empty())
     return Diagnostics{{file_name, 1, 1, "expected the motion.csv header, found an empty file"}};
-  if (auto problem = header_problem(lines.front(), file_name)) return Diagnostics{*problem};
+  if (auto problem = detail::header_problem(lines.front(), file_name, motion_csv_header(), "motion.csv"))
+    return Diagnostics{*problem};
   if (lines.size() > kMaxFrames + 1) {
     return Diagnostics{{file_name, 0, 0, "too many rows (at most 10000000 frames expected)"}};
   }

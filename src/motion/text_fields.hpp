@@ -1,11 +1,15 @@
 #pragma once
-// Line and field splitting shared by the CSV and BVH readers: views into the caller's text, with the
+// Line and field splitting shared by the CSV, BVH and OBJ readers: views into the caller's text, with the
 // 1-based line and column every diagnostic needs. Private to src/motion.
 #include <charconv>
 #include <cmath>
 #include <cstddef>
+#include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
+
+#include "fuzzygait/diagnostics.hpp"
 
 namespace fuzzygait::motion::detail {
 
@@ -19,19 +23,25 @@ struct TextField {
   std::string_view text;   // trimmed of spaces and tabs
 };
 
-// Every line of `text`, "\n" or "\r\n" terminated; a final line without a break counts too.
+// The line of `text` that starts at `start`, "\n" or "\r\n" terminated (a final line without a break counts
+// too); `start` moves past it and `line` takes the next number. False at the end of the text. For readers
+// that bound their work by a count as they go, rather than holding every line of a huge file at once.
+inline bool next_line(std::string_view text, std::size_t& start, TextLine& line) {
+  if (start >= text.size()) return false;
+  std::size_t end = text.find('\n', start);
+  if (end == std::string_view::npos) end = text.size();
+  std::string_view found = text.substr(start, end - start);
+  if (!found.empty() && found.back() == '\r') found.remove_suffix(1);
+  line = {line.number + 1, found};
+  start = end + 1;
+  return true;
+}
+
+// Every line of `text`, as next_line gives them.
 inline std::vector<TextLine> split_lines(std::string_view text) {
   std::vector<TextLine> lines;
   std::size_t start = 0;
-  std::size_t number = 1;
-  while (start < text.size()) {
-    std::size_t end = text.find('\n', start);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view line = text.substr(start, end - start);
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    lines.push_back({number++, line});
-    start = end + 1;
-  }
+  for (TextLine line; next_line(text, start, line);) lines.push_back(line);
   return lines;
 }
 
@@ -75,6 +85,35 @@ inline void split_words(std::string_view line, std::vector<TextField>& out) {
     while (i < line.size() && !is_blank(line[i]) && line[i] != '\r') ++i;
     out.push_back({start + 1, line.substr(start, i - start)});
   }
+}
+
+// The first field of a CSV header line that differs from `expected` (the header a writer writes), if any:
+// `file_kind` names the format in the message ("motion.csv").
+inline std::optional<Diagnostic> header_problem(const TextLine& line, const std::string& file,
+                                                std::string_view expected, std::string_view file_kind) {
+  const auto want = split_commas(expected);
+  const auto found = split_commas(line.text);
+  const std::string count = std::to_string(want.size());
+  for (std::size_t c = 0; c < want.size(); ++c) {
+    if (c >= found.size()) {
+      std::string message = "header ends early: expected column ";
+      message.append(std::to_string(c + 1)).append(" '").append(want[c].text).append("' (");
+      message.append(file_kind).append(" has ").append(count).append(" columns)");
+      return Diagnostic{file, line.number, line.text.size() + 1, message};
+    }
+    if (found[c].text != want[c].text) {
+      std::string message = "expected header column ";
+      message.append(std::to_string(c + 1)).append(" '").append(want[c].text).append("', found '");
+      message.append(found[c].text.substr(0, 40)).append("'");
+      return Diagnostic{file, line.number, found[c].column, message};
+    }
+  }
+  if (found.size() > want.size()) {
+    std::string message = "expected the header to end after '";
+    message.append(want.back().text).append("' (").append(count).append(" columns)");
+    return Diagnostic{file, line.number, found[want.size()].column, message};
+  }
+  return std::nullopt;
 }
 
 // A finite decimal number and nothing else; a leading '+' is accepted as writers of other tools emit it.

@@ -5,11 +5,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <string>
 
 #include "fuzzygait/render/canvas.hpp"
 #include "fuzzygait/render/filmstrip.hpp"
 #include "text.hpp"
+#include "video_encode.hpp"
 #include "walk_scene.hpp"
 
 namespace fuzzygait::render {
@@ -80,9 +82,9 @@ std::size_t clip_frame_at(const motion::Clip& clip, double time_s) {
   return std::min(clip.frames.size() - 1, static_cast<std::size_t>(index));
 }
 
-std::string render_video(const motion::Clip& clip, std::span<const Vec2> terrain, const VideoSettings& settings,
-                         const std::filesystem::path& path, const Progress& progress) {
-  if (clip.frames.empty()) return "the walk has no frames to draw";
+std::string encode_video(const VideoSettings& settings, const std::filesystem::path& path, std::size_t total,
+                         const std::function<void(Canvas&, std::size_t)>& draw, const Progress& progress) {
+  if (total == 0) return "the walk has no frames to draw";
   if (settings.width_px % 2 || settings.height_px % 2 || settings.width_px <= 0 || settings.height_px <= 0)
     return "the video size must be positive and even, got " + std::to_string(settings.width_px) + "x" +
            std::to_string(settings.height_px);
@@ -92,11 +94,9 @@ std::string render_video(const motion::Clip& clip, std::span<const Vec2> terrain
   FILE* pipe = ::popen(ffmpeg_command(settings, temporary).c_str(), "w");
   if (!pipe) return "cannot start " + settings.ffmpeg;
   Canvas canvas(settings.width_px, settings.height_px, ImageFormat::kPng);
-  const std::size_t total = video_frame_count(clip, settings.fps);
   bool written = true;
   for (std::size_t i = 0; i < total && written; ++i) {
-    const double t = clip.frames.front().time_s + static_cast<double>(i) / settings.fps;
-    draw_video_frame(canvas, clip, clip_frame_at(clip, t), terrain);
+    draw(canvas, i);
     const unsigned char* pixels = canvas.pixels();
     for (int row = 0; row < settings.height_px && written; ++row) {
       const std::size_t bytes = std::size_t(settings.width_px) * 4;
@@ -118,6 +118,16 @@ std::string render_video(const motion::Clip& clip, std::span<const Vec2> terrain
     return path.string() + ": cannot replace: " + ec.message();
   }
   return {};
+}
+
+std::string render_video(const motion::Clip& clip, std::span<const Vec2> terrain, const VideoSettings& settings,
+                         const std::filesystem::path& path, const Progress& progress) {
+  if (clip.frames.empty()) return "the walk has no frames to draw";
+  const auto draw = [&](Canvas& canvas, std::size_t i) {
+    const double t = clip.frames.front().time_s + static_cast<double>(i) / settings.fps;
+    draw_video_frame(canvas, clip, clip_frame_at(clip, t), terrain);
+  };
+  return encode_video(settings, path, video_frame_count(clip, settings.fps), draw, progress);
 }
 
 }  // namespace fuzzygait::render

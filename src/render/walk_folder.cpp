@@ -6,6 +6,7 @@
 #include "fuzzygait/motion/gait_events.hpp"
 #include "fuzzygait/motion/motion_csv.hpp"
 #include "fuzzygait/motion/terrain_csv.hpp"
+#include "fuzzygait/render/view3d.hpp"
 
 namespace fuzzygait::render {
 namespace fs = std::filesystem;
@@ -76,6 +77,34 @@ Result<WalkFolder> read_walk_folder(const fs::path& folder) {
   if (problems.empty() && walk.clip.frames.empty())
     problems.push_back({(folder / "motion.csv").string(), 0, 0, "no frames; expected at least one row after the header"});
   if (!problems.empty()) return problems;
+  return walk;
+}
+
+Result<WalkFolder3d> read_walk_folder_3d(const fs::path& folder) {
+  Diagnostics problems;
+  WalkFolder3d walk;
+  if (!fs::exists(folder / "motion3d.csv")) {
+    problems.push_back({(folder / "motion3d.csv").string(), 0, 0,
+                        "no such file; expected the 3D points `fuzzygait walk --out` writes beside motion.csv"});
+    return problems;
+  }
+  auto motion = motion::read_motion3d_csv(folder / "motion3d.csv");
+  if (motion.ok()) {
+    walk.motion = std::move(motion).value();
+  } else {
+    problems.insert(problems.end(), motion.errors().begin(), motion.errors().end());
+  }
+  if (fs::exists(folder / "ground.obj")) {
+    auto ground = motion::read_ground_obj(folder / "ground.obj");
+    if (ground.ok()) {
+      walk.ground = std::move(ground).value();
+      walk.ground_from_file = true;
+    } else {
+      problems.insert(problems.end(), ground.errors().begin(), ground.errors().end());
+    }
+  }
+  if (!problems.empty()) return problems;
+  if (!walk.ground_from_file) walk.ground = flat_ground_under(walk.motion);
   return walk;
 }
 

@@ -8,6 +8,8 @@
 #include "fuzzygait/motion/bvh_reader.hpp"
 #include "fuzzygait/motion/bvh_writer.hpp"
 #include "fuzzygait/motion/capture_extraction.hpp"
+#include "fuzzygait/motion/ground_obj.hpp"
+#include "fuzzygait/motion/motion3d_csv.hpp"
 #include "fuzzygait/motion/motion_csv.hpp"
 #include "fuzzygait/motion/terrain_csv.hpp"
 #include "motion/synthetic_walk.hpp"
@@ -52,6 +54,30 @@ TEST(Robustness, RandomBytesAndMutationsNeverCrashAnyReader) {
     EXPECT_FALSE(parse_motion_csv(noise, "n.csv").ok());
     EXPECT_FALSE(parse_terrain_csv(noise, "n.csv").ok());
     EXPECT_FALSE(parse_body_json(noise, "n.json").ok());
+    EXPECT_FALSE(parse_motion3d_csv(noise, "n.csv").ok());
+    EXPECT_FALSE(parse_ground_obj(noise, "n.obj").ok());
+  }
+}
+
+TEST(Robustness, MutatedMotion3dAndGroundFilesNeverCrashTheirReaders) {
+  std::mt19937 random(11);
+  const std::string csv = format_motion3d_csv(testing::make_synthetic_walk({.fps = 20.0, .strides = 1}));
+  const std::vector<Vec2> stairs = {{0.0, 0.0}, {1.0, 0.0}, {1.0, 0.17}, {1.3, 0.17}, {2.3, 0.27}};
+  const std::string obj = format_ground_obj(stairs, 1.0, 5.0);
+  for (int trial = 0; trial < 300; ++trial) {
+    std::string mutated_csv = csv;
+    std::string mutated_obj = obj;
+    for (int k = 0; k < 5; ++k) {
+      mutated_csv[random() % mutated_csv.size()] = static_cast<char>(random() % 256);
+      mutated_obj[random() % mutated_obj.size()] = static_cast<char>(random() % 256);
+    }
+    const auto motion = parse_motion3d_csv(mutated_csv, "m.csv");
+    for (const auto& d : motion.errors()) EXPECT_GT(d.column, 0u);
+    const auto mesh = parse_ground_obj(mutated_obj, "m.obj");
+    if (mesh.ok()) {
+      for (const auto& t : mesh->triangles)
+        for (const std::uint32_t v : t) EXPECT_LT(v, mesh->vertices.size());
+    }
   }
 }
 

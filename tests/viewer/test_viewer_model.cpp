@@ -9,6 +9,7 @@
 
 #include "fuzzygait/body/anthropometry.hpp"
 #include "fuzzygait/fuzzy/fll.hpp"
+#include "fuzzygait/gait/body3d.hpp"
 #include "fuzzygait/gait/walk.hpp"
 #include "fuzzygait/world/scene.hpp"
 #include "viewer_model.hpp"
@@ -88,6 +89,27 @@ TEST(ViewerModel, ShowsTheFramesTheCommandLineWrites) {
       ASSERT_EQ(p.ankle_deg, q.ankle_deg);
     }
   }
+  // The 3D view's body is the one motion3d.csv holds (gait::build_body3d is causal, so the longer clip's
+  // first frames are the shown clip's), and its ground the one ground.obj holds.
+  const auto body3d = gait::build_body3d(expected, set->frontal(), gait::body3d_settings_for(*gait));
+  const auto expected3d = motion::motion3d_of(expected, body3d);
+  const auto& shown3d = model.motion3d();
+  ASSERT_EQ(shown3d.points.size(), shown.frames.size());
+  for (std::size_t i = 0; i < shown3d.points.size(); ++i) {
+    SCOPED_TRACE("3D frame " + std::to_string(i));
+    ASSERT_EQ(shown3d.time_s[i], expected3d.time_s[i]);
+    ASSERT_EQ(shown3d.contacts[i], expected3d.contacts[i]);
+    for (std::size_t k = 0; k < motion::kBodyPoints3d; ++k) {
+      ASSERT_EQ(shown3d.points[i][k].x, expected3d.points[i][k].x);
+      ASSERT_EQ(shown3d.points[i][k].y, expected3d.points[i][k].y);
+      ASSERT_EQ(shown3d.points[i][k].z, expected3d.points[i][k].z);
+    }
+  }
+  const auto ground = motion::ground_mesh(model.terrain_vertices(), 1.0);
+  ASSERT_EQ(model.ground().vertices.size(), ground.vertices.size());
+  EXPECT_EQ(model.ground().triangles, ground.triangles);
+  EXPECT_LT(model.ground().vertices.front().x, shown3d.points.front()[0].x);
+  EXPECT_GT(model.ground().vertices.back().x, shown3d.points.back()[0].x);
 }
 
 TEST(ViewerModel, TuningAMembershipFunctionChangesTheWalk) {

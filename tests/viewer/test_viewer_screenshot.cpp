@@ -32,11 +32,15 @@ TEST(ViewerScreenshot, ShowsCharacterTerrainAndPanels) {
   ASSERT_TRUE(image.ok());
   ASSERT_EQ(image.width(), 1280);
   ASSERT_EQ(image.height(), 800);
-  // Layout (ui.hpp): scene 0..819 x 0..431, settings to its right, editor and plots below.
-  // The character: the middle of the scene, where the figure stands, has its colours.
-  EXPECT_GT(image.distinct_colours(300, 60, 560, 330), 30u);
-  // The terrain: the bottom band of the scene is not blank paper.
-  EXPECT_GT(image.distinct_colours(20, 340, 800, 425), 3u);
+  // Layout (ui.hpp): the side view 0..409 x 0..431 and the 3D view 409..819 beside it, settings to their
+  // right, editor and plots below.
+  // The character: the middle of the side view, where the figure stands, has its colours.
+  EXPECT_GT(image.distinct_colours(60, 80, 400, 330), 30u);
+  // The terrain: the bottom band of the side view is not blank paper.
+  EXPECT_GT(image.distinct_colours(20, 340, 400, 425), 3u);
+  // The 3D view: the figure in its middle, the shaded and gridded ground in its lower part.
+  EXPECT_GT(image.distinct_colours(520, 80, 720, 330), 30u);
+  EXPECT_GT(image.distinct_colours(420, 340, 810, 425), 10u);
   // The panels: settings (text and sliders), editor, plots.
   EXPECT_GT(image.distinct_colours(830, 30, 1270, 420), 8u);
   EXPECT_GT(image.distinct_colours(10, 460, 630, 790), 20u);

@@ -9,7 +9,10 @@
 #include <array>
 #include <filesystem>
 #include <string>
+#include <string_view>
+#include <vector>
 
+#include "fuzzygait/diagnostics.hpp"
 #include "fuzzygait/motion/clip.hpp"
 #include "fuzzygait/motion/skeleton3d.hpp"
 
@@ -35,5 +38,22 @@ std::string format_motion3d_csv(const Clip& clip, const AnimatedSkeleton& skelet
 // Empty on success, else a message naming the file and the reason.
 std::string write_motion3d_csv(const std::filesystem::path& path, const Clip& clip);
 std::string write_motion3d_csv(const std::filesystem::path& path, const Clip& clip, const AnimatedSkeleton& skeleton);
+
+// motion3d.csv as read back: the frames' times, points and contacts, nothing of the skeleton that made them.
+struct Motion3d {
+  std::vector<double> time_s;                           // per frame
+  std::vector<std::array<Vec3, kBodyPoints3d>> points;  // per frame, body_point_names_3d() order
+  std::vector<std::array<bool, 2>> contacts;            // per frame, [kLeft], [kRight] (L_contact, R_contact)
+};
+
+// The points motion3d.csv holds, as numbers (not rounded to the file's decimals): the skeleton frame for
+// frame with the clip (gait::build_body3d's), the clip's times and contacts.
+Motion3d motion3d_of(const Clip& clip, const AnimatedSkeleton& skeleton);
+
+// Every malformed row is reported (file:line:column and what was expected): the header must be
+// motion3d_csv_header() exactly, then at least one row of its 70 columns: frame numbers 0, 1, 2, ..., time
+// increasing, finite coordinates within 1e6 m, contact flags 0 or 1.
+Result<Motion3d> parse_motion3d_csv(std::string_view text, std::string_view file_name);
+Result<Motion3d> read_motion3d_csv(const std::filesystem::path& path);
 
 }  // namespace fuzzygait::motion

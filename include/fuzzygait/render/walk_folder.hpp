@@ -8,6 +8,8 @@
 #include "fuzzygait/diagnostics.hpp"
 #include "fuzzygait/motion/clip.hpp"
 #include "fuzzygait/motion/cycle.hpp"
+#include "fuzzygait/motion/ground_obj.hpp"
+#include "fuzzygait/motion/motion3d_csv.hpp"
 
 namespace fuzzygait::render {
 
@@ -18,6 +20,16 @@ struct WalkFolder {
 
 // Every problem of every file, each naming file:line:column. The folder must hold motion.csv.
 Result<WalkFolder> read_walk_folder(const std::filesystem::path& folder);
+
+struct WalkFolder3d {
+  motion::Motion3d motion;    // motion3d.csv
+  motion::GroundMesh ground;  // ground.obj, else level ground under the lowest point (flat_ground_under)
+  bool ground_from_file = false;
+};
+
+// The 3D files `fuzzygait walk --out` writes: motion3d.csv (required) and ground.obj where present. Every
+// problem of both files, each naming file:line:column.
+Result<WalkFolder3d> read_walk_folder_3d(const std::filesystem::path& folder);
 
 // Segment lengths measured from a frame's points (for a folder without body.json).
 body::SegmentLengths measured_body(const motion::Frame& frame);
