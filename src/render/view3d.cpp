@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <map>
 
 #include "fuzzygait/render/plot.hpp"
 
@@ -140,6 +141,37 @@ void add_piece(std::vector<Layered>& out, const std::array<Vec3, 3>& world, Vec3
   }
 }
 
+// The mesh's creases (an edge between faces more than 20 deg apart: a stair's nosing, the foot of a riser)
+// and its outline (an edge of one face), in pieces, drawn dark so that steps read from any side.
+void add_creases(std::vector<Layered>& out, const motion::GroundMesh& ground, const Camera3d& camera, double piece_m) {
+  // Beyond this many faces the edges cost more than they show (the pieces are large then anyway).
+  if (ground.triangles.size() > 100000) return;
+  constexpr Rgb kCrease{0.35, 0.28, 0.18};
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<Vec3>> faces_of_edge;
+  for (const auto& t : ground.triangles) {
+    const Vec3 normal = normalized(
+        cross(ground.vertices[t[1]] - ground.vertices[t[0]], ground.vertices[t[2]] - ground.vertices[t[0]]));
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = t[static_cast<std::size_t>(k)], b = t[static_cast<std::size_t>((k + 1) % 3)];
+      faces_of_edge[{std::min(a, b), std::max(a, b)}].push_back(normal);
+    }
+  }
+  const double cos_crease = std::cos(degrees_to_radians(20.0));
+  for (const auto& [edge, normals] : faces_of_edge) {
+    if (normals.size() == 2 && std::abs(dot(normals[0], normals[1])) > cos_crease) continue;
+    const Vec3 from = ground.vertices[edge.first], to = ground.vertices[edge.second];
+    const int pieces = static_cast<int>(std::clamp(std::ceil((to - from).length() / piece_m), 1.0, 256.0));
+    for (int i = 0; i < pieces; ++i) {
+      const Vec3 a = camera.to_camera(from + (to - from) * (static_cast<double>(i) / pieces));
+      const Vec3 b = camera.to_camera(from + (to - from) * (static_cast<double>(i + 1) / pieces));
+      Shape line;
+      // Sorted as if most of a piece nearer, so that it is drawn over the pieces it borders (whose middles
+      // lie up to that much nearer) and under what stands in front of it.
+      if (line_shape(camera, a, b, 0.01, kCrease, line)) out.push_back({0.5 * (a.z + b.z) - 0.75 * piece_m, line});
+    }
+  }
+}
+
 void add_ground(std::vector<Layered>& out, const motion::GroundMesh& ground, const Camera3d& camera,
                 const View3dSettings& settings) {
   const auto corners = [&ground](std::size_t i) {
@@ -170,6 +202,7 @@ void add_ground(std::vector<Layered>& out, const motion::GroundMesh& ground, con
       }
     }
   }
+  add_creases(out, ground, camera, piece_m);
   // Far to near, so that nearer pieces (a tread's edge, the riser before it) cover the ones behind.
   std::stable_sort(out.begin(), out.end(), [](const Layered& a, const Layered& b) { return a.depth > b.depth; });
 }

@@ -133,19 +133,22 @@ TEST(View3d, GroundFirstThenTheFigureFarToNear) {
   EXPECT_GT(spec.distance_m, 3.0);
   const Camera3d cam(spec, render::follow_target(motion, 0), 0, 0, 320, 400);
   const auto shapes = render::view3d_shapes(motion, 0, ground, cam);
-  std::size_t polygons = 0, discs = 0, figure_lines = 0;
-  bool figure_started = false;
-  for (const Shape& s : shapes) {
-    if (s.kind == Shape::Kind::kPolygon) {
-      EXPECT_FALSE(figure_started) << "a ground face drawn over the figure";
-      ++polygons;
+  // The figure last: every bone, the left sole in contact, the head.
+  constexpr std::size_t kFigure = 23 + 1 + 1;
+  ASSERT_GT(shapes.size(), kFigure);
+  const std::size_t first_of_figure = shapes.size() - kFigure;
+  std::size_t polygons = 0, discs = 0, ground_lines = 0;
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    const Shape& s = shapes[i];
+    for (std::size_t k = 0; k < s.count; ++k) EXPECT_TRUE(std::isfinite(s.points[k].x) && std::isfinite(s.points[k].y));
+    if (i >= first_of_figure) {
+      EXPECT_NE(s.kind, Shape::Kind::kPolygon) << "a ground face drawn over the figure";
+      discs += s.kind == Shape::Kind::kDisc;
+      continue;
     }
-    if (s.kind == Shape::Kind::kDisc) ++discs;
-    if (s.kind == Shape::Kind::kLine && s.size_px > 2.0) figure_started = true;
-    if (figure_started && s.kind == Shape::Kind::kLine) ++figure_lines;
-    for (std::size_t k = 0; k < s.count; ++k) {
-      EXPECT_TRUE(std::isfinite(s.points[k].x) && std::isfinite(s.points[k].y));
-    }
+    EXPECT_NE(s.kind, Shape::Kind::kDisc);
+    polygons += s.kind == Shape::Kind::kPolygon;
+    ground_lines += s.kind == Shape::Kind::kLine;
   }
   // Two triangles (the walk's 0.26 m and a metre beyond each end, by 2 m), each cut into n x n pieces,
   // n = ceil(longest edge / 0.2 m).
@@ -153,10 +156,12 @@ TEST(View3d, GroundFirstThenTheFigureFarToNear) {
   const std::size_t n = static_cast<std::size_t>(std::ceil(std::hypot(2.0, 2.26) / 0.2));
   EXPECT_EQ(polygons, 2 * n * n);
   EXPECT_EQ(discs, 1u);  // the head
-  EXPECT_EQ(figure_lines, 23u + 1u);  // every bone, and the left sole in contact
-  // Two feet down at frame 1: one more sole.
+  // The grid's lines every 0.5 m, cut by the pieces, and the outline of the quad (its diagonal is no crease).
+  EXPECT_GT(ground_lines, 4u * 12u);
+  // Two feet down at frame 1: one more sole; without the grid only the outline's pieces are lines: four
+  // edges of 2.26 and 2 m in pieces of at most 0.2 m.
   const auto both = render::view3d_shapes(motion, 1, ground, cam, {.grid_spacing_m = 0});
-  EXPECT_EQ(both.size(), 2 * n * n + 1u + 23u + 2u);
+  EXPECT_EQ(both.size(), 2 * n * n + 2u * (12u + 10u) + 1u + 23u + 2u);
 }
 
 TEST(View3d, GroundBehindTheEyeIsCutAtTheNearPlane) {
