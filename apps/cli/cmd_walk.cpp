@@ -122,7 +122,32 @@ void write_or_fail(const std::string& problem) {
   if (!problem.empty()) throw UsageError(problem);
 }
 
-void run_walk(const WalkOptions& o, bool terrain_given) {
+// A path's walk ends as the pelvis reaches the last waypoint: the frames after it are left out.
+void end_at_path_end(const world::Path& path, motion::Clip& clip) {
+  const auto past = std::find_if(clip.frames.begin(), clip.frames.end(),
+                                 [&path](const motion::Frame& f) { return f.root.x >= path.length_m(); });
+  if (past != clip.frames.end()) clip.frames.erase(past + 1, clip.frames.end());
+}
+
+// Level ground under a path's walk: everything the body reached, and a metre around it.
+motion::GroundMesh ground_under_path(const motion::Clip& clip, const motion::AnimatedSkeleton& body3d,
+                                     double height_m) {
+  const auto points = motion::motion3d_of(clip, body3d);
+  double x0 = 0, x1 = 0, z0 = 0, z1 = 0;
+  bool any = false;
+  for (const auto& frame : points.points) {
+    for (const auto& p : frame) {
+      x0 = any ? std::min(x0, p.x) : p.x;
+      x1 = any ? std::max(x1, p.x) : p.x;
+      z0 = any ? std::min(z0, p.z) : p.z;
+      z1 = any ? std::max(z1, p.z) : p.z;
+      any = true;
+    }
+  }
+  return motion::level_ground_mesh(x0 - 1.0, x1 + 1.0, z0 - 1.0, z1 + 1.0, height_m);
+}
+
+void run_walk(const WalkOptions& o, bool terrain_given, bool steps_given) {
   require_positive(o.height, "--height");
   require_positive(o.thigh, "--thigh");
   require_positive(o.shank, "--shank");
@@ -179,20 +204,31 @@ void run_walk(const WalkOptions& o, bool terrain_given) {
                        " steps/min for this body: beyond 1.5 leg lengths or 20-250 steps/min");
   }
 
+  // Along a path the walk goes to its end, unless --steps says how far.
+  const world::Path* path = terrain->path();
+  int steps = o.steps;
+  if (path && !steps_given)
+    steps = static_cast<int>(std::clamp(
+        std::ceil((path->length_m() - o.start_x.value_or(0.0)) / gait->step_length_m()) + 2.0, 1.0, 1e7));
   // A walk is kept in memory and written out whole: refuse one that would not fit.
-  const double frames = static_cast<double>(o.steps) * gait->step_period_s() * o.fps * 1.1 + 10.0;
+  const double frames = std::max(1.0, static_cast<double>(steps)) * gait->step_period_s() * o.fps * 1.1 + 10.0;
   if (frames > kMaxWalkFrames) {
+    if (path && !steps_given)
+      throw UsageError("the scene's path of " + std::to_string(path->length_m()) + " m at --fps " + std::to_string(o.fps) +
+                       " would make more than " + std::to_string(static_cast<long long>(kMaxWalkFrames)) +
+                       " frames: shorten the path, or lower --fps or --steps");
     throw UsageError("--steps " + std::to_string(o.steps) + " at --fps " + std::to_string(o.fps) + " would make about " +
                      std::to_string(static_cast<long long>(frames)) + " frames (at most " +
                      std::to_string(static_cast<long long>(kMaxWalkFrames)) + "): lower --steps or --fps");
   }
   const bool show_progress = ::isatty(STDERR_FILENO) != 0;
-  gait::WalkRun run{o.steps, o.fps, start};
+  gait::WalkRun run{steps, o.fps, start};
   auto walk = gait::simulate_walk(gait.value(), run, [&](int done, int total) {
     if (show_progress) std::fprintf(stderr, "\rwalking: step %d of %d", done, total);
   });
   if (show_progress) std::fprintf(stderr, "\n");
 
+  if (path) end_at_path_end(*path, walk.clip);
   const std::filesystem::path out = o.out;
   const auto vertices = terrain->vertices_between(walk.min_x - 0.5, walk.max_x + 0.5);
   write_or_fail(motion::write_motion_csv(out / "motion.csv", walk.clip));
@@ -203,9 +239,14 @@ void run_walk(const WalkOptions& o, bool terrain_given) {
   write_or_fail(motion::write_bvh(out / "motion.bvh", body3d));
   write_or_fail(motion::write_gltf(out / "motion.glb", walk.clip, {.skeleton = &body3d}));
   write_or_fail(motion::write_motion3d_csv(out / "motion3d.csv", walk.clip, body3d));
-  // Wide enough for the widest stance of any body, and a metre each side for a small one.
-  write_or_fail(motion::write_ground_obj(out / "ground.obj", vertices, std::max(1.0, walk.clip.body.leg_length_m()),
-                                         terrain->cross_slope_deg()));
+  if (path) {
+    write_or_fail(motion::write_ground_obj(out / "ground.obj", ground_under_path(walk.clip, body3d, vertices.front().y),
+                                           "level ground under the path"));
+  } else {
+    // Wide enough for the widest stance of any body, and a metre each side for a small one.
+    write_or_fail(motion::write_ground_obj(out / "ground.obj", vertices, std::max(1.0, walk.clip.body.leg_length_m()),
+                                           terrain->cross_slope_deg()));
+  }
   const motion::TerrainPolyline polyline(vertices);
   write_or_fail(motion::write_metrics_json(out / "metrics.json", motion::make_walk_report(walk.clip, &polyline)));
   if (o.speed)
@@ -216,9 +257,9 @@ void run_walk(const WalkOptions& o, bool terrain_given) {
             << out.string()
             << "/{motion.csv,terrain.csv,body.json,motion.bvh,motion.glb,motion3d.csv,ground.obj,metrics.json}\n";
   if (walk.stalled) std::cerr << "fuzzygait: warning: a swing foot never found the ground and was put down\n";
-  if (walk.steps_taken < o.steps) {
+  if (walk.steps_taken < steps) {
     throw InputError(Diagnostics{{"", 0, 0, "the walk stopped after " + std::to_string(walk.steps_taken) + " of " +
-                                               std::to_string(o.steps) + " steps"}});
+                                               std::to_string(steps) + " steps"}});
   }
 }
 
@@ -246,14 +287,14 @@ void add_walk_commands(CLI::App& app) {
   walk->add_option("--tempo", options->tempo, "cadence, steps per minute (default: the style's, 110)");
   walk->add_option("--knee-lift", options->knee_lift, "scales the swing knee's peak flexion (default 1)");
   walk->add_option("--toe-clearance", options->toe_clearance, "lowest foot point in mid swing, metres");
-  walk->add_option("--steps", options->steps, "steps to walk (default 12)");
+  auto* steps = walk->add_option("--steps", options->steps, "steps to walk (default 12; along a scene's path, to its end)");
   walk->add_option("--fps", options->fps, "output frames per second (default 60)");
   walk->add_option("--controllers", options->controllers, "controller set: a folder, or default | light | heavy");
   walk->add_option("--start-pose", options->start_pose, "standing | random:SEED");
   walk->add_option("--start-x", options->start_x, "where along the terrain the feet start, metres (default 0)");
   walk->add_option("--time-step", options->time_step, "internal fixed step, seconds (default 1/480; 1/10000 to 1/30)");
   walk->add_option("--out", options->out, "output folder (default out/walk)");
-  walk->callback([options, terrain] { run_walk(*options, terrain->count() > 0); });
+  walk->callback([options, terrain, steps] { run_walk(*options, terrain->count() > 0, steps->count() > 0); });
 }
 
 }  // namespace fuzzygait::cli

@@ -80,7 +80,8 @@ void draw_view3d_window(const ViewerModel& model, UiState& ui, const Rect& rect)
   if (!motion.points.empty()) {
     render::CameraSpec spec = ui.camera3d;
     spec.distance_m = render::framing_distance(spec, motion);
-    const render::Camera3d camera(spec, render::follow_target(motion, frame), origin.x, origin.y, size.x, size.y);
+    const render::Follow followed = render::follow(motion, frame);
+    const render::Camera3d camera(spec, followed.target, origin.x, origin.y, size.x, size.y, followed.heading_rad);
     draw_shapes(draw, render::view3d_shapes(motion, frame, model.ground(), camera));
   }
   draw->PopClipRect();

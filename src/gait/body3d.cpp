@@ -8,6 +8,7 @@
 
 #include "fuzzygait/math/sincos_pair.hpp"
 #include "fuzzygait/math/vec2.hpp"
+#include "fuzzygait/world/path.hpp"
 
 namespace fuzzygait::gait {
 namespace {
@@ -79,6 +80,25 @@ LegFrames solve_leg(Vec3 hip, Vec3 ankle, const Mat3& foot, double thigh_m, doub
           Quat{std::sqrt(0.5 * (1.0 + c)), std::sqrt(0.5 * (1.0 - c)), 0.0, 0.0}};
 }
 
+// The path's turn at arc length x: the straight walk's frame turned about the vertical through (x, 0, 0)
+// and carried to the path's point there. Rigid, so whatever it carries keeps its shape.
+struct Bend {
+  Mat3 turn;
+  Vec3 shift;  // world = turn * v + shift
+  Vec3 operator()(Vec3 v) const { return turn * v + shift; }
+};
+
+Bend bend_at(const world::Path& path, double x) {
+  const world::PathPoint p = path.at(x);
+  // +x to the heading (cos, 0, sin), +z to its right (-sin, 0, cos).
+  const Mat3 turn{{p.cos_heading, 0.0, -p.sin_heading, 0.0, 1.0, 0.0, p.sin_heading, 0.0, p.cos_heading}};
+  return {turn, Vec3{p.x_m, 0.0, p.z_m} - turn * Vec3{x, 0.0, 0.0}};
+}
+
+// How far ahead along the path the trunk faces, in leg lengths: people turn the head and trunk into a turn
+// before the pelvis (about a step ahead).
+constexpr double kTrunkLeadLegLengths = 0.6;
+
 // The stride phase of `side`: from its last heel strike at its last stride's pace (before it is measured,
 // two steps), or half a stride from the other side's before its own first strike; 0 before any.
 double phase_of(const Body3dState& s, int side, double t, double step) {
@@ -99,12 +119,13 @@ Body3dSettings body3d_settings_for(const Gait& gait) {
   settings.speed = gait.dimensionless_speed();
   settings.cross_slope_deg = gait.terrain().cross_slope_deg();
   settings.step_period_s = gait.step_period_s();
+  settings.path = gait.terrain().path();
   return settings;
 }
 
 Body3d::Body3d(const body::SegmentLengths& body, const FrontalController* frontal, const Body3dSettings& settings)
     : skeleton_(motion::skeleton_layout(body)), body_(body), frontal_(frontal), settings_(settings) {
-  three_d_ = frontal != nullptr || settings.cross_slope_deg != 0.0;
+  three_d_ = frontal != nullptr || settings.cross_slope_deg != 0.0 || settings.path != nullptr;
   // Without a frontal controller (but on a cross slope): the legs at hip width, the pelvis still.
   half_hip_ = skeleton_.joints[static_cast<std::size_t>(skeleton_.ids.up_leg[motion::kLeft])].offset_m.x;
   style_ = frontal ? frontal->style_at(settings.speed)
@@ -187,6 +208,12 @@ void Body3d::place_feet(Body3dState& s, const motion::Frame& frame, Legs& legs) 
     const Mat3 foot = turn * facing_x_pitched(pitch.cos, pitch.sin);
     legs.foot[side] = settings_.cross_slope_deg != 0.0 ? roll_ * foot : foot;
     legs.reach[side] = distance(l.hip, l.ankle);
+    if (settings_.path) {
+      // The foot turns with the path at its pivot: fixed while it stands, as the pivot is.
+      const Bend bend = bend_at(*settings_.path, now.pivot.x);
+      legs.ankle[side] = bend(legs.ankle[side]);
+      legs.foot[side] = bend.turn * legs.foot[side];
+    }
   }
 }
 
@@ -231,10 +258,18 @@ void Body3d::pose(Body3dState& s, const motion::Frame& frame, motion::SkeletonPo
   // The thorax's turn (against the pelvis's) and the trunk's pitch.
   const auto upper = sincos_pair(settings_.trunk_counter_rotation * rotation, degrees_to_radians(frame.trunk_pitch_deg));
   const Mat3 sagittal_hips = facing_x_pitched(upper[1].cos, upper[1].sin);
-  const Mat3 pelvis = pelvis_turn * sagittal_hips;
+  Mat3 pelvis = pelvis_turn * sagittal_hips;
+  Vec3 centre{frame.root.x, frame.root.y, -shift_left};
+  // The trunk's frame in the world before its turn against the pelvis: the walk's, or the path's ahead.
+  Mat3 trunk_heading;
+  if (settings_.path) {
+    const Bend bend = bend_at(*settings_.path, frame.root.x);
+    centre = bend(centre);
+    pelvis = bend.turn * pelvis;
+    trunk_heading = bend_at(*settings_.path, frame.root.x + kTrunkLeadLegLengths * leg).turn;
+  }
 
   // Lower (or raise) the pelvis so that neither leg reaches farther than in the sagittal walk.
-  const Vec3 centre{frame.root.x, frame.root.y, -shift_left};
   double drop = -1e9;
   for (int side = 0; side < 2; ++side) {
     const double lateral = side == motion::kLeft ? half_hip_ : -half_hip_;
@@ -269,7 +304,7 @@ void Body3d::pose(Body3dState& s, const motion::Frame& frame, motion::SkeletonPo
     set(j.foot[side], transpose(solved.shank) * legs.foot[side]);
   }
   // The trunk turns against the pelvis and stays level.
-  const Mat3 thorax = yaw(upper[0]) * sagittal_hips;
+  const Mat3 thorax = settings_.path ? trunk_heading * yaw(upper[0]) * sagittal_hips : yaw(upper[0]) * sagittal_hips;
   set(j.spine, transpose(pelvis) * thorax);
 }
 

@@ -44,14 +44,30 @@ GroundMesh ground_mesh(std::span<const Vec2> profile, double half_width_m, doubl
 }
 
 std::string format_ground_obj(std::span<const Vec2> profile, double half_width_m, double cross_slope_deg) {
-  const GroundMesh mesh = ground_mesh(profile, half_width_m, cross_slope_deg);
-  std::string out = "# fuzzygait ground: the terrain profile extruded across the walk; metres, x forward, y up, "
-                    "z to the right\no ground\n";
+  return format_ground_obj(ground_mesh(profile, half_width_m, cross_slope_deg),
+                           "the terrain profile extruded across the walk");
+}
+
+GroundMesh level_ground_mesh(double x0, double x1, double z0, double z1, double height_m) {
+  GroundMesh mesh;
+  mesh.vertices = {{x0, height_m, z0}, {x0, height_m, z1}, {x1, height_m, z1}, {x1, height_m, z0}};
+  // Counter-clockwise seen from above (+y): the normal points up.
+  mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
+  return mesh;
+}
+
+std::string format_ground_obj(const GroundMesh& mesh, std::string_view what) {
+  std::string out = "# fuzzygait ground: ";
+  out.append(what).append("; metres, x forward, y up, z to the right\no ground\n");
   for (const Vec3& v : mesh.vertices) append_vertex(out, v.x, v.y, v.z);
   // OBJ counts vertices from 1.
   for (const auto& t : mesh.triangles)
     out += "f " + std::to_string(t[0] + 1) + " " + std::to_string(t[1] + 1) + " " + std::to_string(t[2] + 1) + "\n";
   return out;
+}
+
+std::string write_ground_obj(const std::filesystem::path& path, const GroundMesh& mesh, std::string_view what) {
+  return io::write_file_atomically(path, format_ground_obj(mesh, what));
 }
 
 std::string write_ground_obj(const std::filesystem::path& path, std::span<const Vec2> profile, double half_width_m,

@@ -32,7 +32,8 @@ void draw_view3d(cairo_t* cr, const motion::Motion3d& motion, std::size_t frame,
   cairo_paint(cr);
   CameraSpec framed = spec;
   framed.distance_m = framing_distance(spec, motion);
-  const Camera3d camera(framed, follow_target(motion, frame), left_px, top_px, width_px, height_px);
+  const Follow followed = follow(motion, frame);
+  const Camera3d camera(framed, followed.target, left_px, top_px, width_px, height_px, followed.heading_rad);
   const auto shapes = view3d_shapes(motion, frame, ground, camera);
   draw_shapes(cr, shapes);
   cairo_restore(cr);

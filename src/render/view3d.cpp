@@ -296,8 +296,8 @@ std::optional<CameraSpec> parse_camera_spec(std::string_view text, std::string& 
 }
 
 Camera3d::Camera3d(const CameraSpec& spec, Vec3 target, double left_px, double top_px, double width_px,
-                   double height_px) {
-  const double azimuth = degrees_to_radians(spec.azimuth_deg);
+                   double height_px, double heading_rad) {
+  const double azimuth = degrees_to_radians(spec.azimuth_deg) + heading_rad;
   const double elevation = degrees_to_radians(std::clamp(spec.elevation_deg, kMinElevationDeg, kMaxElevationDeg));
   // Azimuth 0 puts the eye ahead of the character (+x), 90 on its right (+z).
   const Vec3 toward_eye{std::cos(elevation) * std::cos(azimuth), std::sin(elevation),
@@ -330,9 +330,27 @@ double measured_leg_m(const motion::Motion3d& motion) {
   return measured > 1e-3 ? measured : 0.9;
 }
 
-Vec3 follow_target(const motion::Motion3d& motion, std::size_t frame) {
-  const Vec3 pelvis = motion.points[frame][0];
-  return {pelvis.x, pelvis.y - 0.05 * measured_leg_m(motion), 0.0};
+Follow follow(const motion::Motion3d& motion, std::size_t frame) {
+  constexpr double kWindowS = 0.6;
+  const auto& times = motion.time_s;
+  const double t = times[frame];
+  // Symmetric about the frame, so that the average lies on the path rather than ahead of or behind it.
+  const double half = std::min({kWindowS, t - times.front(), times.back() - t});
+  Vec3 pelvis, right;
+  double count = 0;
+  for (std::size_t i = frame; i < times.size() && times[i] - t <= half + 1e-9; ++i) {
+    pelvis = pelvis + motion.points[i][0];
+    right = right + (motion.points[i][7] - motion.points[i][1]);
+    ++count;
+  }
+  for (std::size_t i = frame; i-- > 0 && t - times[i] <= half + 1e-9;) {
+    pelvis = pelvis + motion.points[i][0];
+    right = right + (motion.points[i][7] - motion.points[i][1]);
+    ++count;
+  }
+  pelvis = pelvis * (1.0 / count);
+  // The right hip lies to the right of the left: the front is the right turned a quarter to the left.
+  return {{pelvis.x, pelvis.y - 0.05 * measured_leg_m(motion), pelvis.z}, std::atan2(-right.x, right.z)};
 }
 
 double framing_distance(const CameraSpec& spec, const motion::Motion3d& motion) {

@@ -99,3 +99,25 @@ std::string check_cross_slope(double degrees) {
 }
 
 }  // namespace fuzzygait::world
+
+namespace fuzzygait::world {
+
+std::vector<std::string> check_level_for_path(const SceneDescription& scene) {
+  std::vector<std::string> problems;
+  if (scene.path.empty()) return problems;
+  for (std::size_t i = 0; i < scene.segments.size(); ++i) {
+    if (scene.segments[i].type == SegmentType::kFlat) continue;
+    problems.push_back("segments[" + std::to_string(i) + "]: a scene with a path needs level ground, got " +
+                       to_string(scene.segments[i].type) +
+                       "; expected flat segments (slopes and stairs are walked without a path, straight ahead)");
+  }
+  if (scene.cross_slope_deg != 0.0) {
+    std::ostringstream text;
+    text << "cross_slope_deg: a scene with a path needs level ground, got a cross slope of " << scene.cross_slope_deg
+         << " deg; expected 0 or none";
+    problems.push_back(text.str());
+  }
+  return problems;
+}
+
+}  // namespace fuzzygait::world

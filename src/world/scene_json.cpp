@@ -120,8 +120,9 @@ class SceneReader {
       return;
     }
     for (const auto& [key, value] : root.items()) {
-      if (key != "segments" && key != "cross_slope_deg")
-        add(key, true, "unknown key " + in_quotes(key) + "; a scene has \"segments\" and \"cross_slope_deg\"");
+      if (key != "segments" && key != "cross_slope_deg" && key != "path")
+        add(key, true,
+            "unknown key " + in_quotes(key) + "; a scene has \"segments\", \"cross_slope_deg\" and \"path\"");
     }
     if (const auto cross = root.find("cross_slope_deg"); cross != root.end()) {
       if (!cross->is_number()) {
@@ -148,6 +149,87 @@ class SceneReader {
     for (std::size_t i = 0; i < segments->size(); ++i) all_valid &= read_segment((*segments)[i], i);
     if (const std::string size = check_scene_size(scene_); all_valid && !size.empty())
       add("segments", false, size);
+    if (const auto path = root.find("path"); path != root.end()) read_path(*path, all_valid);
+  }
+
+  // The waypoints, each {"x": M, "z": M} with an optional "radius"; then the path as a whole (check_path)
+  // and the level ground it needs, each problem at the waypoint or key it concerns.
+  void read_path(const json& path, bool segments_valid) {
+    if (!path.is_array()) {
+      add("path", false, std::string("expected an array of waypoints such as [{\"x\": 0, \"z\": 0}, {\"x\": 5, "
+                                     "\"z\": 2}], got ") + path.type_name());
+      return;
+    }
+    if (path.size() > kMaxPathWaypoints) {
+      add("path", false, "expected at most " + std::to_string(kMaxPathWaypoints) + " waypoints, got " +
+                             std::to_string(path.size()));
+      return;
+    }
+    bool all_valid = true;
+    std::vector<PathWaypoint> waypoints;
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      PathWaypoint waypoint;
+      if (read_waypoint(path[i], detail::element_path("path", i), waypoint)) {
+        waypoints.push_back(waypoint);
+      } else {
+        all_valid = false;
+      }
+    }
+    if (!all_valid) return;
+    for (const PathProblem& problem : check_path(waypoints)) {
+      if (problem.waypoint == kWholePath) {
+        add("path", false, problem.message);
+        continue;
+      }
+      const std::string at = detail::element_path("path", problem.waypoint);
+      const bool given = problem.field.empty() || path[problem.waypoint].contains(problem.field);
+      add(given && !problem.field.empty() ? at + "." + problem.field : at, false,
+          problem.field.empty() || given ? problem.message : problem.field + ": " + problem.message);
+    }
+    scene_.path = std::move(waypoints);
+    if (!segments_valid) return;
+    for (const std::string& wrong : check_level_for_path(scene_)) {
+      const std::size_t colon = wrong.find(": ");
+      add(wrong.substr(0, colon), false, wrong.substr(colon + 2));
+    }
+  }
+
+  bool read_waypoint(const json& j, const std::string& path, PathWaypoint& waypoint) {
+    if (!j.is_object()) {
+      add(path, false, std::string("expected a waypoint object such as {\"x\": 5, \"z\": 2, \"radius\": 1}, got ") +
+                           j.type_name());
+      return false;
+    }
+    bool ok = true;
+    for (const auto& item : j.items()) {
+      const std::string& key = item.key();
+      if (key == "x" || key == "z" || key == "radius") continue;
+      add(detail::child_path(path, key), true,
+          "unknown key " + in_quotes(key) + " for a waypoint; expected x, z and radius");
+      ok = false;
+    }
+    const std::pair<const char*, double*> fields[] = {
+        {"x", &waypoint.x_m}, {"z", &waypoint.z_m}, {"radius", &waypoint.radius_m}};
+    for (const auto& [key, value] : fields) {
+      const auto it = j.find(key);
+      const std::string_view name = key;
+      if (it == j.end()) {
+        if (name != "radius") {
+          add(path, false, std::string("missing key \"") + key + "\" (metres, world " + key + ")");
+          ok = false;
+        }
+        continue;
+      }
+      if (!it->is_number()) {
+        add(path + "." + key, false,
+            std::string("expected a number (") + (name == "radius" ? "the corner's radius" : "metres") + "), got " +
+                it->type_name());
+        ok = false;
+        continue;
+      }
+      *value = it->get<double>();
+    }
+    return ok;
   }
 
   // Adds the segment to scene_ and returns true when it is valid; else reports every problem.

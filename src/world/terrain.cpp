@@ -78,6 +78,16 @@ Result<Terrain> Terrain::build(const SceneDescription& scene) {
   }
   if (const std::string wrong = check_cross_slope(scene.cross_slope_deg); !wrong.empty())
     problems.push_back({"", 0, 0, "cross_slope_deg: " + wrong});
+  std::optional<Path> path;
+  if (!scene.path.empty()) {
+    auto built = Path::build(scene.path);
+    if (built) {
+      path.emplace(std::move(built).value());
+    } else {
+      problems.insert(problems.end(), built.errors().begin(), built.errors().end());
+    }
+    for (const std::string& wrong : check_level_for_path(scene)) problems.push_back({"", 0, 0, wrong});
+  }
   if (!problems.empty()) return problems;
   std::vector<Feature> features;
   features.reserve(static_cast<std::size_t>(terrain_feature_count(scene)));
@@ -89,6 +99,7 @@ Result<Terrain> Terrain::build(const SceneDescription& scene) {
   features.push_back(level(features.back().x_end, kInfinity, features.back().y_end));
   Terrain terrain(std::move(features));
   terrain.cross_slope_deg_ = scene.cross_slope_deg;
+  terrain.path_ = std::move(path);
   return terrain;
 }
 

@@ -50,7 +50,9 @@ Result<SceneDescription> scene_with(std::string_view spec, const SceneSegment& s
   for (const auto& p : check_segment(segment))
     message += (message.empty() ? "" : "; ") + p.field + ": " + p.message;
   if (!message.empty()) return failure(spec, message);
-  return SceneDescription{{flat_segment(kSpecApproachM), segment}};
+  SceneDescription scene;
+  scene.segments = {flat_segment(kSpecApproachM), segment};
+  return scene;
 }
 
 Result<SceneDescription> parse_slope(std::string_view spec, const std::vector<std::string_view>& parts) {

@@ -12,3 +12,6 @@ add_executable(walk_probe walk_probe.cpp)
 target_link_libraries(walk_probe PRIVATE fuzzygait_gait fuzzygait_motion)
 fuzzygait_target_defaults(walk_probe)
 set_target_properties(walk_probe PROPERTIES INTERPROCEDURAL_OPTIMIZATION OFF)
+# Walks along scene paths through the command line, judged from their files.
+fuzzygait_add_test(test_gait_paths SOURCES path_walk_test.cpp LIBS fuzzygait_world)
+add_dependencies(test_gait_paths fuzzygait)

@@ -131,7 +131,7 @@ TEST(View3d, GroundFirstThenTheFigureFarToNear) {
   CameraSpec spec = camera("three-quarter");
   spec.distance_m = render::framing_distance(spec, motion);
   EXPECT_GT(spec.distance_m, 3.0);
-  const Camera3d cam(spec, render::follow_target(motion, 0), 0, 0, 320, 400);
+  const Camera3d cam(spec, render::follow(motion, 0).target, 0, 0, 320, 400);
   const auto shapes = render::view3d_shapes(motion, 0, ground, cam);
   // The figure last: every bone, the left sole in contact, the head.
   constexpr std::size_t kFigure = 23 + 1 + 1;
@@ -172,7 +172,7 @@ TEST(View3d, GroundBehindTheEyeIsCutAtTheNearPlane) {
   ground.triangles = {{0, 1, 2}, {0, 2, 3}};
   CameraSpec spec = camera("front");
   spec.distance_m = 3.0;
-  const Camera3d cam(spec, render::follow_target(motion, 0), 0, 0, 320, 400);
+  const Camera3d cam(spec, render::follow(motion, 0).target, 0, 0, 320, 400);
   const auto shapes = render::view3d_shapes(motion, 0, ground, cam, {.grid_spacing_m = 0});
   // The horizon lies above the picture's middle by the focal length times tan(elevation).
   const double focal = 0.5 * 400 / std::tan(degrees_to_radians(0.5 * spec.fov_deg));

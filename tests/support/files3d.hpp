@@ -208,7 +208,8 @@ inline Checks3d check_files_3d(const Motion3d& m, const Ground& g, double ground
       const double heading = std::atan2(dot(along, e2), dot(along, e1)) * 180.0 / M_PI;
       if (!planted) heading0 = heading;
       planted = true;
-      k.max_planted_turn_deg = std::max(k.max_planted_turn_deg, std::abs(heading - heading0));
+      // The turn since planting, the shorter way round (a foot heading near -x crosses +-180 deg).
+      k.max_planted_turn_deg = std::max(k.max_planted_turn_deg, std::abs(std::remainder(heading - heading0, 360.0)));
     }
     // Swings: the gaps between contacts, judged over their middle 70 %.
     const std::size_t other = 1 - s;

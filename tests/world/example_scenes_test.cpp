@@ -24,6 +24,16 @@ TEST(ExampleScenes, CrossSlopeSceneTiltsItsStairsAndRamp) {
   EXPECT_NEAR(t.height_at(2.0 + 4 * 0.28 - 0.01), 4 * 0.17, 1e-12);
 }
 
+TEST(ExampleScenes, PathSceneTurnsTwoCornersOverLevelGround) {
+  const Terrain t = load("path_corners.json");
+  ASSERT_NE(t.path(), nullptr);
+  EXPECT_EQ(t.path()->waypoints().size(), 4u);
+  EXPECT_EQ(t.path()->smallest_radius_m(), 1.0);
+  // Legs of 5, 4 and 4 m, each corner a quarter turn: its arc replaces 2 r of straight by r pi / 2.
+  EXPECT_NEAR(t.path()->length_m(), 13.0 - 2 * (1.5 + 1.0) + 0.5 * M_PI * (1.5 + 1.0), 1e-12);
+  EXPECT_EQ(t.height_at(20.0), 0.0);
+}
+
 TEST(ExampleScenes, MixedSceneClimbsAndDescends) {
   const Terrain t = load("mixed.json");
   const double slope_top = 4.0 * std::tan(degrees_to_radians(6.0));

@@ -125,7 +125,7 @@ TEST(SceneJson, ReportsWrongTypesMissingAndUnknownKeys) {
       "s.json:7:3: segments[5]: expected a segment object such as {\"type\": \"flat\", \"length\": 2}, got "
       "array\n"
       "s.json:8:58: segments[6].count: expected a whole number of steps, got 2.5\n"
-      "s.json:9:4: name: unknown key \"name\"; a scene has \"segments\" and \"cross_slope_deg\"\n");
+      "s.json:9:4: name: unknown key \"name\"; a scene has \"segments\", \"cross_slope_deg\" and \"path\"\n");
 }
 
 TEST(SceneJson, ReadsACrossSlopeAndRefusesOneAWalkCannotTake) {
@@ -188,6 +188,137 @@ TEST(SceneJson, NumberOverflowIsReportedWhereTheNumberIs) {
       read_scene_json("{\"segments\": [\n {\"type\": \"flat\", \"length\": 1e999}]}", "o.json");
   ASSERT_FALSE(scene.ok());
   EXPECT_EQ(messages(scene.errors()), "o.json:2:29: number out of range: number overflow parsing '1e999'\n");
+}
+
+TEST(SceneJsonPath, ReadsTheWaypointsOfAPath) {
+  const auto scene = read_scene_json(R"({"segments": [{"type": "flat", "length": 8}],
+ "path": [
+  {"x": 0, "z": 0},
+  {"x": 5, "z": -0.25, "radius": 1.5},
+  {"x": 5, "z": 5}
+ ]})",
+                                     "s.json");
+  ASSERT_TRUE(scene.ok()) << messages(scene.errors());
+  ASSERT_EQ(scene->path.size(), 3u);
+  EXPECT_EQ(scene->path[0].x_m, 0.0);
+  EXPECT_EQ(scene->path[0].z_m, 0.0);
+  EXPECT_EQ(scene->path[0].radius_m, 0.0);  // none given: the default
+  EXPECT_EQ(scene->path[1].x_m, 5.0);
+  EXPECT_EQ(scene->path[1].z_m, -0.25);
+  EXPECT_EQ(scene->path[1].radius_m, 1.5);
+  EXPECT_EQ(scene->path[2].x_m, 5.0);
+  EXPECT_EQ(scene->path[2].z_m, 5.0);
+  const auto terrain = Terrain::build(*scene);
+  ASSERT_TRUE(terrain.ok()) << messages(terrain.errors());
+  ASSERT_NE(terrain->path(), nullptr);
+  EXPECT_EQ(terrain->path()->waypoints().size(), 3u);
+  EXPECT_TRUE(read_scene_json(R"({"segments": []})", "s.json")->path.empty());
+}
+
+TEST(SceneJsonPath, APathIsAnArrayOfWaypoints) {
+  const auto object = read_scene_json("{\"segments\": [],\n \"path\": {\"x\": 0, \"z\": 0}}", "s.json");
+  ASSERT_FALSE(object.ok());
+  EXPECT_EQ(messages(object.errors()),
+            "s.json:2:10: path: expected an array of waypoints such as [{\"x\": 0, \"z\": 0}, {\"x\": 5, "
+            "\"z\": 2}], got object\n");
+  const auto one = read_scene_json("{\"segments\": [],\n \"path\": [{\"x\": 0, \"z\": 0}]}", "s.json");
+  ASSERT_FALSE(one.ok());
+  EXPECT_EQ(
+      messages(one.errors()),
+      "s.json:2:10: path: expected at least two waypoints (where the walk starts, where it goes), got 1\n");
+}
+
+TEST(SceneJsonPath, ReportsEveryWaypointThatIsNotXZAndRadius) {
+  const std::string text = R"({"segments": [],
+ "path": [
+  {"x": 0, "z": 0},
+  [5, 0],
+  {"z": 1},
+  {"x": 5, "z": 2, "speed": 1.2},
+  {"x": 6, "z": 2, "radius": "wide"},
+  {"x": "7", "z": 2}
+ ]})";
+  const auto scene = read_scene_json(text, "s.json");
+  ASSERT_FALSE(scene.ok());
+  EXPECT_EQ(messages(scene.errors()),
+            "s.json:4:3: path[1]: expected a waypoint object such as {\"x\": 5, \"z\": 2, \"radius\": 1}, "
+            "got array\n"
+            "s.json:5:3: path[2]: missing key \"x\" (metres, world x)\n"
+            "s.json:6:20: path[3].speed: unknown key \"speed\" for a waypoint; expected x, z and radius\n"
+            "s.json:7:30: path[4].radius: expected a number (the corner's radius), got string\n"
+            "s.json:8:9: path[5].x: expected a number (metres), got string\n");
+}
+
+TEST(SceneJsonPath, ReportsRadiiAndCoordinatesOutOfRangeWhereTheValueIs) {
+  const std::string text = R"({"segments": [],
+ "path": [
+  {"x": 0, "z": 0},
+  {"x": 5, "z": 0, "radius": 0.3},
+  {"x": 2e5, "z": 5}
+ ]})";
+  const auto scene = read_scene_json(text, "s.json");
+  ASSERT_FALSE(scene.ok());
+  EXPECT_EQ(
+      messages(scene.errors()),
+      "s.json:4:30: path[1].radius: a corner radius of 0.3 m is below the 0.5 m the walk turns at (sharper "
+      "corners need turning steps)\n"
+      "s.json:5:9: path[2].x: expected metres within +-1e+05, got 2e+05\n");
+}
+
+TEST(SceneJsonPath, ReportsWaypointsTooCloseAtTheLaterWaypoint) {
+  const std::string text = R"({"segments": [],
+ "path": [
+  {"x": 0, "z": 0},
+  {"x": 5, "z": 0},
+  {"x": 5.004, "z": 0}
+ ]})";
+  const auto scene = read_scene_json(text, "s.json");
+  ASSERT_FALSE(scene.ok());
+  EXPECT_EQ(messages(scene.errors()),
+            "s.json:5:3: path[2]: is within 0.01 m of path[1]; expected the next waypoint somewhere else\n");
+}
+
+TEST(SceneJsonPath, ReportsArcsThatDoNotFitAtTheRadius) {
+  const std::string text = R"({"segments": [],
+ "path": [
+  {"x": 0, "z": 0},
+  {"x": 5, "z": 0, "radius": 3},
+  {"x": 5, "z": 4, "radius": 3},
+  {"x": 0, "z": 4}
+ ]})";
+  const auto scene = read_scene_json(text, "s.json");
+  ASSERT_FALSE(scene.ok());
+  EXPECT_EQ(messages(scene.errors()),
+            "s.json:5:30: path[2].radius: the corners' arcs need 6 m of the 4 m leg from path[1] to path[2]; "
+            "expected smaller radii or the waypoints farther apart\n");
+}
+
+TEST(SceneJsonPath, APathNeedsLevelGround) {
+  const std::string text = R"({"segments": [
+  {"type": "flat", "length": 2},
+  {"type": "stairs", "rise": 0.17, "run": 0.28, "count": 4}
+ ],
+ "cross_slope_deg": 5,
+ "path": [{"x": 0, "z": 0}, {"x": 9, "z": 0}]})";
+  const auto scene = read_scene_json(text, "s.json");
+  ASSERT_FALSE(scene.ok());
+  EXPECT_EQ(
+      messages(scene.errors()),
+      "s.json:3:3: segments[1]: a scene with a path needs level ground, got stairs; expected flat segments "
+      "(slopes and stairs are walked without a path, straight ahead)\n"
+      "s.json:5:21: cross_slope_deg: a scene with a path needs level ground, got a cross slope of 5 "
+      "deg; expected 0 or none\n");
+  // The same ground without a path is a scene.
+  const std::string no_path = text.substr(0, text.find(",\n \"path\"")) + "}";
+  EXPECT_TRUE(read_scene_json(no_path, "s.json").ok()) << no_path;
+}
+
+TEST(SceneJsonPath, TheUnknownKeyMessageListsPath) {
+  const auto scene = read_scene_json("{\"segments\": [],\n \"paths\": []}", "s.json");
+  ASSERT_FALSE(scene.ok());
+  EXPECT_EQ(messages(scene.errors()),
+            "s.json:2:2: paths: unknown key \"paths\"; a scene has \"segments\", \"cross_slope_deg\" and "
+            "\"path\"\n");
 }
 
 }  // namespace

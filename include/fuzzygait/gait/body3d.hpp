@@ -38,9 +38,13 @@ struct Body3dSettings {
   double cross_slope_deg = 0.0;
   // The walk's step period (Gait::step_period_s): the pace the stride is predicted at until it is measured.
   double step_period_s = 0.55;
+  // The path the walk is bent onto (world::Terrain::path; not owned), or null: straight ahead along +x.
+  // The sagittal walk's x is the arc length along it: the pelvis turns with the path's heading under it,
+  // each foot with the heading at its own pivot (so a standing foot stays put), the trunk leads a little.
+  const world::Path* path = nullptr;
 };
 
-// The settings of a walk made by `gait`: its speed, step period and its terrain's cross slope.
+// The settings of a walk made by `gait`: its speed, step period, its terrain's cross slope and path.
 Body3dSettings body3d_settings_for(const Gait& gait);
 
 // What one side carries from frame to frame.

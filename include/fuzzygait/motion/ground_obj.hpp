@@ -27,11 +27,15 @@ struct GroundMesh {
 // Precondition (asserted): at least two vertices in non-decreasing x, half_width_m > 0. A cross slope
 // (degrees, + falling to the right) tilts the ground across: the height at z is the profile's less z tan.
 GroundMesh ground_mesh(std::span<const Vec2> profile, double half_width_m, double cross_slope_deg = 0.0);
-// The mesh as OBJ text.
+// Level ground over [x0, x1] x [z0, z1] at the given height, as two upward triangles (a path's ground).
+GroundMesh level_ground_mesh(double x0, double x1, double z0, double z1, double height_m);
+// The profile's mesh, or any mesh, as OBJ text; `what` says in the file's first comment what ground it is.
 std::string format_ground_obj(std::span<const Vec2> profile, double half_width_m, double cross_slope_deg = 0.0);
+std::string format_ground_obj(const GroundMesh& mesh, std::string_view what);
 // Empty on success, else a message naming the file and the reason.
 std::string write_ground_obj(const std::filesystem::path& path, std::span<const Vec2> profile, double half_width_m,
                              double cross_slope_deg = 0.0);
+std::string write_ground_obj(const std::filesystem::path& path, const GroundMesh& mesh, std::string_view what);
 
 // `v x y z [w]` (further numbers, the colours some tools write, are ignored too) and `f a b c ...` lines: a
 // face of more than 3 corners is fanned into triangles from its first; a corner is `a`, `a/t`, `a//n` or

@@ -41,9 +41,10 @@ std::optional<CameraSpec> parse_camera_spec(std::string_view text, std::string& 
 class Camera3d {
  public:
   // Looks at `target` from the spec's direction and distance (which must be > 0 here: see framing_distance)
-  // onto the pixel rectangle at (left, top) of the given size.
+  // onto the pixel rectangle at (left, top) of the given size; the azimuth counts from `heading_rad` (the
+  // character's front, from +x toward +z).
   Camera3d(const CameraSpec& spec, motion::Vec3 target, double left_px, double top_px, double width_px,
-           double height_px);
+           double height_px, double heading_rad = 0.0);
 
   motion::Vec3 eye() const { return eye_; }
   // Camera coordinates: x to the picture's right, y up, z the depth in front of the eye.
@@ -58,9 +59,14 @@ class Camera3d {
   double focal_px_, centre_x_px_, centre_y_px_;
 };
 
-// The point the camera follows at a frame: the pelvis over the walking line (its sway left out, so the
-// picture does not rock), lowered a little to the middle of the body, so that the feet and the head show.
-motion::Vec3 follow_target(const motion::Motion3d& motion, std::size_t frame);
+// What the camera follows at a frame: the pelvis and the way it faces, each averaged over the frames within
+// 0.6 s either side (fewer near the ends), so that the picture neither rocks with the sway nor swings with
+// the pelvis's turn; the point lowered a little to the middle of the body, so that the feet and head show.
+struct Follow {
+  motion::Vec3 target;
+  double heading_rad = 0.0;  // from +x toward +z
+};
+Follow follow(const motion::Motion3d& motion, std::size_t frame);
 // The leg length measured on the first frame (hip to knee to ankle, the longer side).
 double measured_leg_m(const motion::Motion3d& motion);
 // spec.distance_m, or where it is 0 the distance at which 2.6 leg lengths fill the field of view.

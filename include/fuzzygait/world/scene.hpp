@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "fuzzygait/world/path.hpp"
+
 namespace fuzzygait::world {
 
 enum class SegmentType { kFlat, kSlope, kStairs };
@@ -23,6 +25,10 @@ struct SceneDescription {
   // The ground tilted across the walking direction, degrees, + falling to the right (DESIGN.md's z): the
   // height at (x, z) is the profile's at x less z tan(cross_slope). |cross_slope_deg| <= kMaxCrossSlopeDeg.
   double cross_slope_deg = 0.0;
+  // The waypoints the pelvis follows in the ground plane (path.hpp); empty: straight ahead along +x. The
+  // segments then lie along the path (its arc length is their x), and a path needs them level: flat only,
+  // with no cross slope.
+  std::vector<PathWaypoint> path{};
 };
 
 inline SceneSegment flat_segment(double length_m) {
@@ -62,5 +68,8 @@ long terrain_feature_count(const SceneDescription& scene);
 std::string check_scene_size(const SceneDescription& scene);
 // Empty when the cross slope is one a walk can take, else what was found and what was expected.
 std::string check_cross_slope(double degrees);
+// With a path, every segment that is not flat and a cross slope other than 0, each a message naming it
+// ("segments[1]: ..." or "cross_slope_deg: ..."); empty without a path or on level ground.
+std::vector<std::string> check_level_for_path(const SceneDescription& scene);
 
 }  // namespace fuzzygait::world

@@ -5,6 +5,7 @@
 // may query one Terrain at once.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -36,8 +37,9 @@ class Terrain {
  public:
   // Level ground everywhere (an empty scene).
   Terrain();
-  // Checks every segment (check_segment) and the scene's size; every problem reported, the message
-  // naming the segment: "segments[2].run: expected a tread depth > 0 m, got 0".
+  // Checks every segment (check_segment), the scene's size and its path (check_path, and level ground
+  // under it); every problem reported, the message naming the segment or waypoint: "segments[2].run:
+  // expected a tread depth > 0 m, got 0".
   static Result<Terrain> build(const SceneDescription& scene);
 
   // The point queries below are inline: a character's step asks a dozen of them, and on the few
@@ -87,6 +89,9 @@ class Terrain {
   // The scene's tilt across the walk, degrees, + falling to the right: the 3D ground's height at (x, z) is
   // height_at(x) - z tan(cross slope). The sagittal walk runs on the line z = 0, where it is height_at(x).
   double cross_slope_deg() const { return cross_slope_deg_; }
+  // The path the walk follows (the scene's "path"), or null: straight ahead along +x. The profile above
+  // then runs along the path's arc length.
+  const Path* path() const { return path_ ? &*path_ : nullptr; }
 
   // Every vertex from the start of the lead-in (-kLeadInM, 0) to the end of the last segment.
   std::span<const Vec2> vertices() const { return vertices_; }
@@ -101,6 +106,7 @@ class Terrain {
   std::vector<double> starts_;     // features_[i].x_begin, searched on every query
   std::vector<Vec2> vertices_;
   double cross_slope_deg_ = 0.0;
+  std::optional<Path> path_;
 };
 
 }  // namespace fuzzygait::world
