@@ -62,7 +62,9 @@ FG_API void fg_controller_set_destroy(fg_controller_set* set);
 /* "flat", "slope:DEG" (2 m flat, then DEG degrees, + up) or "stairs:RISE:RUN:COUNT" (metres; - rise goes
  * down). */
 FG_API fg_terrain* fg_terrain_from_spec(const char* spec, fg_error* error);
-/* A scene file: {"segments": [{"type": "flat", "length": 2}, {"type": "stairs", ...}, ...]}. */
+/* A scene file: {"segments": [{"type": "flat", "length": 2}, {"type": "stairs", ...}, ...]}; over level ground it
+ * may give a "path" of waypoints, which the 3D poses (fg_character_pose_3d, the crowd's 3D arrays) follow
+ * (docs/scenes.md); the sagittal pose keeps the distance walked along it as x. */
 FG_API fg_terrain* fg_terrain_load_scene(const char* path, fg_error* error);
 /* NaN for a NULL terrain or a non-finite x. */
 FG_API double fg_terrain_height_at(const fg_terrain* terrain, double x_m);

@@ -13,6 +13,7 @@
 #include "fuzzygait/gait/walk.hpp"
 #include "fuzzygait/motion/motion3d_csv.hpp"
 #include "fuzzygait/world/terrain_spec.hpp"
+#include "support/paths.hpp"
 
 namespace {
 
@@ -204,6 +205,35 @@ TEST(CApi3d, BadArgumentsAreRefused) {
   EXPECT_EQ(fg_crowd_pose_3d(crowd, 0, &pose), FG_OK);
   fg_crowd_destroy(crowd);
   fg_character_destroy(character);
+}
+
+}  // namespace
+
+namespace {
+
+// A scene with a path, loaded through the C API: the character walks around its corners in 3D.
+TEST(CApi3d, ACharacterOnASceneWithAPathFollowsIt) {
+  fg_error e;
+  fg_controller_set* set = fg_controller_set_builtin("default", &e);
+  ASSERT_NE(set, nullptr) << e.message;
+  const std::string scene = (fuzzygait::testing::source_dir() / "tests/world/scenes/path_corners.json").string();
+  fg_terrain* terrain = fg_terrain_load_scene(scene.c_str(), &e);
+  ASSERT_NE(terrain, nullptr) << e.message;
+  fg_walk_settings walk = fg_default_walk_settings();
+  fg_character* character = fg_character_create(set, terrain, &walk, &e);
+  ASSERT_NE(character, nullptr) << e.message;
+  // The path (tests/world/scenes/path_corners.json): along +x to a corner at x = 5 (radius 1.5), along +z to
+  // one at z = 4 (radius 1), then along +x again. Walked for 14 s at about 1.3 m/s, it reaches the last leg.
+  for (int k = 0; k < 14 * 64; ++k) ASSERT_EQ(fg_character_advance(character, kFrameS), FG_OK);
+  fg_pose3d pose;
+  ASSERT_EQ(fg_character_pose_3d(character, &pose), FG_OK);
+  EXPECT_NEAR(pose.root.z_m, 4.0, 0.1) << "on the last leg, z = 4";
+  EXPECT_GT(pose.root.x_m, 5.0);
+  // Facing along +x again: the right hip (point 7) to the right (+z) of the left (point 1).
+  EXPECT_GT(pose.points[7].z_m - pose.points[1].z_m, 0.1);
+  fg_character_destroy(character);
+  fg_terrain_destroy(terrain);
+  fg_controller_set_destroy(set);
 }
 
 }  // namespace

@@ -17,8 +17,8 @@ namespace {
 
 bool same(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
 
-// Three sets (each with its frontal.fll) over level ground, stairs, a slope, a cross slope and a cross
-// slope with stairs; bodies from a child to a tall adult.
+// Three sets (each with its frontal.fll) over level ground, stairs, a slope, a cross slope, a cross slope
+// with stairs and a path around corners; bodies from a child to a tall adult.
 struct World3d {
   std::vector<std::unique_ptr<ControllerSet>> sets;
   std::vector<std::unique_ptr<world::Terrain>> terrains;
@@ -41,12 +41,19 @@ struct World3d {
       EXPECT_TRUE(terrain.ok()) << spec;
       terrains.push_back(std::make_unique<world::Terrain>(std::move(terrain).value()));
     }
+    // And level ground with a path: a right-angle corner after half a metre, then an S-bend.
+    world::SceneDescription path_scene;
+    path_scene.segments = {world::flat_segment(1.0)};
+    path_scene.path = {{0, 0, 0}, {1.5, 0, 1}, {1.5, 3, 1}, {3.5, 5, 1.5}, {7.5, 5, 0}};
+    auto path_terrain = world::Terrain::build(path_scene);
+    EXPECT_TRUE(path_terrain.ok()) << to_string(path_terrain.errors());
+    terrains.push_back(std::make_unique<world::Terrain>(std::move(path_terrain).value()));
     const struct {
       double height_m;
       int set, terrain;
       double time_step_s;
     } walks[] = {{1.75, 0, 0, 1.0 / 480.0}, {1.2, 1, 1, 1.0 / 480.0}, {2.0, 2, 2, 1.0 / 480.0},
-                 {1.6, 0, 3, 1.0 / 60.0},   {1.85, 1, 4, 1.0 / 480.0}};
+                 {1.6, 0, 3, 1.0 / 60.0},   {1.85, 1, 4, 1.0 / 480.0}, {1.7, 2, 5, 1.0 / 480.0}};
     for (const auto& w : walks) {
       WalkSettings settings;
       settings.body = body::from_height(w.height_m);
@@ -117,6 +124,8 @@ TEST(Crowd3d, EveryCharacterPosesAsItsWalkAloneBitForBit) {
   double widest = 0.0;
   for (std::size_t i = 0; i < crowd->size(); ++i) widest = std::max(widest, std::abs(crowd->roots_3d_m()[i * 3 + 2]));
   EXPECT_GT(widest, 0.005);
+  // The members on the path (every sixth) are into its first corner: their pelvis has turned off to the right.
+  for (std::size_t i = 5; i < crowd->size(); i += world.gaits.size()) EXPECT_GT(crowd->roots_3d_m()[i * 3 + 2], 0.1) << i;
 }
 
 TEST(Crowd3d, SagittalArraysAreThoseOfTheCrowdWithout) {
