@@ -96,8 +96,8 @@ Bend bend_at(const world::Path& path, double x) {
 }
 
 // How far ahead along the path the trunk faces, in leg lengths: people turn the head and trunk into a turn
-// before the pelvis (about a step ahead).
-constexpr double kTrunkLeadLegLengths = 0.6;
+// before the pelvis (a quarter of a leg length ahead: some 13 deg on a 1 m corner).
+constexpr double kTrunkLeadLegLengths = 0.25;
 
 // The stride phase of `side`: from its last heel strike at its last stride's pace (before it is measured,
 // two steps), or half a stride from the other side's before its own first strike; 0 before any.

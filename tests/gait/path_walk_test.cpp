@@ -1,11 +1,13 @@
 // Walks along a scene's path, judged from the files `fuzzygait walk --scene` writes (motion3d.csv and
 // ground.obj, read as an outside reader would: tests/support/files3d.hpp): planted feet neither slide nor
 // turn while the body turns above them, nothing goes into the ground, the swing clears it and the other leg,
-// the pelvis stays on the path facing along it, and the walk ends at its last waypoint. Over 90 deg
+// the pelvis stays on the path facing along it with the trunk leading each turn, and the walk ends at its
+// last waypoint. Over 90 deg
 // corners at three speeds, a U-turn, an S-curve, a circle of 2 m radius in both directions, and three bodies.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -103,6 +105,23 @@ TEST_P(PathWalk, FollowsThePathWithoutSlidingAndEndsAtItsEnd) {
   const ft::P3 end = m.frames.back().points[ft::point_index("pelvis")];
   const auto& last = path.waypoints().back();
   const double end_miss = std::hypot(end.x - last.x_m, end.z - last.z_m);
+  // On the corners' arcs the shoulders face farther into the turn than the pelvis: the trunk leads.
+  double lead_sum = 0;
+  int lead_frames = 0;
+  for (std::size_t i = 60; i < m.frames.size(); ++i) {
+    const auto& f = m.frames[i];
+    const ft::P3 pelvis = f.points[ft::point_index("pelvis")];
+    const double s = nearest_arc_length(path, pelvis.x, pelvis.z);
+    const auto pieces = path.pieces();
+    const auto piece = std::find_if(pieces.rbegin(), pieces.rend(), [s](const auto& p) { return p.s_begin <= s; });
+    if (piece == pieces.rend() || piece->curvature == 0.0) continue;
+    const ft::P3 across = f.points[ft::point_index("R_shoulder")] - f.points[ft::point_index("L_shoulder")];
+    const double lead = std::remainder(std::atan2(-across.x, across.z) - pelvis_heading(f), 2 * M_PI);
+    lead_sum += (piece->curvature > 0 ? lead : -lead) * 180 / M_PI;
+    ++lead_frames;
+  }
+  const double trunk_lead_deg = lead_frames ? lead_sum / lead_frames : 0.0;
+
   // The pelvis faces along the path where it is (its own turn in the stride, a few degrees, aside), from
   // the second step on (the first eases in from standing).
   double heading_error = 0;
@@ -114,10 +133,10 @@ TEST_P(PathWalk, FollowsThePathWithoutSlidingAndEndsAtItsEnd) {
     heading_error = std::max(heading_error, std::abs(error) * 180 / M_PI);
   }
   std::printf("path %s: %.1f m, slide %.2f mm, turn %.3f deg, depth %.2f mm, float %.2f mm, clearance %.1f mm, "
-              "to other leg %.1f mm, pelvis off the path %.1f cm, end %.1f cm away, pelvis heading off the path's %.1f deg, %d swings\n",
+              "to other leg %.1f mm, pelvis off the path %.1f cm, end %.1f cm away, pelvis heading off the path's %.1f deg, trunk lead %.1f deg, %d swings\n",
               c.name, path.length_m(), k.max_planted_slide_m * 1e3, k.max_planted_turn_deg, k.max_depth_m * 1e3,
               k.max_support_float_m * 1e3, k.min_swing_clearance_m * 1e3, k.min_swing_to_other_leg_m * 1e3,
-              worst_off_path * 100, end_miss * 100, heading_error, k.swings);
+              worst_off_path * 100, end_miss * 100, heading_error, trunk_lead_deg, k.swings);
   EXPECT_EQ(k.uncovered, 0);
   EXPECT_LE(k.max_planted_slide_m, 0.005);
   EXPECT_LE(k.max_planted_turn_deg, 0.5);
@@ -129,6 +148,9 @@ TEST_P(PathWalk, FollowsThePathWithoutSlidingAndEndsAtItsEnd) {
   EXPECT_LE(worst_off_path, 0.10);
   EXPECT_LE(end_miss, 0.10);
   EXPECT_LE(heading_error, 10.0);
+  EXPECT_GT(lead_frames, 30);
+  EXPECT_GT(trunk_lead_deg, 2.0);
+  EXPECT_LT(trunk_lead_deg, 20.0);  // a little: people turn the head more than the trunk
 }
 
 std::string case_name(const ::testing::TestParamInfo<PathCase>& info) { return info.param.name; }
