@@ -122,31 +122,6 @@ void write_or_fail(const std::string& problem) {
   if (!problem.empty()) throw UsageError(problem);
 }
 
-// A path's walk ends as the pelvis reaches the last waypoint: the frames after it are left out.
-void end_at_path_end(const world::Path& path, motion::Clip& clip) {
-  const auto past = std::find_if(clip.frames.begin(), clip.frames.end(),
-                                 [&path](const motion::Frame& f) { return f.root.x >= path.length_m(); });
-  if (past != clip.frames.end()) clip.frames.erase(past + 1, clip.frames.end());
-}
-
-// Level ground under a path's walk: everything the body reached, and a metre around it.
-motion::GroundMesh ground_under_path(const motion::Clip& clip, const motion::AnimatedSkeleton& body3d,
-                                     double height_m) {
-  const auto points = motion::motion3d_of(clip, body3d);
-  double x0 = 0, x1 = 0, z0 = 0, z1 = 0;
-  bool any = false;
-  for (const auto& frame : points.points) {
-    for (const auto& p : frame) {
-      x0 = any ? std::min(x0, p.x) : p.x;
-      x1 = any ? std::max(x1, p.x) : p.x;
-      z0 = any ? std::min(z0, p.z) : p.z;
-      z1 = any ? std::max(z1, p.z) : p.z;
-      any = true;
-    }
-  }
-  return motion::level_ground_mesh(x0 - 1.0, x1 + 1.0, z0 - 1.0, z1 + 1.0, height_m);
-}
-
 void run_walk(const WalkOptions& o, bool terrain_given, bool steps_given) {
   require_positive(o.height, "--height");
   require_positive(o.thigh, "--thigh");
@@ -208,8 +183,7 @@ void run_walk(const WalkOptions& o, bool terrain_given, bool steps_given) {
   const world::Path* path = terrain->path();
   int steps = o.steps;
   if (path && !steps_given)
-    steps = static_cast<int>(std::clamp(
-        std::ceil((path->length_m() - o.start_x.value_or(0.0)) / gait->step_length_m()) + 2.0, 1.0, 1e7));
+    steps = gait::steps_to_path_end(gait.value(), *path, o.start_x.value_or(0.0));
   // A walk is kept in memory and written out whole: refuse one that would not fit.
   const double frames = std::max(1.0, static_cast<double>(steps)) * gait->step_period_s() * o.fps * 1.1 + 10.0;
   if (frames > kMaxWalkFrames) {
@@ -228,7 +202,7 @@ void run_walk(const WalkOptions& o, bool terrain_given, bool steps_given) {
   });
   if (show_progress) std::fprintf(stderr, "\n");
 
-  if (path) end_at_path_end(*path, walk.clip);
+  if (path) gait::end_at_path_end(*path, walk.clip);
   const std::filesystem::path out = o.out;
   const auto vertices = terrain->vertices_between(walk.min_x - 0.5, walk.max_x + 0.5);
   write_or_fail(motion::write_motion_csv(out / "motion.csv", walk.clip));
@@ -240,8 +214,8 @@ void run_walk(const WalkOptions& o, bool terrain_given, bool steps_given) {
   write_or_fail(motion::write_gltf(out / "motion.glb", walk.clip, {.skeleton = &body3d}));
   write_or_fail(motion::write_motion3d_csv(out / "motion3d.csv", walk.clip, body3d));
   if (path) {
-    write_or_fail(motion::write_ground_obj(out / "ground.obj", ground_under_path(walk.clip, body3d, vertices.front().y),
-                                           "level ground under the path"));
+    const auto under = motion::level_ground_under(motion::motion3d_of(walk.clip, body3d), vertices.front().y);
+    write_or_fail(motion::write_ground_obj(out / "ground.obj", under, "level ground under the path"));
   } else {
     // Wide enough for the widest stance of any body, and a metre each side for a small one.
     write_or_fail(motion::write_ground_obj(out / "ground.obj", vertices, std::max(1.0, walk.clip.body.leg_length_m()),

@@ -19,7 +19,10 @@ bool walk_settings(WalkChoice& walk) {
   bool changed = false;
   section("Terrain");
   int kind = static_cast<int>(walk.terrain.kind);
-  changed |= ImGui::Combo("terrain", &kind, "flat\0slope\0stairs\0");
+  // The scene given with --scene is the fourth choice, named after its file.
+  const std::string scene_item = "scene: " + walk.terrain.scene_name;
+  const char* items[] = {"flat", "slope", "stairs", scene_item.c_str()};
+  changed |= ImGui::Combo("terrain", &kind, items, walk.terrain.scene ? 4 : 3);
   walk.terrain.kind = static_cast<TerrainKind>(kind);
   if (walk.terrain.kind == TerrainKind::kSlope) {
     float slope = static_cast<float>(walk.terrain.slope_deg);

@@ -8,10 +8,12 @@
 #include <imgui.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <string>
 
+#include "fuzzygait/world/scene_json.hpp"
 #include "screenshot.hpp"
 #include "ui.hpp"
 #include "viewer_model.hpp"
@@ -23,6 +25,7 @@ using namespace fuzzygait;
 struct Options {
   std::string controllers = "default";
   std::string terrain = "flat";
+  std::string scene;
   double height_m = 1.75;
   double step_m = 0.0;
   double tempo = 0.0;
@@ -122,7 +125,9 @@ int main(int argc, char** argv) {
   CLI::App app{"fuzzygait-viewer: a walk driven by fuzzy controllers, editable live"};
   Options o;
   app.add_option("--controllers", o.controllers, "A built-in set (default, light, heavy) or a folder of FLL files");
-  app.add_option("--terrain", o.terrain, "flat | slope:DEG | stairs:RISE:RUN:COUNT");
+  auto* terrain_option = app.add_option("--terrain", o.terrain, "flat | slope:DEG | stairs:RISE:RUN:COUNT");
+  app.add_option("--scene", o.scene, "A scene JSON file (docs/scenes.md), its path included (instead of --terrain)")
+      ->excludes(terrain_option);
   app.add_option("--height", o.height_m, "Body height in metres")->check(CLI::Range(1.0, 2.5));
   app.add_option("--step", o.step_m, "Step length in metres (0: the style's)")->check(CLI::Range(0.0, 1.5));
   app.add_option("--tempo", o.tempo, "Steps per minute (0: the style's)")->check(CLI::Range(0.0, 250.0));
@@ -147,13 +152,24 @@ int main(int argc, char** argv) {
     std::cerr << "fuzzygait-viewer: --terrain " << o.terrain << ": expected flat, slope:DEG or stairs:RISE:RUN:COUNT\n";
     return 2;
   }
+  viewer::TerrainChoice choice = *terrain;
+  if (!o.scene.empty()) {
+    auto scene = world::read_scene_file(o.scene);
+    if (!scene) {
+      std::cerr << to_string(scene.errors());
+      return 1;
+    }
+    choice.kind = viewer::TerrainKind::kScene;
+    choice.scene = std::move(scene).value();
+    choice.scene_name = std::filesystem::path(o.scene).filename().string();
+  }
   auto controllers = viewer::read_controller_descriptions(o.controllers);
   if (!controllers) {
     std::cerr << to_string(controllers.errors());
     return 1;
   }
   viewer::WalkChoice walk;
-  walk.terrain = *terrain;
+  walk.terrain = choice;
   walk.height_m = o.height_m;
   walk.step_length_m = o.step_m;
   walk.tempo_steps_per_min = o.tempo;

@@ -82,7 +82,9 @@ void draw_view3d_window(const ViewerModel& model, UiState& ui, const Rect& rect)
     spec.distance_m = render::framing_distance(spec, motion);
     const render::Follow followed = render::follow(motion, frame);
     const render::Camera3d camera(spec, followed.target, origin.x, origin.y, size.x, size.y, followed.heading_rad);
-    draw_shapes(draw, render::view3d_shapes(motion, frame, model.ground(), camera));
+    render::View3dSettings settings;
+    settings.path_line = model.path_line();
+    draw_shapes(draw, render::view3d_shapes(motion, frame, model.ground(), camera, settings));
   }
   draw->PopClipRect();
   ImGui::End();

@@ -8,6 +8,7 @@
 #include "fuzzygait/body/anthropometry.hpp"
 #include "fuzzygait/fuzzy/fll.hpp"
 #include "fuzzygait/gait/body3d.hpp"
+#include "fuzzygait/gait/walk.hpp"
 #include "fuzzygait/gait/builtin_controllers.hpp"
 #include "fuzzygait/io/atomic_file.hpp"
 #include "fuzzygait/world/scene.hpp"
@@ -32,6 +33,7 @@ std::optional<std::string> read_file(const fs::path& path) {
 }
 
 world::SceneDescription scene_for(const TerrainChoice& t) {
+  if (t.kind == TerrainKind::kScene && t.scene) return *t.scene;
   world::SceneDescription scene;
   scene.segments.push_back(world::flat_segment(2.0));
   if (t.kind == TerrainKind::kSlope) scene.segments.push_back(world::slope_segment(t.slope_deg, 1000.0));
@@ -153,7 +155,9 @@ Diagnostics ViewerModel::simulate(const gait::ControllerSet& set, const world::T
   std::vector<Vec2> targets;
   auto workspace = set.make_workspace();
   auto state = gait->start({});
-  const double time_limit = 2.0 * gait->step_period_s() * (choice_.steps + 2) + 2.0;
+  // Along a path the walk goes to its end, as `fuzzygait walk` does.
+  const int steps = terrain.path() ? gait::steps_to_path_end(gait.value(), *terrain.path(), 0.0) : choice_.steps;
+  const double time_limit = 2.0 * gait->step_period_s() * (steps + 2) + 2.0;
   const double frame_period = 1.0 / choice_.fps;
   auto emit = [&] {
     auto frame = gait->frame(state);
@@ -162,7 +166,7 @@ Diagnostics ViewerModel::simulate(const gait::ControllerSet& set, const world::T
     targets.push_back(state.target.point);
   };
   emit();
-  while (state.steps < static_cast<std::uint32_t>(choice_.steps) && state.time_s < time_limit) {
+  while (state.steps < static_cast<std::uint32_t>(steps) && state.time_s < time_limit) {
     gait->step(state, workspace);
     // The same frame times as simulate_walk (to its tolerance): the viewer shows the frames the command
     // line writes, not frames one internal step late where the steps' sum rounds below a frame's time.
@@ -176,9 +180,24 @@ Diagnostics ViewerModel::simulate(const gait::ControllerSet& set, const world::T
         x1 = std::max(x1, p.x);
       }
   terrain_vertices_ = terrain.vertices_between(x0 - 5.0, x1 + 5.0);  // beyond what the camera shows
+  if (terrain.path()) {
+    gait::end_at_path_end(*terrain.path(), clip);
+    targets.resize(clip.frames.size());
+  }
   const auto body3d = gait::build_body3d(clip, set.frontal(), gait::body3d_settings_for(gait.value()));
   motion3d_ = motion::motion3d_of(clip, body3d);
-  ground_ = motion::ground_mesh(terrain_vertices_, std::max(1.0, clip.body.leg_length_m()), terrain.cross_slope_deg());
+  path_line_.clear();
+  if (const world::Path* path = terrain.path()) {
+    for (double s = 0.0;; s = std::min(s + 0.05, path->length_m())) {
+      const world::PathPoint p = path->at(s);
+      path_line_.push_back({p.x_m, terrain.height_at(0.0), p.z_m});
+      if (s >= path->length_m()) break;
+    }
+  }
+  // The ground as `fuzzygait walk` writes ground.obj.
+  ground_ = terrain.path() ? motion::level_ground_under(motion3d_, terrain.height_at(0.0))
+                           : motion::ground_mesh(terrain_vertices_, std::max(1.0, clip.body.leg_length_m()),
+                                                 terrain.cross_slope_deg());
   clip_ = std::move(clip);
   targets_ = std::move(targets);
   time_s_ = std::min(time_s_, clip_.frames.back().time_s);

@@ -16,14 +16,18 @@
 #include "fuzzygait/motion/clip.hpp"
 #include "fuzzygait/motion/ground_obj.hpp"
 #include "fuzzygait/motion/motion3d_csv.hpp"
+#include "fuzzygait/world/scene.hpp"
 #include "fuzzygait/world/terrain.hpp"
 
 namespace fuzzygait::viewer {
 
-enum class TerrainKind { kFlat, kSlope, kStairs };
+enum class TerrainKind { kFlat, kSlope, kStairs, kScene };
 
 struct TerrainChoice {
   TerrainKind kind = TerrainKind::kFlat;
+  // kScene: a scene file's (`--scene`), its path included; the walk then goes to the path's end.
+  std::optional<world::SceneDescription> scene;
+  std::string scene_name;
   double slope_deg = 8.0;
   double rise_m = 0.16;
   double run_m = 0.30;
@@ -84,6 +88,8 @@ class ViewerModel {
   // `fuzzygait walk` writes them.
   const motion::Motion3d& motion3d() const { return motion3d_; }
   const motion::GroundMesh& ground() const { return ground_; }
+  // A scene's path on the ground, sampled every 5 cm (empty without a path).
+  const std::vector<motion::Vec3>& path_line() const { return path_line_; }
   const gait::ControllerSet& controller_set() const { return *set_; }
 
   // Playback.
@@ -109,6 +115,7 @@ class ViewerModel {
   std::vector<Vec2> terrain_vertices_;
   motion::Motion3d motion3d_;
   motion::GroundMesh ground_;
+  std::vector<motion::Vec3> path_line_;
   Diagnostics problems_;
   double time_s_ = 0.0;
 };

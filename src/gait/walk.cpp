@@ -53,4 +53,16 @@ WalkResult simulate_walk(const Gait& gait, const WalkRun& run, const std::functi
   return result;
 }
 
+int steps_to_path_end(const Gait& gait, const world::Path& path, double start_x_m) {
+  // Two more than the distance needs: the first step starts from standing and the last may land short.
+  const double steps = std::ceil((path.length_m() - start_x_m) / gait.step_length_m()) + 2.0;
+  return static_cast<int>(std::clamp(steps, 1.0, 1e7));
+}
+
+void end_at_path_end(const world::Path& path, motion::Clip& clip) {
+  const auto past = std::find_if(clip.frames.begin(), clip.frames.end(),
+                                 [&path](const motion::Frame& f) { return f.root.x >= path.length_m(); });
+  if (past != clip.frames.end()) clip.frames.erase(past + 1, clip.frames.end());
+}
+
 }  // namespace fuzzygait::gait

@@ -1,11 +1,13 @@
 #include "fuzzygait/motion/ground_obj.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 
 #include "fuzzygait/io/atomic_file.hpp"
+#include "fuzzygait/motion/motion3d_csv.hpp"
 #include "fuzzygait/motion/text_file.hpp"
 #include "text_fields.hpp"
 
@@ -54,6 +56,21 @@ GroundMesh level_ground_mesh(double x0, double x1, double z0, double z1, double 
   // Counter-clockwise seen from above (+y): the normal points up.
   mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
   return mesh;
+}
+
+GroundMesh level_ground_under(const Motion3d& motion, double height_m, double margin_m) {
+  double x0 = 0, x1 = 0, z0 = 0, z1 = 0;
+  bool any = false;
+  for (const auto& frame : motion.points) {
+    for (const Vec3& p : frame) {
+      x0 = any ? std::min(x0, p.x) : p.x;
+      x1 = any ? std::max(x1, p.x) : p.x;
+      z0 = any ? std::min(z0, p.z) : p.z;
+      z1 = any ? std::max(z1, p.z) : p.z;
+      any = true;
+    }
+  }
+  return level_ground_mesh(x0 - margin_m, x1 + margin_m, z0 - margin_m, z1 + margin_m, height_m);
 }
 
 std::string format_ground_obj(const GroundMesh& mesh, std::string_view what) {

@@ -203,6 +203,14 @@ void add_ground(std::vector<Layered>& out, const motion::GroundMesh& ground, con
     }
   }
   add_creases(out, ground, camera, piece_m);
+  // The path, in the footstep target's magenta, sorted as the creases are (a hair above the ground).
+  constexpr Rgb kPath{0.78, 0.12, 0.63};
+  for (std::size_t i = 1; i < settings.path_line.size(); ++i) {
+    const Vec3 a = camera.to_camera(settings.path_line[i - 1] + Vec3{0, 0.002, 0});
+    const Vec3 b = camera.to_camera(settings.path_line[i] + Vec3{0, 0.002, 0});
+    Shape line;
+    if (line_shape(camera, a, b, 0.015, kPath, line)) out.push_back({0.5 * (a.z + b.z) - 0.75 * piece_m, line});
+  }
   // Far to near, so that nearer pieces (a tread's edge, the riser before it) cover the ones behind.
   std::stable_sort(out.begin(), out.end(), [](const Layered& a, const Layered& b) { return a.depth > b.depth; });
 }
@@ -359,21 +367,15 @@ double framing_distance(const CameraSpec& spec, const motion::Motion3d& motion) 
 }
 
 motion::GroundMesh flat_ground_under(const motion::Motion3d& motion) {
-  double low = 0, first = 0, last = 1;
+  double low = 0;
   bool any = false;
   for (const auto& points : motion.points) {
     for (const Vec3& p : points) {
       low = any ? std::min(low, p.y) : p.y;
-      first = any ? std::min(first, p.x) : p.x;
-      last = any ? std::max(last, p.x) : p.x;
       any = true;
     }
   }
-  motion::GroundMesh mesh;
-  mesh.vertices = {{first - 1, low, -1}, {first - 1, low, 1}, {last + 1, low, 1}, {last + 1, low, -1}};
-  // Wound counter-clockwise seen from above: the normal points up.
-  mesh.triangles = {{0, 1, 2}, {0, 2, 3}};
-  return mesh;
+  return motion::level_ground_under(motion, low);
 }
 
 std::vector<Shape> view3d_shapes(const motion::Motion3d& motion, std::size_t frame, const motion::GroundMesh& ground,

@@ -150,18 +150,19 @@ TEST(View3d, GroundFirstThenTheFigureFarToNear) {
     polygons += s.kind == Shape::Kind::kPolygon;
     ground_lines += s.kind == Shape::Kind::kLine;
   }
-  // Two triangles (the walk's 0.26 m and a metre beyond each end, by 2 m), each cut into n x n pieces,
-  // n = ceil(longest edge / 0.2 m).
+  // Two triangles (the figure's 0.26 m by 0.36 m and a metre beyond it all round), each cut into n x n
+  // pieces, n = ceil(longest edge / 0.2 m).
   EXPECT_NEAR(ground.vertices[2].x - ground.vertices[0].x, 2.26, 1e-12);
-  const std::size_t n = static_cast<std::size_t>(std::ceil(std::hypot(2.0, 2.26) / 0.2));
+  EXPECT_NEAR(ground.vertices[1].z - ground.vertices[0].z, 2.36, 1e-12);
+  const std::size_t n = static_cast<std::size_t>(std::ceil(std::hypot(2.36, 2.26) / 0.2));
   EXPECT_EQ(polygons, 2 * n * n);
   EXPECT_EQ(discs, 1u);  // the head
   // The grid's lines every 0.5 m, cut by the pieces, and the outline of the quad (its diagonal is no crease).
   EXPECT_GT(ground_lines, 4u * 12u);
   // Two feet down at frame 1: one more sole; without the grid only the outline's pieces are lines: four
-  // edges of 2.26 and 2 m in pieces of at most 0.2 m.
+  // edges of 2.26 and 2.36 m in pieces of at most 0.2 m.
   const auto both = render::view3d_shapes(motion, 1, ground, cam, {.grid_spacing_m = 0});
-  EXPECT_EQ(both.size(), 2 * n * n + 2u * (12u + 10u) + 1u + 23u + 2u);
+  EXPECT_EQ(both.size(), 2 * n * n + 2u * (12u + 12u) + 1u + 23u + 2u);
 }
 
 TEST(View3d, GroundBehindTheEyeIsCutAtTheNearPlane) {

@@ -112,6 +112,32 @@ TEST(ViewerModel, ShowsTheFramesTheCommandLineWrites) {
   EXPECT_GT(model.ground().vertices.back().x, shown3d.points.back()[0].x);
 }
 
+// A scene with a path (--scene): the walk goes to the path's end, over level ground under it, and the 3D
+// view has the path to draw.
+TEST(ViewerModel, ASceneWithAPathIsWalkedToItsEnd) {
+  WalkChoice walk;
+  walk.terrain.kind = TerrainKind::kScene;
+  world::SceneDescription scene;
+  scene.segments = {world::flat_segment(1.0)};
+  scene.path = {{0, 0, 0}, {4, 0, 1}, {4, 3, 0}};
+  walk.terrain.scene = scene;
+  walk.terrain.scene_name = "corner.json";
+  const auto model = default_model(walk);
+  const auto& points = model.motion3d().points;
+  ASSERT_GT(points.size(), 100u);
+  // The path is 4 + 3 - 2 + pi / 2 m long: the clip ends as the pelvis reaches (4, 3).
+  EXPECT_NEAR(points.back()[0].x, 4.0, 0.1);
+  EXPECT_NEAR(points.back()[0].z, 3.0, 0.1);
+  EXPECT_EQ(model.clip().frames.size(), points.size());
+  EXPECT_EQ(model.footstep_targets().size(), points.size());
+  ASSERT_EQ(model.ground().triangles.size(), 2u);  // level ground under it
+  for (const auto& v : model.ground().vertices) EXPECT_EQ(v.y, 0.0);
+  ASSERT_FALSE(model.path_line().empty());
+  EXPECT_NEAR(model.path_line().back().x, 4.0, 1e-9);
+  EXPECT_NEAR(model.path_line().back().z, 3.0, 1e-9);
+  EXPECT_TRUE(default_model().path_line().empty());
+}
+
 TEST(ViewerModel, TuningAMembershipFunctionChangesTheWalk) {
   auto model = default_model();
   const motion::Clip before = model.clip();

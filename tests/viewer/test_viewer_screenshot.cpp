@@ -1,8 +1,10 @@
 // The real viewer under Xvfb with Mesa: its screenshot shows the character, the terrain and the panels.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 
 #include "render/png_probe.hpp"
 #include "support/run_cli.hpp"
@@ -54,6 +56,15 @@ TEST(ViewerScreenshot, BadArgumentsExitTwoAndNoDisplayExitsOne) {
   const auto out_of_range = testing::run_command(std::string(FUZZYGAIT_VIEWER) + " --height 7");
   EXPECT_EQ(out_of_range.exit_code, 2);
   EXPECT_NE(out_of_range.err.find("--height"), std::string::npos) << out_of_range.err;
+  const auto both = testing::run_command(std::string(FUZZYGAIT_VIEWER) + " --terrain flat --scene x.json");
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_NE(both.err.find("excludes"), std::string::npos) << both.err;
+  const auto scene = fs::temp_directory_path() / ("fuzzygait_viewer_bad_scene_" + std::to_string(::getpid()) + ".json");
+  std::ofstream(scene) << "{\"segments\": [{\"type\": \"flat\", \"length\": 1}],\n \"path\": [{\"x\": 0}]}";
+  const auto bad_scene = testing::run_command(std::string(FUZZYGAIT_VIEWER) + " --scene " + scene.string());
+  fs::remove(scene);
+  EXPECT_EQ(bad_scene.exit_code, 1);
+  EXPECT_NE(bad_scene.err.find(scene.string() + ":2:11: path[0]: missing key \"z\""), std::string::npos) << bad_scene.err;
   const auto no_display = testing::run_command("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(FUZZYGAIT_VIEWER) +
                                                " --screenshot /nonexistent/x.png --frames 1");
   EXPECT_EQ(no_display.exit_code, 1);

@@ -25,4 +25,9 @@ struct WalkResult {
 // `on_step` (may be empty) is told each heel strike, e.g. to show progress.
 WalkResult simulate_walk(const Gait& gait, const WalkRun& run, const std::function<void(int, int)>& on_step = {});
 
+// Along a path (world::Terrain::path): the steps that carry the walk from start_x to the path's end, and the
+// clip cut at the frame where the pelvis reaches it (the walk ends at the last waypoint).
+int steps_to_path_end(const Gait& gait, const world::Path& path, double start_x_m);
+void end_at_path_end(const world::Path& path, motion::Clip& clip);
+
 }  // namespace fuzzygait::gait

@@ -29,6 +29,9 @@ struct GroundMesh {
 GroundMesh ground_mesh(std::span<const Vec2> profile, double half_width_m, double cross_slope_deg = 0.0);
 // Level ground over [x0, x1] x [z0, z1] at the given height, as two upward triangles (a path's ground).
 GroundMesh level_ground_mesh(double x0, double x1, double z0, double z1, double height_m);
+struct Motion3d;
+// Level ground at the given height under every point the body reached, `margin_m` beyond them.
+GroundMesh level_ground_under(const Motion3d& motion, double height_m, double margin_m = 1.0);
 // The profile's mesh, or any mesh, as OBJ text; `what` says in the file's first comment what ground it is.
 std::string format_ground_obj(std::span<const Vec2> profile, double half_width_m, double cross_slope_deg = 0.0);
 std::string format_ground_obj(const GroundMesh& mesh, std::string_view what);

@@ -72,8 +72,8 @@ double measured_leg_m(const motion::Motion3d& motion);
 // spec.distance_m, or where it is 0 the distance at which 2.6 leg lengths fill the field of view.
 double framing_distance(const CameraSpec& spec, const motion::Motion3d& motion);
 
-// Level ground under the walk's lowest foot point, 1 m beyond its ends and to either side: what is drawn for
-// a folder without ground.obj.
+// Level ground at the body's lowest point, a metre beyond every point it reached: what is drawn for a folder
+// without ground.obj.
 motion::GroundMesh flat_ground_under(const motion::Motion3d& motion);
 
 struct Shape {
@@ -87,6 +87,8 @@ struct Shape {
 
 struct View3dSettings {
   double grid_spacing_m = 0.5;  // grid lines draped over the ground's walkable faces; 0: none
+  // A line drawn on the ground through these points (a scene's path, sampled), sorted with the ground.
+  std::span<const motion::Vec3> path_line{};
 };
 
 // One frame's shapes in drawing order. Precondition: frame < motion.points.size().
