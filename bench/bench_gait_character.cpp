@@ -64,11 +64,13 @@ BENCHMARK(character_step_fuzzygait3d)->Name("character_step/fuzzygait3d");
 
 // The 3D pose alone (Body3d::pose, forward kinematics, motion3d.csv's points) over a recorded second of the
 // walk's frames at the internal step's rate, replayed in order: what character_step/fuzzygait3d adds.
-void body3d_pose(benchmark::State& state) {
+void replay_body3d_pose(benchmark::State& state, const fuzzygait::world::Path* path) {
   using namespace fuzzygait;
   const auto& walk = bench::BenchWalk::get();
   auto workspace = walk.set->make_workspace();
-  const gait::Body3d body3d(walk.gait->body(), walk.set->frontal(), gait::body3d_settings_for(*walk.gait));
+  gait::Body3dSettings settings = gait::body3d_settings_for(*walk.gait);
+  settings.path = path;
+  const gait::Body3d body3d(walk.gait->body(), walk.set->frontal(), settings);
   auto character = bench::warmed_state(*walk.gait, workspace);
   std::vector<motion::Frame> frames;
   for (int k = 0; k < 480; ++k) {
@@ -90,7 +92,21 @@ void body3d_pose(benchmark::State& state) {
     }
   }
 }
+void body3d_pose(benchmark::State& state) { replay_body3d_pose(state, nullptr); }
 BENCHMARK(body3d_pose)->Name("character_step/body3d_pose");
+
+// The same pose bent onto a path that zigzags with 2 m corners (a scene's "path"): what following it adds.
+void body3d_pose_path(benchmark::State& state) {
+  std::vector<fuzzygait::world::PathWaypoint> zigzag{{0.0, 0.0, 0.0}};
+  for (int k = 1; k <= 40; ++k) zigzag.push_back({4.0 * k, k % 2 ? 3.0 : 0.0, 2.0});
+  const auto path = fuzzygait::world::Path::build(zigzag);
+  if (!path) {
+    state.SkipWithError("the zigzag path did not build");
+    return;
+  }
+  replay_body3d_pose(state, &path.value());
+}
+BENCHMARK(body3d_pose_path)->Name("character_step/body3d_pose_path");
 
 // The same step with every speed from the compiled fuzzy::Controller itself, not its SpeedCurve (through
 // the speed-source seam, as character_step/fuzzylite): what the closed form of the curves saves.
