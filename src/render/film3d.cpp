@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "plate.hpp"
 #include "text.hpp"
 #include "video_encode.hpp"
 
@@ -42,27 +43,9 @@ void draw_view3d(cairo_t* cr, const motion::Motion3d& motion, std::size_t frame,
 std::string render_filmstrip_3d(const motion::Motion3d& motion, const motion::GroundMesh& ground,
                                 const CameraSpec& camera, const FilmstripSettings& settings,
                                 const std::filesystem::path& path) {
-  const auto format = image_format_for(path);
-  if (!format) return path.string() + ": expected a .png or .svg file name";
-  if (motion.points.empty()) return "the walk has no frames to draw";
-  const int columns = std::max(1, settings.columns);
-  const int rows = std::max(1, settings.rows);
-  const auto frames = filmstrip_frames(motion.points.size(), static_cast<std::size_t>(columns * rows));
-  constexpr int kGap = 4;
-  Canvas canvas(columns * (settings.cell_width_px + kGap) + kGap, rows * (settings.cell_height_px + kGap) + kGap,
-                *format);
-  canvas.clear({0.12, 0.12, 0.12});
-  cairo_t* cr = canvas.context();
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    const double left = kGap + static_cast<double>(static_cast<int>(i) % columns * (settings.cell_width_px + kGap));
-    const double top = kGap + static_cast<double>(static_cast<int>(i) / columns * (settings.cell_height_px + kGap));
-    draw_view3d(cr, motion, frames[i], ground, camera, left, top, settings.cell_width_px, settings.cell_height_px);
-    char label[64];
-    std::snprintf(label, sizeof label, "%zu   %.2f s", i + 1, motion.time_s[frames[i]]);
-    cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
-    draw_text(cr, label, {left + 8, top + 14}, 12, Anchor::kLeft, true);
-  }
-  return canvas.save(path);
+  return render_plate(motion.time_s, settings, path, [&](cairo_t* cr, std::size_t frame, double left, double top) {
+    draw_view3d(cr, motion, frame, ground, camera, left, top, settings.cell_width_px, settings.cell_height_px);
+  });
 }
 
 std::size_t video_frame_count(const motion::Motion3d& motion, double fps) {
